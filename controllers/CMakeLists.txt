@@ -1,1 +1,1 @@
-# controllers
+

@@ -1,1 +1,1 @@
-# supervisor
+
