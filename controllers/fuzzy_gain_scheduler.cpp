@@ -1,0 +1,164 @@
+#include "controllers/fuzzy_gain_scheduler.h"
+
+#include <fl/Headers.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "controllers/load_error.h"
+
+namespace sp::ctl {
+namespace {
+
+constexpr const char* kInputError = "speed_error_mps";
+constexpr const char* kInputRate = "error_rate_mps2";
+constexpr const char* kOutputs[] = {"kp_scale", "ki_scale", "kd_scale"};
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string join(const std::vector<std::string>& lines, std::size_t count) {
+  std::string out;
+  for (std::size_t i = 0; i < count; ++i) out += lines[i] + "\n";
+  return out;
+}
+
+/// fuzzylite appends "{at ::fn() [line:N]}" pointing into its own sources; drop it so the only
+/// line number in our message is the one in the user's file.
+std::string clean_fl_message(std::string msg) {
+  if (const auto at = msg.find("{at "); at != std::string::npos) msg.erase(at);
+  while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+  return msg;
+}
+
+std::unique_ptr<fl::Engine> import(const std::string& text) {
+  return std::unique_ptr<fl::Engine>(fl::FllImporter().fromString(text));
+}
+
+/// FllImporter reports what is wrong but not where. Every FLL line is parsed on its own, so the
+/// first prefix of the file that fails to import ends at the offending line.
+int locate_failing_line(const std::vector<std::string>& lines) {
+  for (std::size_t n = 1; n <= lines.size(); ++n) {
+    try {
+      import(join(lines, n));
+    } catch (const std::exception&) {
+      return static_cast<int>(n);
+    }
+  }
+  return 0;
+}
+
+/// 1-based line of the first line whose trimmed text starts with `prefix` at or after `from`.
+int find_line(const std::vector<std::string>& lines, const std::string& prefix, int from = 1) {
+  for (std::size_t i = static_cast<std::size_t>(std::max(from, 1)) - 1; i < lines.size(); ++i) {
+    const auto first = lines[i].find_first_not_of(" \t");
+    if (first != std::string::npos && lines[i].compare(first, prefix.size(), prefix) == 0)
+      return static_cast<int>(i + 1);
+  }
+  return 0;
+}
+
+void check_rules(const fl::Engine& engine, const std::vector<std::string>& lines,
+                 const std::string& source) {
+  // fuzzylite logs and skips a rule that does not parse; we refuse the file instead.
+  int cursor = 1;
+  for (const fl::RuleBlock* block : engine.ruleBlocks()) {
+    cursor = std::max(cursor, find_line(lines, "RuleBlock:", cursor));
+    for (const fl::Rule* rule : block->rules()) {
+      const int line = find_line(lines, "rule:", cursor);
+      cursor = line + 1;
+      if (rule->isLoaded()) continue;
+      std::string reason = "rule does not parse";
+      try {
+        std::unique_ptr<fl::Rule>(fl::Rule::parse(rule->getText(), &engine));
+      } catch (const std::exception& ex) {
+        reason = "rule '" + rule->getText() + "': " + clean_fl_message(ex.what());
+      }
+      throw LoadError(source, line, reason);
+    }
+  }
+  if (engine.numberOfRuleBlocks() == 0 || engine.getRuleBlock(0)->numberOfRules() == 0)
+    throw LoadError(source, 0, "no rules (expected a RuleBlock with at least one rule)");
+}
+
+void check_interface(const fl::Engine& engine, const std::vector<std::string>& lines,
+                     const std::string& source) {
+  for (const char* name : {kInputError, kInputRate})
+    if (!engine.hasInputVariable(name))
+      throw LoadError(source, 0, std::string("missing InputVariable '") + name + "'");
+  for (const char* name : kOutputs) {
+    if (!engine.hasOutputVariable(name))
+      throw LoadError(source, 0, std::string("missing OutputVariable '") + name + "'");
+    const fl::OutputVariable* out = engine.getOutputVariable(name);
+    if (!(out->getMinimum() > 0) || !(out->getMaximum() >= out->getMinimum())) {
+      const int header = find_line(lines, std::string("OutputVariable: ") + name);
+      throw LoadError(source, find_line(lines, "range:", header),
+                      std::string(name) + " range must satisfy 0 < min <= max (gain scales)");
+    }
+  }
+  std::string status;
+  if (!engine.isReady(&status)) throw LoadError(source, 0, "engine not ready: " + status);
+}
+
+}  // namespace
+
+FuzzyGainScheduler FuzzyGainScheduler::load(const std::string& fll_path) {
+  std::ifstream in(fll_path);
+  if (!in) throw LoadError(fll_path, 0, "cannot open rule base file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), fll_path);
+}
+
+FuzzyGainScheduler FuzzyGainScheduler::from_string(const std::string& fll_text,
+                                                   const std::string& source_name) {
+  fl::fuzzylite::setLogging(false);
+  const std::vector<std::string> lines = split_lines(fll_text);
+  std::unique_ptr<fl::Engine> engine;
+  try {
+    engine = import(fll_text);
+  } catch (const std::exception& ex) {
+    throw LoadError(source_name, locate_failing_line(lines), clean_fl_message(ex.what()));
+  }
+  check_rules(*engine, lines, source_name);
+  check_interface(*engine, lines, source_name);
+  return FuzzyGainScheduler(std::move(engine));
+}
+
+FuzzyGainScheduler::FuzzyGainScheduler(std::unique_ptr<fl::Engine> engine)
+    : engine_(std::move(engine)) {}
+FuzzyGainScheduler::FuzzyGainScheduler(const FuzzyGainScheduler& other)
+    : engine_(other.engine_->clone()) {}
+FuzzyGainScheduler& FuzzyGainScheduler::operator=(const FuzzyGainScheduler& other) {
+  if (this != &other) engine_.reset(other.engine_->clone());
+  return *this;
+}
+FuzzyGainScheduler::FuzzyGainScheduler(FuzzyGainScheduler&&) noexcept = default;
+FuzzyGainScheduler& FuzzyGainScheduler::operator=(FuzzyGainScheduler&&) noexcept = default;
+FuzzyGainScheduler::~FuzzyGainScheduler() = default;
+
+std::size_t FuzzyGainScheduler::rule_count() const {
+  std::size_t n = 0;
+  for (const fl::RuleBlock* block : engine_->ruleBlocks()) n += block->numberOfRules();
+  return n;
+}
+
+GainScale FuzzyGainScheduler::evaluate(double error_mps, double error_rate_mps2) {
+  if (!std::isfinite(error_mps) || !std::isfinite(error_rate_mps2)) return {};
+  engine_->getInputVariable(kInputError)->setValue(error_mps);
+  engine_->getInputVariable(kInputRate)->setValue(error_rate_mps2);
+  engine_->process();
+  auto read = [this](const char* name) {
+    const double v = engine_->getOutputVariable(name)->getValue();
+    return std::isfinite(v) ? v : 1.0;
+  };
+  return {read(kOutputs[0]), read(kOutputs[1]), read(kOutputs[2])};
+}
+
+}  // namespace sp::ctl

@@ -1,0 +1,36 @@
+// Configuration of the longitudinal (speed) controller. Every default carries its unit and
+// source; validate() runs at load time (STYLE.md item 5), never in the loop.
+//
+// Limits (docs/controllers.md, "Limits"):
+//  - nominal envelope -3.5 ... +2.0 m/s^2 and jerk 2.5 m/s^3: ISO 15622 ACC comfort limits
+//    (the decel figure is the high-speed one, kept at all speeds as the conservative choice);
+//  - emergency: the supervisor may lower the decel bound per tick, never below
+//    emergency_min_accel_floor_mps2 (about 0.8 g, dry asphalt), with its own jerk limit.
+#pragma once
+
+#include <string>
+
+#include "controllers/pid.h"
+
+namespace sp::ctl {
+
+struct SpeedControllerConfig {
+  PidGains gains{};                          ///< nominal gains; output unit m/s^2
+  bool adapt_gains = true;                   ///< false: fixed-gain baseline (scales = 1)
+
+  double min_accel_mps2 = -3.5;              ///< nominal decel bound (ISO 15622)
+  double max_accel_mps2 = 2.0;               ///< nominal accel bound (ISO 15622)
+  double jerk_limit_mps3 = 2.5;              ///< |du/dt| bound on the nominal path (ISO 15622)
+
+  double emergency_min_accel_floor_mps2 = -8.0;  ///< hardest decel a request may unlock
+  double emergency_jerk_limit_mps3 = 10.0;       ///< |du/dt| bound while an emergency is active
+
+  double standstill_speed_mps = 0.05;        ///< target at or below this is a stop request
+  double stop_approach_speed_mps = 0.3;      ///< below this (stop requested) hold the brake
+  double standstill_hold_accel_mps2 = -1.0;  ///< brake-hold command at standstill, < 0
+
+  /// Empty when usable, else the first problem found (field name first).
+  [[nodiscard]] std::string validate() const;
+};
+
+}  // namespace sp::ctl
