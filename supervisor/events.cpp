@@ -1,0 +1,23 @@
+#include "supervisor/events.h"
+
+namespace sp::sup {
+
+std::string_view event_kind_name(EventKind k) {
+  switch (k) {
+    case EventKind::kStateChanged: return "state_changed";
+    case EventKind::kEngageRefused: return "engage_refused";
+    case EventKind::kFaultRaised: return "fault_raised";
+    case EventKind::kFaultCleared: return "fault_cleared";
+    case EventKind::kSpeedCapApplied: return "speed_cap_applied";
+    case EventKind::kSpeedCapReleased: return "speed_cap_released";
+    case EventKind::kEmergencyBrakeStart: return "emergency_brake_start";
+    case EventKind::kEmergencyBrakeEnd: return "emergency_brake_end";
+    case EventKind::kTakeoverRequest: return "takeover_request";
+    case EventKind::kMinimalRiskStop: return "minimal_risk_stop";
+    case EventKind::kOperatorTakeover: return "operator_takeover";
+    case EventKind::kCommandReplaced: return "command_replaced";
+  }
+  return "unknown";
+}
+
+}  // namespace sp::sup

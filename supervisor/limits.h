@@ -1,0 +1,127 @@
+// The supervisor's limits, one const struct per concern, commented field by field (the panda
+// way: a table a reviewer can read against the standard it comes from). Defaults are the
+// speedpilot track values; docs/supervisor.md lists each with its source (RSS, ISO 15622).
+//
+// Contract: every struct has validate(), returning "" when usable, else the first problem
+// (naming the field). Supervisor's constructor throws on a non-empty answer, so a bad
+// configuration fails at load time and never in the loop.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "common/units.h"
+
+namespace sp::sup {
+
+/// Hard ceiling no configuration may reach: urban speeds only (< 60 kph anywhere, SPEC).
+inline constexpr double kAbsoluteSpeedCeiling_mps = kph_to_mps(60.0);
+
+struct SpeedLimits {
+  double global_cap_mps = kph_to_mps(40.0);  ///< track cap (<= 40 kph on the track, < 60 anywhere)
+  double a_lat_max_mps2 = 3.0;          ///< lateral accel bound for the curvature cap (comfort)
+  double min_curvature_1pm = 1e-4;      ///< |kappa| below this is a straight (no curvature cap)
+  double max_curvature_1pm = 0.3;       ///< largest curvature command (steer limit, ~3.3 m radius)
+  double a_lat_command_mps2 = 5.0;      ///< curvature command clamp |k| <= this / v^2 (> a_lat_max)
+  double cap_tolerance_mps = 0.05;      ///< speed above cap + this counts as "over the cap"
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Longitudinal envelope. Nominal values are ISO 15622 (ACC): -3.5 ... +2.0 m/s^2.
+struct AccelLimits {
+  double accel_max_mps2 = 2.0;          ///< largest accel command outside emergencies
+  double accel_min_mps2 = -3.5;         ///< strongest comfort brake outside emergencies
+  double emergency_decel_mps2 = -6.0;   ///< brake command inside the stop distance (< accel_min)
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// RSS-style stop distance: d_req = v * t_react + v^2 / (2 * a_brake) + margin.
+struct StopDistanceParams {
+  double t_react_s = 0.5;     ///< supervisor tick + actuator lag (0.3 s) + allowance
+  double a_brake_mps2 = 4.0;  ///< braking the distance assumes (> 0, <= |emergency decel|)
+  double margin_m = 1.5;      ///< distance kept to the obstacle at standstill
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Minimal-risk stop profiles: accel ramps toward decel at no more than the jerk bound.
+struct MinimalRiskLimits {
+  double soft_decel_mps2 = -2.0;       ///< after an ignored takeover request
+  double soft_jerk_mps3 = 2.5;         ///< comfort jerk bound (SPEC p99 target)
+  double critical_decel_mps2 = -3.5;   ///< after a critical fault (ISO 15622 envelope minimum)
+  double critical_jerk_mps3 = 5.0;     ///< faster onset for critical faults
+  double standstill_speed_mps = 0.1;   ///< below this the stop is complete -> disengaged
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Takeover timing, counted in supervisor ticks (openpilot counts its soft disable in steps).
+struct TakeoverLimits {
+  double tick_s = 0.01;                    ///< nominal supervisor period (100 Hz physics)
+  std::int32_t takeover_request_ticks = 300;  ///< soft-disable countdown, 3 s at 100 Hz
+  double steer_override_torque_nm = 1.5;   ///< |driver torque| above this overrides lateral
+  double max_dt_s = 0.05;                  ///< dt above this (or <= 0, NaN) is a time fault
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Camera-frame watchdog thresholds (camera nominal 20 Hz).
+struct CameraWatchdogLimits {
+  double stale_age_s = 0.25;           ///< t - frame stamp above this: stale (5 frames)
+  std::int32_t frozen_repeats = 5;     ///< identical content hash on this many new frames: frozen
+  double min_rate_hz = 15.0;           ///< filtered frame rate below this: rate drop
+  double nominal_rate_hz = 20.0;       ///< initial estimate of the rate filter
+  double rate_filter_alpha = 0.2;      ///< EMA weight of each new frame interval
+  double future_tolerance_s = 0.005;   ///< a frame stamped later than t + this is invalid
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Network-output watchdog thresholds (speed and lateral nets).
+struct NetworkWatchdogLimits {
+  double late_s = 0.25;                ///< output older than this: late
+  double max_target_speed_mps = kAbsoluteSpeedCeiling_mps;  ///< above: out of range
+  double max_curvature_1pm = 0.5;      ///< |kappa| above: out of range (beyond any steer)
+  double future_tolerance_s = 0.005;   ///< an output stamped later than t + this is late
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Vehicle-bus watchdog thresholds (CAN rx/tx health as the I/O layer reports it).
+struct BusWatchdogLimits {
+  double vehicle_msg_timeout_s = 0.05;   ///< speed/state message age limit (5 ticks)
+  double heartbeat_timeout_s = 0.2;      ///< actuator heartbeat age limit
+  double error_budget = 3.0;             ///< leaky bucket level above which errors are a fault
+  double error_leak_per_s = 1.0;         ///< bucket drains this many errors per second
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Two independent speed sources (wheel speed vs. e.g. GNSS/motor) must agree.
+struct SpeedAgreementLimits {
+  double abs_tolerance_mps = 1.0;      ///< allowed |v1 - v2| at low speed
+  double rel_tolerance = 0.15;         ///< allowed fraction of the larger speed
+  double persist_s = 0.2;              ///< disagreement must last this long to be a fault
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Everything the supervisor is configured with.
+struct SupervisorLimits {
+  SpeedLimits speed;
+  AccelLimits accel;
+  StopDistanceParams stop;
+  MinimalRiskLimits mrm;
+  TakeoverLimits takeover;
+  CameraWatchdogLimits camera;
+  NetworkWatchdogLimits network;
+  BusWatchdogLimits bus;
+  SpeedAgreementLimits agreement;
+
+  /// First problem of any member, prefixed with its struct name; "" when all are usable.
+  [[nodiscard]] std::string validate() const;
+};
+
+}  // namespace sp::sup

@@ -1,0 +1,35 @@
+#include "supervisor/stop_distance.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sp::sup {
+
+double required_stop_distance_m(double speed_mps, const StopDistanceParams& p) {
+  const double v = std::max(0.0, speed_mps);
+  return v * p.t_react_s + v * v / (2.0 * p.a_brake_mps2) + p.margin_m;
+}
+
+double max_speed_to_stop_within_mps(double distance_m, const StopDistanceParams& p) {
+  if (std::isnan(distance_m)) return 0.0;
+  if (std::isinf(distance_m) && distance_m > 0.0) return std::numeric_limits<double>::infinity();
+  const double free_m = distance_m - p.margin_m;
+  if (free_m <= 0.0) return 0.0;
+  // Positive root of v^2/(2a) + v*t - free = 0.
+  const double a = p.a_brake_mps2;
+  const double t = p.t_react_s;
+  return a * (std::sqrt(t * t + 2.0 * free_m / a) - t);
+}
+
+StopDistanceCheck check_stop_distance(double speed_mps, double obstacle_distance_m,
+                                      const StopDistanceParams& p) {
+  StopDistanceCheck c;
+  const bool unknown = std::isnan(obstacle_distance_m) || obstacle_distance_m < 0.0;
+  c.distance_m = unknown ? 0.0 : obstacle_distance_m;
+  c.required_m = required_stop_distance_m(speed_mps, p);
+  c.speed_cap_mps = max_speed_to_stop_within_mps(c.distance_m, p);
+  c.inside = c.distance_m < c.required_m;
+  return c;
+}
+
+}  // namespace sp::sup

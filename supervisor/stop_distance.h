@@ -1,0 +1,32 @@
+// RSS-style stop distance (Shalev-Shwartz et al. 2017, longitudinal safe distance with a
+// static obstacle): the car must be able to stop before the nearest obstacle in its path.
+//
+//   required(v) = v * t_react + v^2 / (2 * a_brake) + margin
+//   cap(d)      = largest v with required(v) <= d  (0 when d <= margin)
+//
+// Contract: pure functions of (speed, distance, params). A non-finite or negative distance
+// means "unknown": it is treated as an obstacle at 0 m (deny by default); +inf means no
+// obstacle. inside == true means the car can no longer stop with a_brake before the obstacle:
+// the supervisor brakes at the emergency limit and never commands positive acceleration.
+#pragma once
+
+#include "supervisor/limits.h"
+
+namespace sp::sup {
+
+[[nodiscard]] double required_stop_distance_m(double speed_mps, const StopDistanceParams& p);
+
+/// Largest speed that can still stop within distance_m (inverse of required_stop_distance_m).
+[[nodiscard]] double max_speed_to_stop_within_mps(double distance_m, const StopDistanceParams& p);
+
+struct StopDistanceCheck {
+  double distance_m = 0.0;          ///< obstacle distance as used (unknown -> 0)
+  double required_m = 0.0;          ///< required(v) at the current speed
+  double speed_cap_mps = 0.0;       ///< cap(distance)
+  bool inside = false;              ///< distance < required(v): emergency brake
+};
+
+[[nodiscard]] StopDistanceCheck check_stop_distance(double speed_mps, double obstacle_distance_m,
+                                                    const StopDistanceParams& p);
+
+}  // namespace sp::sup

@@ -1,0 +1,287 @@
+#include "supervisor/supervisor.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "supervisor/command_gate.h"
+
+namespace sp::sup {
+
+struct Supervisor::Checks {
+  double t_s = 0.0;       ///< time used by the watchdogs (last good time if t_s is invalid)
+  double speed_mps = 0.0; ///< conservative speed: the larger valid source, ceiling if none
+  FaultSet faults;
+  StopDistanceCheck stop;
+  SpeedCaps caps;
+  bool over_cap = false;
+  bool no_entry = false;  ///< some no-entry condition holds (see no_entry_reasons)
+};
+
+namespace {
+
+/// The no-entry conditions, as a table: any row holding refuses an engage request.
+struct NoEntryRow {
+  bool holds;
+  const char* reason;
+};
+
+template <typename ChecksT>
+std::array<NoEntryRow, 6> no_entry_table(const ChecksT& c, const OperatorInput& op) {
+  return {{
+      {c.faults.any(), "faults"},
+      {c.over_cap, "over_speed_cap"},
+      {c.stop.inside, "inside_stop_distance"},
+      {op.brake_pressed, "brake_pressed"},
+      {op.gas_pressed, "gas_pressed"},
+      {op.cancel, "cancel_pressed"},
+  }};
+}
+
+/// Rendered only when an engage request is refused: "faults[camera_stale],brake_pressed".
+template <typename ChecksT>
+std::string no_entry_reasons(const ChecksT& c, const OperatorInput& op) {
+  std::string out;
+  for (const NoEntryRow& row : no_entry_table(c, op)) {
+    if (!row.holds) continue;
+    if (!out.empty()) out += ',';
+    out += row.reason;
+  }
+  if (c.faults.any()) out += " [" + c.faults.names() + "]";
+  return out;
+}
+
+}  // namespace
+
+Supervisor::Supervisor(const SupervisorLimits& limits)
+    : limits_(limits), camera_(limits.camera), bus_(limits.bus), agreement_(limits.agreement) {
+  if (const std::string problem = limits_.validate(); !problem.empty()) {
+    throw std::invalid_argument("supervisor limits: " + problem);
+  }
+}
+
+void Supervisor::emit(SupervisorDecision& d, EventKind kind, std::string detail) {
+  d.events.push_back(Event{d.t_s, kind, std::move(detail)});
+}
+
+SupervisorDecision Supervisor::step(const SupervisorInput& in) {
+  const bool time_ok = std::isfinite(in.t_s) && std::isfinite(in.dt_s) && in.dt_s > 0.0 &&
+                       in.dt_s <= limits_.takeover.max_dt_s && (!have_time_ || in.t_s > last_t_s_);
+  if (time_ok) {
+    last_t_s_ = in.t_s;
+    have_time_ = true;
+  }
+  // Counters and timers never integrate a bad dt; the minimal-risk ramp keeps moving at the
+  // nominal tick so that a time fault cannot freeze the stop.
+  const double dt_s = time_ok ? in.dt_s : 0.0;
+  const double ramp_dt_s = time_ok ? in.dt_s : limits_.takeover.tick_s;
+
+  SupervisorDecision d;
+  d.t_s = last_t_s_;
+  d.events = std::exchange(pending_events_, {});
+
+  const Checks c = run_checks(in, dt_s, time_ok);
+  if (const FaultSet raised = c.faults.minus(last_faults_); raised.any()) {
+    emit(d, EventKind::kFaultRaised, raised.names());
+  }
+  if (const FaultSet cleared = last_faults_.minus(c.faults); cleared.any()) {
+    emit(d, EventKind::kFaultCleared, cleared.names());
+  }
+  last_faults_ = c.faults;
+
+  update_state(in, c, d);
+  fill_commands(in, c, ramp_dt_s, d);
+  last_engage_button_ = in.op.engage;
+  return d;
+}
+
+Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s, bool time_ok) {
+  Checks c;
+  c.t_s = last_t_s_;
+  FaultSet& f = c.faults;
+  f.set(Fault::kTimeInvalid, !time_ok);
+
+  const double v1 = in.vehicle.speed_mps;
+  const double v2 = in.second_speed_mps;
+  const bool v1_ok = std::isfinite(v1) && v1 >= 0.0;
+  const bool v2_ok = std::isfinite(v2) && v2 >= 0.0;
+  f.set(Fault::kVehicleStateInvalid, !v1_ok);
+  c.speed_mps = v1_ok && v2_ok ? std::max(v1, v2)
+                : v1_ok        ? v1
+                : v2_ok        ? v2
+                               : kAbsoluteSpeedCeiling_mps;
+
+  const bool scenario_ok = !std::isnan(in.zone_speed_cap_mps) && in.zone_speed_cap_mps >= 0.0 &&
+                           std::isfinite(in.path_curvature_1pm) &&
+                           !std::isnan(in.obstacle_distance_m) && in.obstacle_distance_m >= 0.0;
+  f.set(Fault::kScenarioInputInvalid, !scenario_ok);
+
+  f |= camera_.update(c.t_s, in.frame);
+  f |= check_network_outputs(c.t_s, in.nets, limits_.network);
+  f |= bus_.update(dt_s, in.bus);
+  f.set(Fault::kSpeedDisagreement, agreement_.update(dt_s, v1, v2));
+  f.set(Fault::kControllerNonFinite, controller_nonfinite_);
+
+  // The networks' outputs are held at their last valid value (soft faults meanwhile).
+  if (!f.test(Fault::kSpeedNetNonFinite) && !f.test(Fault::kSpeedNetOutOfRange)) {
+    last_valid_target_mps_ = in.nets.target_speed_mps;
+  }
+  if (!f.test(Fault::kLateralNetNonFinite) && !f.test(Fault::kLateralNetOutOfRange)) {
+    last_valid_curvature_1pm_ = in.nets.curvature_1pm;
+  }
+
+  c.stop = check_stop_distance(c.speed_mps, in.obstacle_distance_m, limits_.stop);
+  c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
+                              c.stop.speed_cap_mps);
+  c.over_cap = over_cap(c.speed_mps, c.caps.effective_mps, limits_.speed);
+
+  const auto rows = no_entry_table(c, in.op);
+  c.no_entry = std::any_of(rows.begin(), rows.end(), [](const NoEntryRow& r) { return r.holds; });
+  return c;
+}
+
+void Supervisor::update_state(const SupervisorInput& in, const Checks& c, SupervisorDecision& d) {
+  const OperatorInput& op = in.op;
+  const bool engage_edge = op.engage && !last_engage_button_;
+  const bool torque = !(std::abs(op.steer_torque_nm) <= limits_.takeover.steer_override_torque_nm);
+
+  if (engage_edge && state_ == State::kDisengaged && c.no_entry) {
+    ++counters_.engage_refused;
+    emit(d, EventKind::kEngageRefused, no_entry_reasons(c, op));
+  }
+
+  TriggerInputs ti;
+  ti.brake = op.brake_pressed;
+  ti.cancel = op.cancel;
+  ti.standstill = c.speed_mps <= limits_.mrm.standstill_speed_mps;
+  ti.timer_expired = takeover_ticks_ >= limits_.takeover.takeover_request_ticks;
+  ti.critical_fault = c.faults.any_critical();
+  ti.soft_fault = c.faults.any_soft();
+  ti.gas = op.gas_pressed;
+  ti.steer_torque = torque;
+  ti.engage = engage_edge && !c.no_entry;
+
+  const Trigger trigger = select_trigger(state_, ti);
+  const State next = transition(state_, trigger);
+
+  if (next != state_) {
+    emit(d, EventKind::kStateChanged,
+         std::string(state_name(state_)) + "->" + std::string(state_name(next)) + " (" +
+             std::string(trigger_name(trigger)) + ")");
+    const bool operator_trigger =
+        trigger == Trigger::kBrake || trigger == Trigger::kCancel || trigger == Trigger::kGas;
+    if (is_active(state_) && next == State::kDisengaged && operator_trigger) {
+      ++counters_.operator_takeovers;
+      emit(d, EventKind::kOperatorTakeover, std::string(trigger_name(trigger)));
+    }
+    if (next == State::kSoftDisabling) {
+      takeover_ticks_ = 0;
+      ++counters_.soft_disables;
+      emit(d, EventKind::kTakeoverRequest, c.faults.names());
+    }
+    if (next == State::kMinimalRiskStop) {
+      mrm_kind_ = c.faults.any_critical() ? MrmKind::kCritical : MrmKind::kSoft;
+      mrm_accel_mps2_ = std::min(last_accel_mps2_, 0.0);
+      ++counters_.minimal_risk_stops;
+      emit(d, EventKind::kMinimalRiskStop, mrm_kind_ == MrmKind::kCritical ? "critical" : "soft");
+    }
+  } else if (state_ == State::kMinimalRiskStop && mrm_kind_ == MrmKind::kSoft &&
+             c.faults.any_critical()) {
+    mrm_kind_ = MrmKind::kCritical;
+    emit(d, EventKind::kMinimalRiskStop, "critical (upgraded from soft)");
+  }
+  if (next == State::kSoftDisabling) ++takeover_ticks_;
+  state_ = next;
+}
+
+void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, double ramp_dt_s,
+                               SupervisorDecision& d) {
+  const OperatorInput& op = in.op;
+  const bool torque = !(std::abs(op.steer_torque_nm) <= limits_.takeover.steer_override_torque_nm);
+
+  d.state = state_;
+  d.faults = c.faults;
+  d.caps = c.caps;
+  d.stop = c.stop;
+  d.active = is_active(state_);
+  d.engaged = state_ == State::kEngaged || state_ == State::kOverriding;
+  d.longitudinal_active = d.active && !(state_ == State::kOverriding && op.gas_pressed);
+  d.lateral_active = d.active && !torque;
+  d.takeover_request = state_ == State::kSoftDisabling || state_ == State::kMinimalRiskStop;
+
+  d.target_speed_mps = std::min(last_valid_target_mps_, c.caps.effective_mps);
+  const double v = c.speed_mps;
+  d.curvature_limit_1pm = v > 0.0 ? std::min(limits_.speed.max_curvature_1pm,
+                                             limits_.speed.a_lat_command_mps2 / (v * v))
+                                  : limits_.speed.max_curvature_1pm;
+  d.target_curvature_1pm =
+      std::clamp(last_valid_curvature_1pm_, -d.curvature_limit_1pm, d.curvature_limit_1pm);
+
+  const AccelLimits& a = limits_.accel;
+  switch (state_) {
+    case State::kDisengaged:
+      d.accel = {0.0, 0.0};
+      break;
+    case State::kEngaged:
+    case State::kOverriding:
+      d.accel = {a.accel_min_mps2, c.over_cap ? 0.0 : a.accel_max_mps2};
+      break;
+    case State::kSoftDisabling:
+      d.accel = {a.accel_min_mps2, 0.0};  // no positive accel while asking for a takeover
+      break;
+    case State::kMinimalRiskStop:
+      mrm_accel_mps2_ =
+          next_mrm_accel_mps2(mrm_accel_mps2_, mrm_profile(mrm_kind_, limits_.mrm), ramp_dt_s);
+      d.forced_accel_mps2 = mrm_accel_mps2_;
+      d.accel = {mrm_accel_mps2_, mrm_accel_mps2_};
+      break;
+  }
+
+  const bool emergency = d.longitudinal_active && c.stop.inside;
+  if (emergency) {
+    d.forced_accel_mps2 = a.emergency_decel_mps2;
+    d.accel = {a.emergency_decel_mps2, a.emergency_decel_mps2};
+    mrm_accel_mps2_ = a.emergency_decel_mps2;  // a later profile ramps back from here
+  }
+  if (!d.longitudinal_active) {
+    d.forced_accel_mps2.reset();
+    d.accel = {0.0, 0.0};
+  }
+  if (emergency != last_emergency_) {
+    if (emergency) ++counters_.emergency_brakes;
+    emit(d, emergency ? EventKind::kEmergencyBrakeStart : EventKind::kEmergencyBrakeEnd,
+         "distance_m=" + std::to_string(c.stop.distance_m) +
+             " required_m=" + std::to_string(c.stop.required_m));
+    last_emergency_ = emergency;
+  }
+
+  constexpr double kCapEps_mps = 1e-6;
+  const bool cap_applied =
+      d.longitudinal_active && last_valid_target_mps_ > c.caps.effective_mps + kCapEps_mps;
+  if (cap_applied != last_cap_applied_) {
+    if (cap_applied) ++counters_.speed_cap_applied;
+    emit(d, cap_applied ? EventKind::kSpeedCapApplied : EventKind::kSpeedCapReleased,
+         std::string(cap_source_name(c.caps.binding)));
+    last_cap_applied_ = cap_applied;
+  }
+}
+
+ActuatorCommand Supervisor::gate(const SupervisorDecision& decision,
+                                 const ActuatorCommand& proposed) {
+  const GateResult r = gate_command(decision, proposed, last_curvature_1pm_);
+  if (r.replaced) {
+    ++counters_.commands_replaced;
+    pending_events_.push_back(Event{decision.t_s, EventKind::kCommandReplaced,
+                                    "accel=" + std::to_string(proposed.accel_mps2) +
+                                        " curvature=" + std::to_string(proposed.curvature_1pm)});
+  }
+  controller_nonfinite_ = r.replaced;
+  last_accel_mps2_ = r.command.accel_mps2;
+  last_curvature_1pm_ = r.command.curvature_1pm;
+  return r.command;
+}
+
+}  // namespace sp::sup

@@ -1,0 +1,85 @@
+// What the supervisor reads and decides each physics tick.
+//
+// SupervisorInput is built so that a test harness injects every fault by changing fields only:
+//   camera freeze      -> frame.content_hash repeated on new sequence numbers
+//   frame drop / stall -> frame.sequence / stamp_s stop advancing
+//   50% frame rate     -> new frames every other camera period
+//   NaN burst          -> nets.target_speed_mps / curvature_1pm = NaN
+//   latency spike      -> nets.*_stamp_s older than t_s by more than late_s
+//   message loss       -> bus.vehicle_msg_age_s grows
+//   bad counters       -> bus.counter_errors_total / checksum_errors_total increase
+//   heartbeat loss     -> bus.heartbeat_age_s grows
+//   speed disagreement -> second_speed_mps far from vehicle.speed_mps
+//   obstacle           -> obstacle_distance_m below the stop distance
+//   operator override  -> op.* fields
+//
+// SupervisorDecision is what the app wires to the controllers, the HUD and the run log; the
+// final actuator command always goes through Supervisor::gate().
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "common/vehicle_state.h"
+#include "supervisor/bus_watchdog.h"
+#include "supervisor/camera_watchdog.h"
+#include "supervisor/events.h"
+#include "supervisor/faults.h"
+#include "supervisor/network_watchdog.h"
+#include "supervisor/speed_caps.h"
+#include "supervisor/stop_distance.h"
+#include "supervisor/takeover_state_machine.h"
+
+namespace sp::sup {
+
+inline constexpr double kNoObstacle_m = std::numeric_limits<double>::infinity();
+inline constexpr double kNoZoneCap_mps = std::numeric_limits<double>::infinity();
+
+struct OperatorInput {
+  bool engage = false;           ///< engage button (level; its rising edge requests engage)
+  bool cancel = false;           ///< cancel button
+  bool brake_pressed = false;
+  bool gas_pressed = false;
+  double steer_torque_nm = 0.0;  ///< driver torque on the wheel (sign irrelevant here)
+};
+
+struct SupervisorInput {
+  double t_s = 0.0;                            ///< injected clock, strictly increasing
+  double dt_s = 0.01;                          ///< time since the previous step
+  VehicleState vehicle;                        ///< primary state (CAN rx / sim)
+  double second_speed_mps = 0.0;               ///< independent speed source
+  NetworkOutputs nets;                         ///< latest network outputs with stamps
+  FrameMeta frame;                             ///< newest camera frame's metadata
+  double obstacle_distance_m = kNoObstacle_m;  ///< nearest obstacle in the path (+inf: none)
+  double zone_speed_cap_mps = kNoZoneCap_mps;  ///< track-zone limit (+inf: none)
+  double path_curvature_1pm = 0.0;             ///< largest |curvature| over the preview ahead
+  OperatorInput op;
+  BusHealth bus;
+};
+
+struct AccelInterval {
+  double min_mps2 = 0.0;
+  double max_mps2 = 0.0;
+};
+
+struct SupervisorDecision {
+  double t_s = 0.0;
+  State state = State::kDisengaged;
+  bool engaged = false;              ///< Engaged or Overriding: normal operation
+  bool active = false;               ///< the system controls at least one axis (not Disengaged)
+  bool longitudinal_active = false;  ///< gate() forwards an acceleration
+  bool lateral_active = false;       ///< gate() forwards a curvature
+  bool takeover_request = false;     ///< audible/visual request (SoftDisabling, MinimalRiskStop)
+  double target_speed_mps = 0.0;     ///< network target held if invalid, then capped; finite
+  double target_curvature_1pm = 0.0; ///< network curvature held if invalid, clamped; finite
+  SpeedCaps caps;
+  StopDistanceCheck stop;
+  AccelInterval accel;                       ///< allowed command interval ([0, 0] if inactive)
+  std::optional<double> forced_accel_mps2;   ///< emergency brake or minimal-risk profile
+  double curvature_limit_1pm = 0.0;          ///< allowed |curvature| command
+  FaultSet faults;                           ///< active this tick
+  std::vector<Event> events;                 ///< emitted this tick (plus gate()'s of last tick)
+};
+
+}  // namespace sp::sup
