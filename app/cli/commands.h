@@ -1,0 +1,17 @@
+// The speedpilot command line: each sub-command lives in its own cmd_<name>.cpp and registers
+// itself here. Commands are wiring only: the work is done by the libraries.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace sp::app {
+
+void register_sim(CLI::App& app);
+void register_track(CLI::App& app);
+
+/// Repository-relative default asset paths, resolved against SPEEDPILOT_ROOT or the
+/// executable's location so that `build/bin/speedpilot` works from any directory.
+std::string asset_path(const std::string& relative);
+
+}  // namespace sp::app

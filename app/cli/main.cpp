@@ -1,0 +1,24 @@
+// speedpilot: camera-based end-to-end speed control under a safety supervisor.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"speedpilot: end-to-end speed control from one forward camera, run under a safety supervisor"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show help for every command");
+  sp::app::register_sim(app);
+  sp::app::register_track(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "speedpilot: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,93 @@
+#include "track_sim/sim_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "track_sim/rng.h"
+
+namespace sp::sim {
+namespace {
+
+constexpr double kContactDebounce_s = 1.0;
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+SimSession::SimSession(const Track& track, const SimConfig& config)
+    : track_(track),
+      config_(config),
+      world_(track, config.vehicle),
+      scenario_(track, config.seed),
+      laps_(track, config.max_lap_time_s) {
+  double s0 = -1.5, lat0 = 0.0, yaw0 = 0.0;
+  if (config_.randomize_start) {
+    Rng rng(mix_seed(config_.seed, 0xC0FFEEull));
+    s0 = -rng.uniform(1.0, 4.0);
+    lat0 = rng.uniform(-0.4, 0.4);
+    yaw0 = rng.uniform(-0.04, 0.04);
+  }
+  s0 = track_.centreline().wrap(s0);
+  world_.reset_ego(s0, track_.lane_offset_m(s0) + lat0, yaw0);
+  laps_.start(0.0, s0);
+  last_front_s_m_ = s0;
+  scenario_.begin_lap(1, world_, s0, 0.0);
+}
+
+StepResult SimSession::step(const ActuatorCommand& cmd) {
+  StepResult out;
+  out.contacts = world_.step(cmd, config_.physics_dt_s);
+  clock_.advance_s(config_.physics_dt_s);
+  ++steps_;
+  const double t = clock_.now_s();
+  const VehicleState ego = world_.ego();
+  const double s = world_.ego_s_m();
+  scenario_.step(world_, t, s, ego.speed_mps);
+
+  for (const Contact& c : out.contacts) {
+    auto it = std::find(contact_names_.begin(), contact_names_.end(), c.object);
+    std::size_t k = static_cast<std::size_t>(it - contact_names_.begin());
+    if (it == contact_names_.end()) {
+      contact_names_.push_back(c.object);
+      last_contact_t_s_.push_back(-1e9);
+    }
+    if (t - last_contact_t_s_[k] > kContactDebounce_s)
+      laps_.add_event(t, LapEvent::Kind::Collision, c.object);
+    last_contact_t_s_[k] = t;
+  }
+
+  // Barrier line crossings by the front bumper.
+  const double front_s = std::fmod(s + config_.vehicle.length_m / 2, track_.length_m());
+  for (std::size_t i = 0; i < track_.spec().barriers.size(); ++i) {
+    const double bs = track_.spec().barriers[i].s_m;
+    const double before = track_.centreline().forward_distance(last_front_s_m_, bs);
+    const double after = track_.centreline().forward_distance(front_s, bs);
+    if (before > 0 && after <= 0 && before < 5.0)
+      laps_.barrier_crossed(t, i, scenario_.barrier_state(i) == BarrierState::Open);
+  }
+  last_front_s_m_ = front_s;
+
+  LapValidator::Sample sample;
+  sample.t_s = t;
+  sample.s_m = s;
+  sample.speed_mps = ego.speed_mps;
+  for (const Eigen::Vector2d& p : world_.ego_corners())
+    sample.all_corners_on_road = sample.all_corners_on_road && track_.on_road(p, s);
+  out.lap_finished = laps_.update(sample);
+  if (out.lap_finished) scenario_.begin_lap(laps_.laps_done() + 1, world_, s, t);
+  return out;
+}
+
+GroundTruth SimSession::ground_truth() const {
+  GroundTruth g;
+  g.t_s = clock_.now_s();
+  g.ego = world_.ego();
+  g.ego_s_m = world_.ego_s_m();
+  const PathProjection pr = track_.centreline().project(
+      Eigen::Vector2d(g.ego.pose.x_m, g.ego.pose.y_m), g.ego_s_m, 4.0);
+  g.lateral_m = pr.lateral_m - track_.lane_offset_m(pr.s_m);
+  g.heading_error_rad = wrap_angle(g.ego.pose.yaw_rad - track_.lane_heading_rad(pr.s_m));
+  g.hazards = scenario_.hazards(world_);
+  return g;
+}
+
+}  // namespace sp::sim

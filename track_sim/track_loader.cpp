@@ -1,0 +1,348 @@
+#include "track_sim/track_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "common/units.h"
+
+namespace sp::sim {
+
+TrackFileError::TrackFileError(const std::string& file, int line, const std::string& field,
+                               const std::string& reason)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " + field + ": " + reason),
+      file_(file),
+      line_(line),
+      field_(field) {}
+
+namespace {
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// Reads typed fields of one YAML map, remembering which keys were consumed so that unknown
+// keys (typos) are reported instead of ignored.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& file)
+      : node_(node), path_(std::move(path)), file_(file) {
+    if (!node.IsMap()) fail(node, path_, "expected a mapping");
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& field,
+                         const std::string& why) const {
+    throw TrackFileError(file_, line_of(n), field, why);
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  int line() const { return line_of(node_); }
+  std::string field(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt) {
+    seen_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) {
+      if (fallback) return *fallback;
+      fail(node_, field(key), "required field is missing");
+    }
+    if (!n.IsScalar()) fail(n, field(key), "expected a number");
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, field(key), "must be finite");
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(n, field(key), "expected a number, got '" + n.Scalar() + "'");
+    }
+  }
+
+  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt) {
+    seen_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) {
+      if (fallback) return *fallback;
+      fail(node_, field(key), "required field is missing");
+    }
+    if (!n.IsScalar()) fail(n, field(key), "expected a string");
+    return n.Scalar();
+  }
+
+  Side side(const std::string& key, Side fallback) {
+    if (!has(key)) {
+      seen_.insert(key);
+      return fallback;
+    }
+    const std::string v = text(key);
+    if (v == "left") return Side::Left;
+    if (v == "right") return Side::Right;
+    fail(node_[key], field(key), "expected 'left' or 'right', got '" + v + "'");
+  }
+
+  /// Two-element [lo, hi] range.
+  std::pair<double, double> range(const std::string& key, std::pair<double, double> fallback) {
+    seen_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) return fallback;
+    if (!n.IsSequence() || n.size() != 2) fail(n, field(key), "expected [min, max]");
+    double lo = 0, hi = 0;
+    try {
+      lo = n[0].as<double>();
+      hi = n[1].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, field(key), "expected two numbers");
+    }
+    if (!(lo <= hi)) fail(n, field(key), "min must be <= max");
+    return {lo, hi};
+  }
+
+  YAML::Node child(const std::string& key) {
+    seen_.insert(key);
+    return node_[key];
+  }
+
+  void reject_unknown() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (!seen_.count(k)) fail(kv.first, field(k), "unknown field");
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> seen_;
+};
+
+double positive(MapReader& r, const std::string& key, std::optional<double> fallback = {}) {
+  const double v = r.number(key, fallback);
+  if (!(v > 0)) r.fail(r.child(key) ? r.child(key) : YAML::Node(), r.field(key), "must be > 0");
+  return v;
+}
+
+void parse_segments(const YAML::Node& seq, TrackSpec& spec) {
+  if (!seq || !seq.IsSequence() || seq.size() == 0)
+    throw TrackFileError(spec.source, seq ? line_of(seq) : 1, "segments",
+                         "expected a non-empty list of straight/arc segments");
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const std::string path = "segments[" + std::to_string(i) + "]";
+    MapReader item(seq[i], path, spec.source);
+    Segment seg;
+    seg.line = item.line();
+    if (item.has("straight")) {
+      MapReader r(item.child("straight"), path + ".straight", spec.source);
+      seg.kind = Segment::Kind::Straight;
+      seg.length_m = positive(r, "length_m");
+      r.reject_unknown();
+    } else if (item.has("arc")) {
+      MapReader r(item.child("arc"), path + ".arc", spec.source);
+      seg.kind = Segment::Kind::Arc;
+      seg.radius_m = positive(r, "radius_m");
+      seg.angle_rad = deg_to_rad(r.number("angle_deg"));
+      if (seg.angle_rad == 0.0) r.fail(r.child("angle_deg"), r.field("angle_deg"), "must be != 0");
+      seg.length_m = seg.radius_m * std::abs(seg.angle_rad);
+      r.reject_unknown();
+    } else {
+      item.fail(seq[i], path, "expected 'straight' or 'arc'");
+    }
+    item.reject_unknown();
+    spec.segments.push_back(seg);
+  }
+}
+
+void parse_feature(const YAML::Node& node, const std::string& path, TrackSpec& spec) {
+  MapReader r(node, path, spec.source);
+  const std::string type = r.text("type");
+  if (type == "barrier") {
+    BarrierSpec b;
+    b.line = r.line();
+    b.s_m = r.number("s_m");
+    b.stop_gap_m = positive(r, "stop_gap_m", b.stop_gap_m);
+    b.pivot_side = r.side("pivot_side", b.pivot_side);
+    b.swing_time_s = positive(r, "swing_time_s", b.swing_time_s);
+    const std::string policy = r.text("policy", "random");
+    if (policy == "random") {
+      b.policy = BarrierSpec::Policy::Random;
+    } else if (policy == "schedule") {
+      b.policy = BarrierSpec::Policy::Schedule;
+    } else if (policy == "open") {
+      b.policy = BarrierSpec::Policy::Open;
+    } else {
+      r.fail(r.child("policy"), r.field("policy"),
+             "expected 'random', 'schedule' or 'open', got '" + policy + "'");
+    }
+    b.close_probability = r.number("close_probability", b.close_probability);
+    if (b.close_probability < 0 || b.close_probability > 1)
+      r.fail(r.child("close_probability"), r.field("close_probability"), "must be in [0, 1]");
+    std::tie(b.closed_min_s, b.closed_max_s) =
+        r.range("closed_s", {b.closed_min_s, b.closed_max_s});
+    b.trigger_distance_m = positive(r, "trigger_distance_m", b.trigger_distance_m);
+    const YAML::Node sched = r.child("schedule");
+    if (sched) {
+      if (!sched.IsSequence()) r.fail(sched, r.field("schedule"), "expected a list");
+      for (std::size_t i = 0; i < sched.size(); ++i) {
+        MapReader w(sched[i], r.field("schedule[" + std::to_string(i) + "]"), spec.source);
+        BarrierSpec::Window win;
+        win.close_at_s = w.number("close_at_s");
+        win.open_at_s = w.number("open_at_s");
+        if (!(win.open_at_s > win.close_at_s))
+          w.fail(sched[i], w.field("open_at_s"), "must be after close_at_s");
+        w.reject_unknown();
+        b.schedule.push_back(win);
+      }
+    }
+    if (b.policy == BarrierSpec::Policy::Schedule && b.schedule.empty())
+      r.fail(node, r.field("schedule"), "policy 'schedule' needs a non-empty schedule");
+    spec.barriers.push_back(b);
+  } else if (type == "chicane") {
+    ChicaneSpec c;
+    c.line = r.line();
+    c.s_m = r.number("s_m");
+    c.length_m = positive(r, "length_m", c.length_m);
+    c.shift_m = r.number("shift_m", c.shift_m);
+    c.ramp_m = positive(r, "ramp_m", c.ramp_m);
+    c.cone_spacing_m = positive(r, "cone_spacing_m", c.cone_spacing_m);
+    if (2 * c.ramp_m > c.length_m)
+      r.fail(node, r.field("ramp_m"), "two ramps must fit in length_m");
+    spec.chicanes.push_back(c);
+  } else if (type == "jersey_barriers") {
+    JerseySpec j;
+    j.line = r.line();
+    j.s_m = r.number("s_m");
+    j.length_m = positive(r, "length_m", j.length_m);
+    j.side = r.side("side", j.side);
+    j.offset_m = r.number("offset_m", j.offset_m);
+    spec.jerseys.push_back(j);
+  } else if (type == "triangle") {
+    TriangleSpec t;
+    t.line = r.line();
+    t.s_m = r.number("s_m");
+    t.lateral_m = r.number("lateral_m", t.lateral_m);
+    t.probability = r.number("probability", t.probability);
+    if (t.probability < 0 || t.probability > 1)
+      r.fail(r.child("probability"), r.field("probability"), "must be in [0, 1]");
+    std::tie(t.wait_min_s, t.wait_max_s) = r.range("wait_s", {t.wait_min_s, t.wait_max_s});
+    spec.triangles.push_back(t);
+  } else if (type == "lead_vehicle") {
+    LeadVehicleSpec l;
+    l.line = r.line();
+    l.probability = r.number("probability", l.probability);
+    if (l.probability < 0 || l.probability > 1)
+      r.fail(r.child("probability"), r.field("probability"), "must be in [0, 1]");
+    l.start_gap_m = positive(r, "start_gap_m", l.start_gap_m);
+    std::tie(l.speed_min_kph, l.speed_max_kph) =
+        r.range("speed_kph", {l.speed_min_kph, l.speed_max_kph});
+    if (!(l.speed_min_kph > 0)) r.fail(r.child("speed_kph"), r.field("speed_kph"), "must be > 0");
+    l.stop_s_m = r.number("stop_s_m", l.stop_s_m);
+    std::tie(l.stop_min_s, l.stop_max_s) = r.range("stop_s", {l.stop_min_s, l.stop_max_s});
+    l.leave_s_m = r.number("leave_s_m", l.leave_s_m);
+    spec.leads.push_back(l);
+  } else if (type == "grass" || type == "parking") {
+    AreaSpec a;
+    a.line = r.line();
+    a.kind = type == "grass" ? AreaSpec::Kind::Grass : AreaSpec::Kind::Parking;
+    a.s_m = r.number("s_m");
+    a.length_m = positive(r, "length_m", a.length_m);
+    a.side = r.side("side", a.side);
+    a.offset_m = r.number("offset_m", a.offset_m);
+    a.depth_m = positive(r, "depth_m", a.depth_m);
+    spec.areas.push_back(a);
+  } else {
+    r.fail(r.child("type"), r.field("type"),
+           "unknown feature type '" + type +
+               "' (barrier, chicane, jersey_barriers, triangle, lead_vehicle, grass, parking)");
+  }
+  r.reject_unknown();
+}
+
+}  // namespace
+
+TrackSpec parse_track_spec(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw TrackFileError(source_name, e.mark.line + 1, "<yaml>", e.msg);
+  }
+  TrackSpec spec;
+  spec.source = source_name;
+  if (!root || root.IsNull()) throw TrackFileError(source_name, 1, "<root>", "file is empty");
+  MapReader r(root, "", spec.source);
+  spec.name = r.text("name");
+  spec.lane_width_m = positive(r, "lane_width_m", spec.lane_width_m);
+  spec.speed_limit_kph = positive(r, "speed_limit_kph", spec.speed_limit_kph);
+  if (spec.speed_limit_kph >= 60.0)
+    r.fail(r.child("speed_limit_kph"), "speed_limit_kph", "must be < 60 kph (urban speeds only)");
+  spec.checkpoints = static_cast<int>(r.number("checkpoints", spec.checkpoints));
+  if (spec.checkpoints < 2) r.fail(r.child("checkpoints"), "checkpoints", "must be >= 2");
+  if (const YAML::Node start = r.child("start")) {
+    MapReader s(start, "start", spec.source);
+    spec.start_x_m = s.number("x_m", 0.0);
+    spec.start_y_m = s.number("y_m", 0.0);
+    spec.start_heading_rad = deg_to_rad(s.number("heading_deg", 0.0));
+    s.reject_unknown();
+  }
+  parse_segments(r.child("segments"), spec);
+  if (const YAML::Node zones = r.child("zones")) {
+    if (!zones.IsSequence()) r.fail(zones, "zones", "expected a list");
+    for (std::size_t i = 0; i < zones.size(); ++i) {
+      MapReader z(zones[i], "zones[" + std::to_string(i) + "]", spec.source);
+      SpeedZone zone;
+      zone.line = z.line();
+      zone.s_from_m = z.number("from_m");
+      zone.s_to_m = z.number("to_m");
+      zone.limit_kph = positive(z, "limit_kph");
+      if (!(zone.s_to_m > zone.s_from_m)) z.fail(zones[i], z.field("to_m"), "must be > from_m");
+      z.reject_unknown();
+      spec.zones.push_back(zone);
+    }
+  }
+  if (const YAML::Node feats = r.child("features")) {
+    if (!feats.IsSequence()) r.fail(feats, "features", "expected a list");
+    for (std::size_t i = 0; i < feats.size(); ++i)
+      parse_feature(feats[i], "features[" + std::to_string(i) + "]", spec);
+  }
+  r.reject_unknown();
+  validate_track_spec(spec);
+  return spec;
+}
+
+TrackSpec load_track_spec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TrackFileError(path, 0, "<file>", "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_track_spec(ss.str(), path);
+}
+
+void validate_track_spec(const TrackSpec& spec) {
+  double length = 0.0;
+  for (const Segment& s : spec.segments) length += s.length_m;
+  auto on_lap = [&](double s_m, const std::string& field, int line) {
+    if (s_m < 0 || s_m >= length)
+      throw TrackFileError(spec.source, line, field,
+                           "s_m " + std::to_string(s_m) + " is outside the lap [0, " +
+                               std::to_string(length) + ")");
+  };
+  for (const auto& b : spec.barriers) on_lap(b.s_m, "barrier.s_m", b.line);
+  for (const auto& c : spec.chicanes) {
+    on_lap(c.s_m, "chicane.s_m", c.line);
+    if (c.s_m + c.length_m > length) on_lap(c.s_m + c.length_m, "chicane.length_m", c.line);
+  }
+  for (const auto& t : spec.triangles) on_lap(t.s_m, "triangle.s_m", t.line);
+  for (const auto& z : spec.zones) on_lap(z.s_from_m, "zones.from_m", z.line);
+  for (const auto& a : spec.areas) on_lap(a.s_m, "area.s_m", a.line);
+  for (const auto& j : spec.jerseys) on_lap(j.s_m, "jersey_barriers.s_m", j.line);
+  for (const auto& l : spec.leads) {
+    if (l.stop_s_m >= length) on_lap(l.stop_s_m, "lead_vehicle.stop_s_m", l.line);
+    if (l.leave_s_m >= length) on_lap(l.leave_s_m, "lead_vehicle.leave_s_m", l.line);
+  }
+}
+
+}  // namespace sp::sim
