@@ -30,6 +30,7 @@ StepMetrics step_metrics(const ControlTrace& trace, std::size_t begin, std::size
       }
     }
   }
+  m.final_error_mps = std::abs(final_mps - trace.speed_mps[end - 1]);
   m.rms_error_mps = std::sqrt(sum_sq / static_cast<double>(end - begin));
   if (last_outside == end) {
     m.settling_time_s = 0.0;

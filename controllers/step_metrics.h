@@ -7,6 +7,7 @@
 //               stays there to the end of the window; empty when it is outside at the end
 //   rms error   sqrt(mean((target - speed)^2)) over the window
 //   max jerk    max |a_cmd[k] - a_cmd[k-1]| / dt over the window (the command, not the car)
+//   final error |final_mps - speed| at the last sample (steady-state offset)
 #pragma once
 
 #include <cstddef>
@@ -35,6 +36,7 @@ struct StepMetrics {
   std::optional<double> settling_time_s;
   double rms_error_mps = 0.0;
   double max_jerk_mps3 = 0.0;
+  double final_error_mps = 0.0;
   double min_accel_cmd_mps2 = 0.0;
   double max_accel_cmd_mps2 = 0.0;
 };

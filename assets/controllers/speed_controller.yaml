@@ -1,9 +1,9 @@
 # Speed controller tuning (sp::ctl::load_speed_setup). Units in the key names; every key is
 # optional and defaults to SpeedControllerConfig. Design and sources: docs/controllers.md.
 pid:
-  kp: 1.0                          # (m/s^2) per (m/s) of speed error
-  ki: 0.3                          # (m/s^2) per (m/s * s)
-  kd: 0.1                          # (m/s^2) per (m/s^2), on the measured acceleration
+  kp: 1.3                          # (m/s^2) per (m/s) of speed error
+  ki: 0.1                          # (m/s^2) per (m/s * s)
+  kd: 0.3                          # (m/s^2) per (m/s^2), on the measured acceleration
   derivative_tau_s: 0.05           # derivative low-pass
   integral_limit_mps2: 1.5         # |I| bound
   anti_windup: conditional         # or: back_calculation

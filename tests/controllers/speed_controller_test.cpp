@@ -1,0 +1,232 @@
+// Closed-loop tests of the speed controller on sp::sim::LongitudinalModel (0.3 s actuator lag,
+// accel/brake limits, drag), using the same scenario as bench/controllers/controller_steps.
+#include "controllers/speed_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bench/controllers/step_scenario.h"
+#include "common/units.h"
+#include "controllers/speed_config_io.h"
+
+namespace sp::ctl {
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* kConfig = "assets/controllers/speed_controller.yaml";
+const double kBand = kph_to_mps(0.5);
+
+// Bounds the steps must meet (both controllers). Overshoot 1 kph is ~3 % of the 30 kph step;
+// settling into ±0.5 kph: the 0→30 step needs >= 4.2 s at the 2 m/s^2 / 2.5 m/s^3 limits.
+struct StepBound {
+  double max_overshoot_kph;
+  double max_settling_s;
+};
+constexpr StepBound kBounds[] = {{1.0, 8.0}, {1.0, 5.0}, {0.5, 4.0}};
+
+SpeedController make(bool adaptive) {
+  return adaptive ? make_speed_controller(kConfig) : make_fixed_gain_controller(kConfig);
+}
+
+class SpeedSteps : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SpeedSteps, OvershootAndSettlingAreBounded) {
+  SpeedController c = make(GetParam());
+  const bench::ScenarioRun run = bench::run_steps(c, sim::VehicleParams{}, bench::default_steps());
+  ASSERT_EQ(run.windows.size(), 3u);
+  EXPECT_EQ(run.faults, 0u);
+  for (std::size_t w = 0; w < run.windows.size(); ++w) {
+    const auto& win = run.windows[w];
+    const StepMetrics m =
+        step_metrics(run.trace, win.begin, win.end, win.initial_mps, win.final_mps, kBand);
+    SCOPED_TRACE(win.label);
+    EXPECT_LE(mps_to_kph(m.overshoot_mps), kBounds[w].max_overshoot_kph);
+    ASSERT_TRUE(m.settling_time_s);
+    EXPECT_LE(*m.settling_time_s, kBounds[w].max_settling_s);
+    EXPECT_LE(mps_to_kph(m.final_error_mps), 0.5);
+  }
+}
+
+TEST_P(SpeedSteps, EnvelopeAndJerkHoldOnEveryTick) {
+  SpeedController c = make(GetParam());
+  const bench::ScenarioRun run = bench::run_steps(c, sim::VehicleParams{}, bench::default_steps());
+  double prev = 0.0;
+  for (std::size_t k = 0; k < run.trace.size(); ++k) {
+    const double a = run.trace.accel_cmd_mps2[k];
+    ASSERT_GE(a, -3.5) << "tick " << k;
+    ASSERT_LE(a, 2.0) << "tick " << k;
+    ASSERT_LE(std::abs(a - prev), 2.5 * kDt + 1e-12) << "tick " << k;
+    prev = a;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FuzzyAndFixed, SpeedSteps, ::testing::Values(true, false),
+                         [](const auto& p) { return p.param ? "fuzzy" : "fixed"; });
+
+TEST(SpeedController, FuzzyAdaptationDoesNotLoseToFixedGainsOnOvershootOrOffset) {
+  SpeedController fuzzy = make(true), fixed = make(false);
+  const auto steps = bench::default_steps();
+  const auto rf = bench::run_steps(fuzzy, sim::VehicleParams{}, steps);
+  const auto rx = bench::run_steps(fixed, sim::VehicleParams{}, steps);
+  for (std::size_t w = 0; w < rf.windows.size(); ++w) {
+    const auto& win = rf.windows[w];
+    const StepMetrics mf = step_metrics(rf.trace, win.begin, win.end, win.initial_mps,
+                                        win.final_mps, kBand);
+    const StepMetrics mx = step_metrics(rx.trace, win.begin, win.end, win.initial_mps,
+                                        win.final_mps, kBand);
+    SCOPED_TRACE(win.label);
+    EXPECT_LE(mf.overshoot_mps, mx.overshoot_mps + 1e-9);
+    EXPECT_LE(mf.final_error_mps, mx.final_error_mps + 1e-9);
+  }
+}
+
+// A long saturation: the car can only reach 0.5 m/s^2 (a steep hill / weak powertrain), so the
+// command sits at the 2.0 m/s^2 envelope for ~17 s. Without anti-windup the integral would grow
+// to +integral_limit and the car overshoot by several kph once it arrives. With it, the integral
+// never winds up in the error's direction (back-calculation may pull it negative, towards the
+// achievable output, which is what bounds the overshoot) and stays inside its limit.
+class AntiWindupUnderSaturation : public ::testing::TestWithParam<AntiWindup> {};
+
+TEST_P(AntiWindupUnderSaturation, IntegralAndOvershootStayBounded) {
+  SpeedControllerSetup setup = load_speed_setup(kConfig);
+  setup.config.gains.anti_windup = GetParam();
+  SpeedController c(setup.config, FuzzyGainScheduler::load(setup.rule_base_path));
+  sim::VehicleParams weak;
+  weak.max_accel_mps2 = 0.5;
+  sim::LongitudinalModel car(weak);
+  const double target = kph_to_mps(30.0);
+  double max_speed = 0.0, max_integral = 0.0, max_abs_integral = 0.0;
+  int saturated_ticks = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const SpeedOutput out = c.step({target, car.speed_mps(), std::nullopt}, kDt);
+    saturated_ticks += out.accel_mps2 == 2.0;
+    max_integral = std::max(max_integral, c.pid_state().integral);
+    max_abs_integral = std::max(max_abs_integral, std::abs(c.pid_state().integral));
+    max_speed = std::max(max_speed, car.step(out.accel_mps2, kDt));
+  }
+  EXPECT_GT(saturated_ticks, 1000);  // the scenario really saturates for > 10 s
+  EXPECT_LE(mps_to_kph(max_speed - target), 1.0);
+  EXPECT_LE(max_integral, 0.5);
+  EXPECT_LE(max_abs_integral, setup.config.gains.integral_limit);
+  EXPECT_NEAR(car.speed_mps(), target, kBand);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, AntiWindupUnderSaturation,
+                         ::testing::Values(AntiWindup::kConditional, AntiWindup::kBackCalculation),
+                         [](const auto& p) {
+                           return p.param == AntiWindup::kConditional ? "conditional"
+                                                                         : "back_calculation";
+                         });
+
+TEST(SpeedController, ZeroDtReturnsTheLastCommandWithoutTouchingState) {
+  SpeedController c = make(true);
+  for (int k = 0; k < 50; ++k) c.step({5.0, 0.0, std::nullopt}, kDt);
+  const double last = c.last_command_mps2();
+  const PidState before = c.pid_state();
+  const SpeedOutput out = c.step({30.0, 0.0, std::nullopt}, 0.0);
+  EXPECT_EQ(out.fault, SpeedFault::kNone);
+  EXPECT_DOUBLE_EQ(out.accel_mps2, last);
+  EXPECT_DOUBLE_EQ(c.pid_state().integral, before.integral);
+  EXPECT_DOUBLE_EQ(c.pid_state().prev_measurement, before.prev_measurement);
+}
+
+TEST(SpeedController, NegativeOrNanDtIsAFaultAndHoldsTheCommand) {
+  SpeedController c = make(true);
+  for (int k = 0; k < 50; ++k) c.step({5.0, 0.0, std::nullopt}, kDt);
+  const double last = c.last_command_mps2();
+  for (double dt : {-kDt, kNaN}) {
+    const SpeedOutput out = c.step({5.0, 0.0, std::nullopt}, dt);
+    EXPECT_EQ(out.fault, SpeedFault::kBadDt);
+    EXPECT_DOUBLE_EQ(out.accel_mps2, last);
+  }
+  EXPECT_DOUBLE_EQ(c.last_command_mps2(), last);
+}
+
+TEST(SpeedController, NonFiniteInputsHoldTheLastCommandAndReportAFault) {
+  SpeedController c = make(true);
+  for (int k = 0; k < 50; ++k) c.step({5.0, 0.0, std::nullopt}, kDt);
+  const double last = c.last_command_mps2();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const SpeedInput& in : {SpeedInput{kNaN, 1.0, std::nullopt},
+                               SpeedInput{5.0, kNaN, std::nullopt},
+                               SpeedInput{inf, 1.0, std::nullopt},
+                               SpeedInput{5.0, 1.0, kNaN}}) {
+    const SpeedOutput out = c.step(in, kDt);
+    EXPECT_EQ(out.fault, SpeedFault::kNonFiniteInput);
+    EXPECT_DOUBLE_EQ(out.accel_mps2, last);
+  }
+  // The fault is per tick: a good input resumes control from the held command.
+  const SpeedOutput resumed = c.step({5.0, 1.0, std::nullopt}, kDt);
+  EXPECT_EQ(resumed.fault, SpeedFault::kNone);
+  EXPECT_LE(std::abs(resumed.accel_mps2 - last), 2.5 * kDt + 1e-12);
+}
+
+TEST(SpeedController, EmergencyRequestUnlocksHarderBrakingWithItsOwnJerkAndFloor) {
+  SpeedController c = make(true);
+  sim::LongitudinalModel car(sim::VehicleParams{}, 15.0);
+  c.reset();
+  double prev = 0.0, min_cmd = 0.0;
+  for (int k = 0; k < 150; ++k) {  // request -6 m/s^2 for 1.5 s, target stop
+    const SpeedOutput out = c.step({0.0, car.speed_mps(), -6.0}, kDt);
+    EXPECT_TRUE(out.emergency);
+    EXPECT_GE(out.accel_mps2, -6.0);
+    EXPECT_LE(std::abs(out.accel_mps2 - prev), 10.0 * kDt + 1e-12);
+    prev = out.accel_mps2;
+    min_cmd = std::min(min_cmd, out.accel_mps2);
+    car.step(out.accel_mps2, kDt);
+  }
+  EXPECT_NEAR(min_cmd, -6.0, 1e-9);
+  // Request released: the command unwinds into the nominal envelope on the emergency jerk.
+  for (int k = 0; k < 100; ++k) {
+    const SpeedOutput out = c.step({0.0, car.speed_mps(), std::nullopt}, kDt);
+    EXPECT_LE(std::abs(out.accel_mps2 - prev), 10.0 * kDt + 1e-12);
+    prev = out.accel_mps2;
+    car.step(out.accel_mps2, kDt);
+  }
+  EXPECT_GE(prev, -3.5);
+  // A request beyond the floor is clamped to it.
+  SpeedController d = make(true);
+  double lowest = 0.0;
+  for (int k = 0; k < 300; ++k) lowest = std::min(lowest, d.step({0.0, 20.0, -20.0}, kDt).accel_mps2);
+  EXPECT_DOUBLE_EQ(lowest, -8.0);
+}
+
+TEST(SpeedController, EmergencyRequestAboveTheNominalFloorChangesNothing) {
+  SpeedController c = make(true);
+  for (int k = 0; k < 300; ++k) {
+    const SpeedOutput out = c.step({0.0, 20.0, -2.0}, kDt);
+    EXPECT_FALSE(out.emergency);
+    EXPECT_GE(out.accel_mps2, -3.5);
+  }
+}
+
+TEST(SpeedController, StopRequestHoldsTheBrakeAtStandstill) {
+  SpeedController c = make(true);
+  const auto run = bench::run_steps(c, sim::VehicleParams{}, {{0.0, 5.0}}, kph_to_mps(10.0));
+  EXPECT_DOUBLE_EQ(run.trace.speed_mps.back(), 0.0);
+  EXPECT_DOUBLE_EQ(run.trace.accel_cmd_mps2.back(), -1.0);
+  EXPECT_DOUBLE_EQ(c.pid_state().integral, 0.0);
+}
+
+TEST(SpeedController, RunsAreDeterministic) {
+  SpeedController a = make(true), b = make(true);
+  const auto ra = bench::run_steps(a, sim::VehicleParams{}, bench::default_steps());
+  const auto rb = bench::run_steps(b, sim::VehicleParams{}, bench::default_steps());
+  EXPECT_EQ(ra.trace.accel_cmd_mps2, rb.trace.accel_cmd_mps2);
+  EXPECT_EQ(ra.trace.speed_mps, rb.trace.speed_mps);
+}
+
+TEST(SpeedController, InvalidConfigOrMissingSchedulerIsRefusedAtConstruction) {
+  SpeedControllerConfig bad;
+  bad.adapt_gains = false;
+  bad.jerk_limit_mps3 = 0.0;
+  EXPECT_THROW(SpeedController{bad}, std::invalid_argument);
+  SpeedControllerConfig adaptive;
+  EXPECT_THROW(SpeedController{adaptive}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sp::ctl
