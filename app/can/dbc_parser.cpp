@@ -115,7 +115,7 @@ class Parser {
     take();
   }
   void expect_semicolon(const Token& start) {
-    if (!accept_punct(';')) fail(peek(), "expected ';' to end " + start.text + " statement, got " + describe(peek()));
+    if (!accept_punct(';')) fail(start, "missing ';' at the end of this " + start.text + " statement, got " + describe(peek()));
   }
 
   // ---- statements ------------------------------------------------------------------------
