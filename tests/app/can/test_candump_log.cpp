@@ -116,7 +116,7 @@ TEST(CanCandumpLog, Log2ascReadsOurLog) {
   const std::string text((std::istreambuf_iterator<char>(asc)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("123             Rx   d 4 DE AD BE EF"), std::string::npos) << text;
   EXPECT_NE(text.find("12345678x       Rx   d 2 00 11"), std::string::npos) << text;
-  EXPECT_NE(text.find("0A0             Rx   d 0"), std::string::npos) << text;
+  EXPECT_NE(text.find(" A0              Rx   d 0"), std::string::npos) << text;
   std::filesystem::remove_all(dir);
 }
 

@@ -2,6 +2,9 @@
 // round-trips with a valid counter and checksum.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "app/can/checksum.h"
 #include "app/can/dbc_load.h"
 #include "app/can/message_checker.h"
@@ -73,7 +76,7 @@ TEST_F(CanSpeedpilotMessages, ClampsOutOfRangeAndRefusesNonFinite) {
   EXPECT_EQ(hard.clamped, std::vector<std::string>{"ACCEL_REQ"});
   EXPECT_NEAR(codec.decode_accel_request(hard.frame)->accel_mps2, -10.0, 1e-9);
   EXPECT_FALSE(codec.encode_accel_request(std::nan(""), true, 0).ok());
-  EXPECT_FALSE(codec.encode_vehicle_speed({INFINITY, true}, 0).ok());
+  EXPECT_FALSE(codec.encode_vehicle_speed({std::numeric_limits<double>::infinity(), true}, 0).ok());
 }
 
 TEST_F(CanSpeedpilotMessages, EveryEncodedFramePassesTheChecker) {
