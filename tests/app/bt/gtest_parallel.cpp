@@ -1,4 +1,5 @@
 // Parallel thresholds, negative counts included (cf. BT.CPP tests/gtest_parallel.cpp).
+#include "app/bt/controls/parallel_node.h"
 #include "bt_test_support.h"
 
 namespace sp::bt::test {
@@ -28,6 +29,7 @@ TEST_F(BtParallel, DefaultsNeedAllSuccessesAndFailOnTheFirstFailure) {
   EXPECT_EQ(counters["a"].running_ticks, 1);
   EXPECT_TRUE(allIdle(tree));
 
+  factory.clearRegisteredBehaviorTrees();
   Tree failing = load(R"(
     <root BTCPP_format="4"><BehaviorTree ID="Failing">
       <Parallel name="par2">
@@ -50,7 +52,8 @@ TEST_F(BtParallel, SuccessCountOneHaltsTheOthersOnTheFirstSuccess) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(counters["slow"].halts, 1);
-  EXPECT_EQ(counters["mid"].halts, 0);  // "mid" was not reached: "fast" succeeded before it
+  EXPECT_EQ(counters["mid"].halts, 1);  // started in tick 1, halted when "fast" succeeded
+  EXPECT_EQ(counters["mid"].running_ticks, 0);  // not reached in tick 2: the race was decided
   EXPECT_TRUE(allIdle(tree));
 }
 
