@@ -19,10 +19,10 @@
 namespace sp::ctl {
 
 struct CurvatureLimits {
-  double max_curvature_1pm = 0.25;    ///< geometric: tan(0.6 rad) / 2.6 m wheelbase ~ 0.263
-  double max_rate_1pmps = 0.25;       ///< steer rate 0.7 rad/s / 2.6 m ~ 0.27 1/m/s
+  double max_curvature_1pm = 0.25;      ///< geometric: tan(0.6 rad) / 2.6 m wheelbase ~ 0.263
+  double max_rate_1pmps = 0.25;         ///< steer rate 0.7 rad/s / 2.6 m ~ 0.27 1/m/s
   double max_lateral_accel_mps2 = 3.0;  ///< comfort bound (ISO 11270 LKA: 3 m/s^2)
-  double min_speed_mps = 2.0;         ///< low-speed floor for the lateral-accel bound
+  double min_speed_mps = 2.0;           ///< low-speed floor for the lateral-accel bound
 
   [[nodiscard]] std::string validate() const;
 };

@@ -20,9 +20,8 @@ std::string PidGains::validate() const {
   return {};
 }
 
-PidTerms pid_update(const PidGains& gains, const GainScale& scale, PidState& state,
-                    double setpoint, double measurement, double dt_s, double out_min,
-                    double out_max) {
+PidTerms pid_update(const PidGains& gains, const GainScale& scale, PidState& state, double setpoint,
+                    double measurement, double dt_s, double out_min, double out_max) {
   assert(dt_s > 0 && std::isfinite(setpoint) && std::isfinite(measurement));
   assert(out_min <= out_max);
 
@@ -47,8 +46,8 @@ PidTerms pid_update(const PidGains& gains, const GainScale& scale, PidState& sta
   const double integrand = scale.ki * gains.ki * error * dt_s;
   switch (gains.anti_windup) {
     case AntiWindup::kConditional: {
-      const bool pushing_out = (t.unsaturated > out_max && error > 0) ||
-                               (t.unsaturated < out_min && error < 0);
+      const bool pushing_out =
+          (t.unsaturated > out_max && error > 0) || (t.unsaturated < out_min && error < 0);
       if (!pushing_out) state.integral += integrand;
       break;
     }

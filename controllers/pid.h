@@ -20,16 +20,16 @@
 namespace sp::ctl {
 
 enum class AntiWindup {
-  kConditional,       ///< freeze integration while saturated in the direction of the error
-  kBackCalculation,   ///< integrate always, plus tracking term kb * (u - u*)
+  kConditional,      ///< freeze integration while saturated in the direction of the error
+  kBackCalculation,  ///< integrate always, plus tracking term kb * (u - u*)
 };
 
 struct PidGains {
-  double kp = 1.0;                     ///< proportional gain (output units per error unit)
-  double ki = 0.3;                     ///< integral gain (output units per error unit per s)
-  double kd = 0.1;                     ///< derivative gain (output units per error unit per 1/s)
-  double derivative_tau_s = 0.05;      ///< low-pass time constant of the derivative, >= 0
-  double integral_limit = 1.5;         ///< |I| bound, output units, > 0
+  double kp = 1.0;                 ///< proportional gain (output units per error unit)
+  double ki = 0.3;                 ///< integral gain (output units per error unit per s)
+  double kd = 0.1;                 ///< derivative gain (output units per error unit per 1/s)
+  double derivative_tau_s = 0.05;  ///< low-pass time constant of the derivative, >= 0
+  double integral_limit = 1.5;     ///< |I| bound, output units, > 0
   AntiWindup anti_windup = AntiWindup::kBackCalculation;
   double back_calculation_gain_1ps = 2.0;  ///< kb (1/s), > 0 when kBackCalculation
 
@@ -45,15 +45,15 @@ struct GainScale {
 };
 
 struct PidState {
-  double integral = 0.0;              ///< I term, output units
+  double integral = 0.0;  ///< I term, output units
   double prev_measurement = 0.0;
-  double measurement_rate_f = 0.0;    ///< filtered d(measurement)/dt
-  bool has_prev = false;              ///< false until the first update (no derivative on tick 0)
+  double measurement_rate_f = 0.0;  ///< filtered d(measurement)/dt
+  bool has_prev = false;            ///< false until the first update (no derivative on tick 0)
 };
 
 struct PidTerms {
   double p = 0.0;
-  double i = 0.0;          ///< I used in this tick's output (before the integral update)
+  double i = 0.0;  ///< I used in this tick's output (before the integral update)
   double d = 0.0;
   double unsaturated = 0.0;
   double output = 0.0;     ///< clamped to [out_min, out_max]
@@ -61,8 +61,7 @@ struct PidTerms {
 };
 
 /// One PID tick. Mutates state; returns the terms. See the law at the top of this file.
-PidTerms pid_update(const PidGains& gains, const GainScale& scale, PidState& state,
-                    double setpoint, double measurement, double dt_s, double out_min,
-                    double out_max);
+PidTerms pid_update(const PidGains& gains, const GainScale& scale, PidState& state, double setpoint,
+                    double measurement, double dt_s, double out_min, double out_max);
 
 }  // namespace sp::ctl

@@ -34,7 +34,9 @@ const std::map<std::string, std::string> kFieldToKey = {
     {"standstill_hold_accel_mps2", "standstill.hold_accel_mps2"},
 };
 
-int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+int line_of(const YAML::Node& node) {
+  return node.Mark().line + 1;
+}
 
 /// Applies `setters` to the keys of `map`; unknown keys and bad values name their line.
 void apply(const YAML::Node& map, const std::string& section,
@@ -62,8 +64,7 @@ FieldSetter number(double& field) {
 
 }  // namespace
 
-SpeedControllerSetup parse_speed_setup(const std::string& yaml_text,
-                                       const std::string& source_name,
+SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::string& source_name,
                                        const std::string& base_dir) {
   YAML::Node root;
   try {
@@ -86,10 +87,13 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text,
       {"back_calculation_gain_1ps", number(g.back_calculation_gain_1ps)},
       {"anti_windup", [&](const YAML::Node& n) {
          const auto v = n.as<std::string>();
-         if (v == "conditional") g.anti_windup = AntiWindup::kConditional;
-         else if (v == "back_calculation") g.anti_windup = AntiWindup::kBackCalculation;
-         else throw LoadError(source_name, line_of(n),
-                              "pid.anti_windup must be 'conditional' or 'back_calculation'");
+         if (v == "conditional")
+           g.anti_windup = AntiWindup::kConditional;
+         else if (v == "back_calculation")
+           g.anti_windup = AntiWindup::kBackCalculation;
+         else
+           throw LoadError(source_name, line_of(n),
+                           "pid.anti_windup must be 'conditional' or 'back_calculation'");
        }}};
   const std::map<std::string, FieldSetter> envelope = {
       {"min_accel_mps2", number(c.min_accel_mps2)},
@@ -108,13 +112,13 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text,
 
   const std::map<std::string, FieldSetter> sections = {
       {"pid", [&](const YAML::Node& n) { apply(n, "pid.", pid, source_name, lines); }},
-      {"envelope", [&](const YAML::Node& n) { apply(n, "envelope.", envelope, source_name, lines); }},
-      {"emergency", [&](const YAML::Node& n) { apply(n, "emergency.", emergency, source_name, lines); }},
+      {"envelope",
+       [&](const YAML::Node& n) { apply(n, "envelope.", envelope, source_name, lines); }},
+      {"emergency",
+       [&](const YAML::Node& n) { apply(n, "emergency.", emergency, source_name, lines); }},
       {"standstill",
        [&](const YAML::Node& n) { apply(n, "standstill.", standstill, source_name, lines); }},
-      {"fuzzy", [&](const YAML::Node& n) {
-         apply(n, "fuzzy.", fuzzy, source_name, lines);
-       }}};
+      {"fuzzy", [&](const YAML::Node& n) { apply(n, "fuzzy.", fuzzy, source_name, lines); }}};
   if (!root.IsNull()) apply(root, "", sections, source_name, lines);
 
   if (auto err = c.validate(); !err.empty()) {
@@ -129,7 +133,8 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text,
       throw LoadError(source_name, lines.count("fuzzy") ? lines["fuzzy"] : 0,
                       "fuzzy.rule_base is required when fuzzy.enabled is true");
     const std::filesystem::path p(rule_base);
-    setup.rule_base_path = p.is_absolute() ? p.string() : (std::filesystem::path(base_dir) / p).string();
+    setup.rule_base_path =
+        p.is_absolute() ? p.string() : (std::filesystem::path(base_dir) / p).string();
   }
   return setup;
 }

@@ -19,9 +19,9 @@ struct SpeedControllerSetup {
 };
 
 SpeedControllerSetup load_speed_setup(const std::string& yaml_path);
-/// `source_name` stands in for the file in messages; relative rule paths resolve against `base_dir`.
-SpeedControllerSetup parse_speed_setup(const std::string& yaml_text,
-                                       const std::string& source_name,
+/// `source_name` stands in for the file in messages; relative rule paths resolve against
+/// `base_dir`.
+SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::string& source_name,
                                        const std::string& base_dir);
 
 /// Loads the YAML and, when adaptation is on, its rule base; ready to step.

@@ -41,13 +41,13 @@ enum class SpeedFault {
 };
 
 struct SpeedOutput {
-  double accel_mps2 = 0.0;      ///< the command to actuate
+  double accel_mps2 = 0.0;  ///< the command to actuate
   SpeedFault fault = SpeedFault::kNone;
-  bool emergency = false;       ///< emergency envelope / jerk in force this tick
-  bool limited = false;         ///< the PID output was clipped by envelope or jerk window
+  bool emergency = false;  ///< emergency envelope / jerk in force this tick
+  bool limited = false;    ///< the PID output was clipped by envelope or jerk window
   bool standstill_hold = false;
-  PidTerms terms{};             ///< diagnostics: this tick's P, I, D
-  GainScale scale{};            ///< diagnostics: this tick's gain scales
+  PidTerms terms{};   ///< diagnostics: this tick's P, I, D
+  GainScale scale{};  ///< diagnostics: this tick's gain scales
 };
 
 class SpeedController {

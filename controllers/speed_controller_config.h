@@ -15,12 +15,12 @@
 namespace sp::ctl {
 
 struct SpeedControllerConfig {
-  PidGains gains{};                          ///< nominal gains; output unit m/s^2
-  bool adapt_gains = true;                   ///< false: fixed-gain baseline (scales = 1)
+  PidGains gains{};         ///< nominal gains; output unit m/s^2
+  bool adapt_gains = true;  ///< false: fixed-gain baseline (scales = 1)
 
-  double min_accel_mps2 = -3.5;              ///< nominal decel bound (ISO 15622)
-  double max_accel_mps2 = 2.0;               ///< nominal accel bound (ISO 15622)
-  double jerk_limit_mps3 = 2.5;              ///< |du/dt| bound on the nominal path (ISO 15622)
+  double min_accel_mps2 = -3.5;  ///< nominal decel bound (ISO 15622)
+  double max_accel_mps2 = 2.0;   ///< nominal accel bound (ISO 15622)
+  double jerk_limit_mps3 = 2.5;  ///< |du/dt| bound on the nominal path (ISO 15622)
 
   double emergency_min_accel_floor_mps2 = -8.0;  ///< hardest decel a request may unlock
   double emergency_jerk_limit_mps3 = 10.0;       ///< |du/dt| bound while an emergency is active

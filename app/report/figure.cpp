@@ -34,8 +34,35 @@ std::pair<double, double> data_range(const std::vector<Series>& series, bool use
   return {lo, hi};
 }
 
-void put_text(cv::Mat& img, const std::string& text, cv::Point anchor, double scale,
-              double align_x, double align_y, int thickness = 1) {
+/// Hershey fonts are ASCII-only: spell the few symbols plots use, drop any other non-ASCII.
+std::string ascii_label(const std::string& text) {
+  static const std::pair<const char*, const char*> kMap[] = {
+      {"±", "+/-"}, {"→", "->"}, {"²", "^2"}, {"³", "^3"}, {"°", " deg"}, {"…", "..."}};
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    bool mapped = false;
+    for (const auto& [from, to] : kMap) {
+      const std::size_t n = std::char_traits<char>::length(from);
+      if (text.compare(i, n, from) == 0) {
+        out += to;
+        i += n;
+        mapped = true;
+        break;
+      }
+    }
+    if (mapped) continue;
+    const auto c = static_cast<unsigned char>(text[i++]);
+    if (c < 0x80)
+      out += static_cast<char>(c);
+    else
+      while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
+void put_text(cv::Mat& img, const std::string& raw, cv::Point anchor, double scale, double align_x,
+              double align_y, int thickness = 1) {
+  const std::string text = ascii_label(raw);
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
   const cv::Point org(anchor.x - static_cast<int>(align_x * size.width),
@@ -43,7 +70,8 @@ void put_text(cv::Mat& img, const std::string& text, cv::Point anchor, double sc
   cv::putText(img, text, org, kFont, scale, kInk, thickness, cv::LINE_AA);
 }
 
-void put_vertical_text(cv::Mat& img, const std::string& text, cv::Point center) {
+void put_vertical_text(cv::Mat& img, const std::string& raw, cv::Point center) {
+  const std::string text = ascii_label(raw);
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, kFont, kTextScale, 1, &baseline);
   cv::Mat strip(size.height + baseline + 4, size.width + 4, CV_8UC3, kWhite);
@@ -57,8 +85,8 @@ void put_vertical_text(cv::Mat& img, const std::string& text, cv::Point center) 
 }
 
 /// Polyline with gaps at non-finite samples; dashes follow the path length.
-void draw_series(cv::Mat& img, const std::vector<cv::Point2d>& pts,
-                 const std::vector<bool>& valid, const Series& s) {
+void draw_series(cv::Mat& img, const std::vector<cv::Point2d>& pts, const std::vector<bool>& valid,
+                 const Series& s) {
   constexpr double kDash_px = 10.0, kGap_px = 6.0;
   double phase = 0.0;
   for (std::size_t i = 1; i < pts.size(); ++i) {
@@ -73,8 +101,8 @@ void draw_series(cv::Mat& img, const std::vector<cv::Point2d>& pts,
     while (pos < len) {
       const double period_pos = std::fmod(phase, kDash_px + kGap_px);
       const bool on = period_pos < kDash_px;
-      const double run = std::min(len - pos, on ? kDash_px - period_pos
-                                                : kDash_px + kGap_px - period_pos);
+      const double run =
+          std::min(len - pos, on ? kDash_px - period_pos : kDash_px + kGap_px - period_pos);
       if (on) {
         const cv::Point2d p0 = a + (b - a) * (pos / len), p1 = a + (b - a) * ((pos + run) / len);
         cv::line(img, p0, p1, s.color.bgr(), s.thickness_px, cv::LINE_AA);
@@ -88,26 +116,44 @@ void draw_series(cv::Mat& img, const std::vector<cv::Point2d>& pts,
 }  // namespace
 
 Color palette(std::size_t index) {
-  static constexpr Color kCycle[] = {kBlue, kOrange, kGreen, kRed, kPurple,
-                                     {140, 86, 75}, {227, 119, 194}, {188, 189, 34}};
+  static constexpr Color kCycle[] = {kBlue,   kOrange,       kGreen,          kRed,
+                                     kPurple, {140, 86, 75}, {227, 119, 194}, {188, 189, 34}};
   return kCycle[index % (sizeof kCycle / sizeof kCycle[0])];
 }
 
 // ---- Panel ------------------------------------------------------------------------------
-Panel& Panel::title(std::string text) { title_ = std::move(text); return *this; }
-Panel& Panel::xlabel(std::string text) { xlabel_ = std::move(text); return *this; }
-Panel& Panel::ylabel(std::string text) { ylabel_ = std::move(text); return *this; }
-Panel& Panel::xlim(double lo, double hi) { xlim_ = {lo, hi}; return *this; }
-Panel& Panel::ylim(double lo, double hi) { ylim_ = {lo, hi}; return *this; }
-Panel& Panel::legend(bool show) { legend_ = show; return *this; }
+Panel& Panel::title(std::string text) {
+  title_ = std::move(text);
+  return *this;
+}
+Panel& Panel::xlabel(std::string text) {
+  xlabel_ = std::move(text);
+  return *this;
+}
+Panel& Panel::ylabel(std::string text) {
+  ylabel_ = std::move(text);
+  return *this;
+}
+Panel& Panel::xlim(double lo, double hi) {
+  xlim_ = {lo, hi};
+  return *this;
+}
+Panel& Panel::ylim(double lo, double hi) {
+  ylim_ = {lo, hi};
+  return *this;
+}
+Panel& Panel::legend(bool show) {
+  legend_ = show;
+  return *this;
+}
 
 Panel& Panel::line(std::vector<double> xs, std::vector<double> ys, std::string label,
                    std::optional<Color> color, LineStyle style, int thickness_px) {
   if (xs.size() != ys.size())
     throw std::invalid_argument("Panel::line: xs and ys differ in length");
   const Color c = color.value_or(palette(series_.size()));
-  series_.push_back({std::move(xs), std::move(ys), std::move(label), c, style,
-                     std::max(1, thickness_px)});
+  series_.push_back(
+      {std::move(xs), std::move(ys), std::move(label), c, style, std::max(1, thickness_px)});
   return *this;
 }
 
@@ -134,16 +180,21 @@ Figure::Figure(int rows, int cols, int width_px, int height_px)
   panels_.resize(static_cast<std::size_t>(rows * cols));
 }
 
-Panel& Figure::panel(int row, int col) { return const_cast<Panel&>(at(row, col)); }
+Panel& Figure::panel(int row, int col) {
+  return const_cast<Panel&>(at(row, col));
+}
 
 const Panel& Figure::at(int row, int col) const {
   if (row < 0 || row >= rows_ || col < 0 || col >= cols_)
-    throw std::out_of_range("Figure::panel: (" + std::to_string(row) + ", " +
-                            std::to_string(col) + ") outside the grid");
+    throw std::out_of_range("Figure::panel: (" + std::to_string(row) + ", " + std::to_string(col) +
+                            ") outside the grid");
   return panels_[static_cast<std::size_t>(row * cols_ + col)];
 }
 
-Figure& Figure::title(std::string text) { title_ = std::move(text); return *this; }
+Figure& Figure::title(std::string text) {
+  title_ = std::move(text);
+  return *this;
+}
 
 cv::Rect Figure::plot_area(int row, int col) const {
   (void)at(row, col);  // bounds check
@@ -204,8 +255,10 @@ void Figure::draw_panel(cv::Mat& img, int row, int col) const {
   // Labels.
   const int cx = area.x + area.width / 2;
   if (!p.title_.empty()) put_text(img, p.title_, {cx, area.y - 8}, kTitleScale, 0.5, 1.0, 1);
-  if (!p.xlabel_.empty()) put_text(img, p.xlabel_, {cx, area.y + area.height + 28}, kTextScale, 0.5, 0.0);
-  if (!p.ylabel_.empty()) put_vertical_text(img, p.ylabel_, {area.x - 56, area.y + area.height / 2});
+  if (!p.xlabel_.empty())
+    put_text(img, p.xlabel_, {cx, area.y + area.height + 28}, kTextScale, 0.5, 0.0);
+  if (!p.ylabel_.empty())
+    put_vertical_text(img, p.ylabel_, {area.x - 56, area.y + area.height / 2});
 
   // Legend, top right inside the plot area.
   std::vector<const Series*> listed;
@@ -215,7 +268,8 @@ void Figure::draw_panel(cv::Mat& img, int row, int col) const {
   int text_w = 0, baseline = 0;
   const int row_h = 18;
   for (const Series* s : listed)
-    text_w = std::max(text_w, cv::getTextSize(s->label, kFont, kTextScale, 1, &baseline).width);
+    text_w = std::max(
+        text_w, cv::getTextSize(ascii_label(s->label), kFont, kTextScale, 1, &baseline).width);
   const cv::Rect box(area.x + area.width - text_w - 52, area.y + 6, text_w + 44,
                      row_h * static_cast<int>(listed.size()) + 8);
   cv::rectangle(img, box, kWhite, cv::FILLED);

@@ -12,6 +12,8 @@
 //  - Axis ranges come from the data (padded to nice ticks) unless xlim()/ylim() set them.
 //  - Non-finite samples break a line (a gap), they are never drawn as zero.
 //  - A series without an explicit colour takes the next palette colour of its panel.
+//  - Text is drawn with OpenCV's ASCII Hershey fonts: ±, →, ², ³, °, … are spelled out
+//    (+/-, ->, ^2, ^3, deg, ...), other non-ASCII characters are dropped.
 //  - data_to_pixel() gives the exact pixel mapping render() uses, for tests and annotations.
 //  - save() throws std::runtime_error naming the path if the image cannot be written;
 //    panel() throws std::out_of_range outside the grid; the constructor throws

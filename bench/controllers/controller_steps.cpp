@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
          << fmt(sp::mps_to_kph(r.m.overshoot_mps), 2) << " | "
          << (r.m.settling_time_s ? fmt(*r.m.settling_time_s, 2) : std::string("not settled"))
          << " | " << fmt(sp::mps_to_kph(r.m.rms_error_mps), 2) << " | "
-         << fmt(sp::mps_to_kph(r.m.final_error_mps), 3) << " | "
-         << fmt(r.m.max_jerk_mps3, 2) << " | " << fmt(r.m.min_accel_cmd_mps2, 2) << " … "
-         << fmt(r.m.max_accel_cmd_mps2, 2) << " |\n";
+         << fmt(sp::mps_to_kph(r.m.final_error_mps), 3) << " | " << fmt(r.m.max_jerk_mps3, 2)
+         << " | " << fmt(r.m.min_accel_cmd_mps2, 2) << " … " << fmt(r.m.max_accel_cmd_mps2, 2)
+         << " |\n";
     }
     md << "\nScenario: " << steps.size()
        << " held targets against sp::sim::LongitudinalModel (default VehicleParams: 0.3 s "
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     std::ofstream(table) << md.str();
     std::cout << md.str();
 
-    sp::report::Figure fig(2, 1, 1200, 820);
+    sp::report::Figure fig(3, 1, 1200, 1150);
     fig.title("Speed steps: fuzzy-adapted vs fixed-gain PID");
     const auto& t = run_fuzzy.trace.t_s;
     fig.panel(0, 0)
@@ -104,7 +104,24 @@ int main(int argc, char** argv) {
               sp::report::LineStyle::kDashed)
         .line(t, to_kph(run_fixed.trace.speed_mps), "fixed-gain", sp::report::kOrange)
         .line(t, to_kph(run_fuzzy.trace.speed_mps), "fuzzy-adapted", sp::report::kBlue);
+    auto error_kph = [](const sp::ctl::ControlTrace& tr) {
+      std::vector<double> e(tr.size());
+      for (std::size_t k = 0; k < tr.size(); ++k)
+        e[k] = sp::mps_to_kph(tr.speed_mps[k] - tr.target_mps[k]);
+      return e;
+    };
     fig.panel(1, 0)
+        .title("speed - target, zoomed (settling band dashed)")
+        .xlabel("time [s]")
+        .ylabel("error [kph]")
+        .ylim(-1.5, 1.5)
+        .line(t, std::vector<double>(t.size(), 0.5), "±0.5 kph band", sp::report::kGray,
+              sp::report::LineStyle::kDashed, 1)
+        .line(t, std::vector<double>(t.size(), -0.5), "", sp::report::kGray,
+              sp::report::LineStyle::kDashed, 1)
+        .line(t, error_kph(run_fixed.trace), "fixed-gain", sp::report::kOrange)
+        .line(t, error_kph(run_fuzzy.trace), "fuzzy-adapted", sp::report::kBlue);
+    fig.panel(2, 0)
         .title("acceleration command")
         .xlabel("time [s]")
         .ylabel("accel [m/s^2]")

@@ -22,9 +22,9 @@ struct HeldTarget {
 };
 
 struct StepWindow {
-  std::string label;     ///< e.g. "0→30 kph"
-  std::size_t begin;     ///< first sample of the window
-  std::size_t end;       ///< one past the last sample
+  std::string label;  ///< e.g. "0→30 kph"
+  std::size_t begin;  ///< first sample of the window
+  std::size_t end;    ///< one past the last sample
   double initial_mps;
   double final_mps;
 };

@@ -57,7 +57,7 @@ TEST(CurvatureLimiter, RateLimitHoldsOnEveryTick) {
 
 TEST(CurvatureLimiter, TightenedBoundIsApproachedAtTheRateLimit) {
   const CurvatureLimits l;
-  CurvatureLimiterState s{.curvature_1pm = 0.12};  // in the hairpin at 5 m/s
+  CurvatureLimiterState s{.curvature_1pm = 0.12};                      // in the hairpin at 5 m/s
   const CurvatureOutput out = limit_curvature(l, s, 0.12, 10.0, kDt);  // speed now 10 m/s
   EXPECT_NEAR(out.curvature_1pm, 0.12 - l.max_rate_1pmps * kDt, 1e-12);
   EXPECT_TRUE(out.bound_limited);

@@ -25,8 +25,8 @@ TEST(Pid, ProportionalAndIntegralFollowTheLaw) {
   PidState s;
   const PidTerms t1 = pid_update(g, {}, s, 10.0, 9.0, 0.1, -10, 10);
   EXPECT_DOUBLE_EQ(t1.p, 2.0);
-  EXPECT_DOUBLE_EQ(t1.i, 0.0);          // I used this tick is the state before the update
-  EXPECT_DOUBLE_EQ(s.integral, 0.05);   // ki * e * dt
+  EXPECT_DOUBLE_EQ(t1.i, 0.0);         // I used this tick is the state before the update
+  EXPECT_DOUBLE_EQ(s.integral, 0.05);  // ki * e * dt
   const PidTerms t2 = pid_update(g, {}, s, 10.0, 9.0, 0.1, -10, 10);
   EXPECT_DOUBLE_EQ(t2.output, 2.0 + 0.05);
 }
@@ -78,8 +78,12 @@ TEST(Pid, ConditionalIntegrationFreezesWhileSaturatedInTheErrorDirection) {
 }
 
 TEST(Pid, BackCalculationTracksTheAchievableOutput) {
-  PidGains g{.kp = 0.5, .ki = 1.0, .kd = 0.0, .integral_limit = 100.0,
-             .anti_windup = AntiWindup::kBackCalculation, .back_calculation_gain_1ps = 5.0};
+  PidGains g{.kp = 0.5,
+             .ki = 1.0,
+             .kd = 0.0,
+             .integral_limit = 100.0,
+             .anti_windup = AntiWindup::kBackCalculation,
+             .back_calculation_gain_1ps = 5.0};
   PidState s;
   for (int k = 0; k < 3000; ++k) pid_update(g, {}, s, 10.0, 0.0, 0.01, -1.0, 1.0);
   // Equilibrium of I' = ki*e + kb*(u - P - I): I = (ki*e + kb*(u - P)) / kb = 2 + (1 - 5) = -2.
@@ -87,7 +91,10 @@ TEST(Pid, BackCalculationTracksTheAchievableOutput) {
 }
 
 TEST(Pid, IntegralIsBoundedByTheLimit) {
-  PidGains g{.kp = 0.0, .ki = 10.0, .kd = 0.0, .integral_limit = 0.7,
+  PidGains g{.kp = 0.0,
+             .ki = 10.0,
+             .kd = 0.0,
+             .integral_limit = 0.7,
              .anti_windup = AntiWindup::kConditional};
   PidState s;
   for (int k = 0; k < 1000; ++k) pid_update(g, {}, s, 1.0, 0.0, 0.01, -100, 100);

@@ -73,10 +73,10 @@ TEST(SpeedController, FuzzyAdaptationDoesNotLoseToFixedGainsOnOvershootOrOffset)
   const auto rx = bench::run_steps(fixed, sim::VehicleParams{}, steps);
   for (std::size_t w = 0; w < rf.windows.size(); ++w) {
     const auto& win = rf.windows[w];
-    const StepMetrics mf = step_metrics(rf.trace, win.begin, win.end, win.initial_mps,
-                                        win.final_mps, kBand);
-    const StepMetrics mx = step_metrics(rx.trace, win.begin, win.end, win.initial_mps,
-                                        win.final_mps, kBand);
+    const StepMetrics mf =
+        step_metrics(rf.trace, win.begin, win.end, win.initial_mps, win.final_mps, kBand);
+    const StepMetrics mx =
+        step_metrics(rx.trace, win.begin, win.end, win.initial_mps, win.final_mps, kBand);
     SCOPED_TRACE(win.label);
     EXPECT_LE(mf.overshoot_mps, mx.overshoot_mps + 1e-9);
     EXPECT_LE(mf.final_error_mps, mx.final_error_mps + 1e-9);
@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, AntiWindupUnderSaturation,
                          ::testing::Values(AntiWindup::kConditional, AntiWindup::kBackCalculation),
                          [](const auto& p) {
                            return p.param == AntiWindup::kConditional ? "conditional"
-                                                                         : "back_calculation";
+                                                                      : "back_calculation";
                          });
 
 TEST(SpeedController, ZeroDtReturnsTheLastCommandWithoutTouchingState) {
@@ -150,10 +150,9 @@ TEST(SpeedController, NonFiniteInputsHoldTheLastCommandAndReportAFault) {
   for (int k = 0; k < 50; ++k) c.step({5.0, 0.0, std::nullopt}, kDt);
   const double last = c.last_command_mps2();
   const double inf = std::numeric_limits<double>::infinity();
-  for (const SpeedInput& in : {SpeedInput{kNaN, 1.0, std::nullopt},
-                               SpeedInput{5.0, kNaN, std::nullopt},
-                               SpeedInput{inf, 1.0, std::nullopt},
-                               SpeedInput{5.0, 1.0, kNaN}}) {
+  for (const SpeedInput& in :
+       {SpeedInput{kNaN, 1.0, std::nullopt}, SpeedInput{5.0, kNaN, std::nullopt},
+        SpeedInput{inf, 1.0, std::nullopt}, SpeedInput{5.0, 1.0, kNaN}}) {
     const SpeedOutput out = c.step(in, kDt);
     EXPECT_EQ(out.fault, SpeedFault::kNonFiniteInput);
     EXPECT_DOUBLE_EQ(out.accel_mps2, last);
@@ -190,7 +189,8 @@ TEST(SpeedController, EmergencyRequestUnlocksHarderBrakingWithItsOwnJerkAndFloor
   // A request beyond the floor is clamped to it.
   SpeedController d = make(true);
   double lowest = 0.0;
-  for (int k = 0; k < 300; ++k) lowest = std::min(lowest, d.step({0.0, 20.0, -20.0}, kDt).accel_mps2);
+  for (int k = 0; k < 300; ++k)
+    lowest = std::min(lowest, d.step({0.0, 20.0, -20.0}, kDt).accel_mps2);
   EXPECT_DOUBLE_EQ(lowest, -8.0);
 }
 

@@ -18,7 +18,7 @@ TEST(StepMetrics, OvershootSettlingRmsJerkOfAKnownTrace) {
   ASSERT_TRUE(m.settling_time_s);
   EXPECT_NEAR(*m.settling_time_s, 0.2, 1e-12);  // last outside the band at t = 0.1
   EXPECT_NEAR(m.rms_error_mps, std::sqrt((1.0 + 0.04 + 0.0025) / 6.0), 1e-12);
-  EXPECT_NEAR(m.max_jerk_mps3, 5.0, 1e-9);      // 0.5 m/s^2 in 0.1 s
+  EXPECT_NEAR(m.max_jerk_mps3, 5.0, 1e-9);  // 0.5 m/s^2 in 0.1 s
   EXPECT_DOUBLE_EQ(m.final_error_mps, 0.0);
 }
 

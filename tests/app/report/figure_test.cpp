@@ -9,8 +9,8 @@ namespace sp::report {
 namespace {
 
 bool is_color(const cv::Mat& img, cv::Point2d p, Color c, int tol = 40) {
-  const cv::Vec3b px = img.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
-                                         static_cast<int>(std::lround(p.x)));
+  const cv::Vec3b px =
+      img.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
   return std::abs(px[2] - c.r) <= tol && std::abs(px[1] - c.g) <= tol &&
          std::abs(px[0] - c.b) <= tol;
 }
@@ -31,12 +31,15 @@ TEST(Figure, SavesAPngOfTheRequestedSize) {
 
 TEST(Figure, DataLinesAreDrawnWhereTheAxesMapThem) {
   Figure fig(1, 1, 600, 400);
-  fig.panel(0, 0).xlim(0, 10).ylim(0, 1).legend(false)
+  fig.panel(0, 0)
+      .xlim(0, 10)
+      .ylim(0, 1)
+      .legend(false)
       .line({0, 10}, {0.5, 0.5}, "", kRed, LineStyle::kSolid, 3)
       .line({2, 2}, {0, 1}, "", kBlue, LineStyle::kSolid, 3);
   const cv::Mat img = fig.render();
-  EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 7.0, 0.5), kRed));   // horizontal line
-  EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 2.0, 0.8), kBlue));  // vertical line
+  EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 7.0, 0.5), kRed));     // horizontal line
+  EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 2.0, 0.8), kBlue));    // vertical line
   EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 7.0, 0.8), kWhiteC));  // empty space
   EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 7.0, 0.2), kWhiteC));
 }
@@ -57,8 +60,8 @@ TEST(Figure, PanelsMapIntoTheirOwnCells) {
 
 TEST(Figure, NonFiniteSamplesBreakTheLine) {
   Figure fig(1, 1, 600, 400);
-  fig.panel(0, 0).xlim(0, 4).ylim(0, 1).legend(false)
-      .line({0, 1, 2, 3, 4}, {0.5, 0.5, NAN, 0.5, 0.5}, "", kRed, LineStyle::kSolid, 3);
+  fig.panel(0, 0).xlim(0, 4).ylim(0, 1).legend(false).line(
+      {0, 1, 2, 3, 4}, {0.5, 0.5, NAN, 0.5, 0.5}, "", kRed, LineStyle::kSolid, 3);
   const cv::Mat img = fig.render();
   EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 0.5, 0.5), kRed));
   EXPECT_TRUE(is_color(img, fig.data_to_pixel(0, 0, 2.0, 0.5), kWhiteC));  // the gap
