@@ -42,7 +42,7 @@ ExpertDriver::ExpertDriver(const Track& track, DriverStyle style)
     const double s = static_cast<double>(i) * ds;
     // The tightest curvature within a car length ahead governs (the car is not a point).
     double k = 0.0;
-    for (double d = -1.0; d <= 3.0; d += 0.5) k = std::max(k, std::abs(track_.lane_curvature_1pm(s + d)));
+    for (double d = -1.0; d <= 3.0; d += ds) k = std::max(k, std::abs(track_.lane_curvature_1pm(s + d)));
     const double v_lat = k > 1e-6 ? std::sqrt(style_.lat_accel_mps2 / k) : 1e9;
     profile_[i] = std::min(v_lat, style_.cap_fraction * track_.speed_limit_mps(s));
   }

@@ -54,10 +54,12 @@ Path::Path(const std::vector<Eigen::Vector2d>& points, bool closed, double ds_m)
     const Eigen::Vector2d d = at(ii + 1) - at(ii - 1);
     heading_[i] = std::atan2(d.y(), d.x());
   }
+  // Menger curvature of three samples kStencil apart: exact on circular arcs, and wide enough
+  // (about 1 m) not to see the kinks of a finely polygonised input.
+  constexpr std::ptrdiff_t kStencil = 4;
   for (std::size_t i = 0; i < m; ++i) {
     const auto ii = static_cast<std::ptrdiff_t>(i);
-    const Eigen::Vector2d a = at(ii - 1), b = at(ii), c = at(ii + 1);
-    // Menger curvature of three consecutive samples: exact on circular arcs.
+    const Eigen::Vector2d a = at(ii - kStencil), b = at(ii), c = at(ii + kStencil);
     const double cross = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x();
     const double denom = (b - a).norm() * (c - b).norm() * (c - a).norm();
     curvature_[i] = denom > 1e-12 ? 2.0 * cross / denom : 0.0;

@@ -53,6 +53,20 @@ StepResult SimSession::step(const ActuatorCommand& cmd) {
     if (t - last_contact_t_s_[k] > kContactDebounce_s)
       laps_.add_event(t, LapEvent::Kind::Collision, c.object);
     last_contact_t_s_[k] = t;
+    last_collision_t_s_ = t;
+  }
+
+  // Recovery: pinned against an obstacle after a crash, wanting to move.
+  const bool pinned = ego.speed_mps < 0.1 && cmd.accel_mps2 > 0.3 && t - last_collision_t_s_ < 30.0;
+  if (!pinned) {
+    stuck_since_t_s_ = -1.0;
+  } else if (stuck_since_t_s_ < 0) {
+    stuck_since_t_s_ = t;
+  } else if (t - stuck_since_t_s_ >= config_.recover_after_s) {
+    world_.reset_ego(s, track_.lane_offset_m(s), 0.0);
+    stuck_since_t_s_ = -1.0;
+    last_collision_t_s_ = -1e9;
+    out.recovered = true;
   }
 
   // Barrier line crossings by the front bumper.

@@ -24,6 +24,9 @@ struct SimConfig {
   double physics_dt_s = 0.01;      ///< 100 Hz
   double max_lap_time_s = 240.0;   ///< a lap longer than this fails (stuck car)
   bool randomize_start = true;     ///< start offset: a little before the line, off centre
+  /// After a collision, a car that wants to move but cannot for this long is towed back onto
+  /// the lane's centre (a marshal's recovery), so one crash does not end an endurance run.
+  double recover_after_s = 3.0;
   VehicleParams vehicle;
 };
 
@@ -39,6 +42,7 @@ struct GroundTruth {
 
 struct StepResult {
   std::vector<Contact> contacts;
+  bool recovered = false;  ///< the ego was towed back onto the lane this step
   std::optional<LapRecord> lap_finished;
 };
 
@@ -70,6 +74,8 @@ class SimSession {
   std::vector<double> last_contact_t_s_;  ///< debounce per object (one event per touch)
   std::vector<std::string> contact_names_;
   double last_front_s_m_ = 0.0;
+  double last_collision_t_s_ = -1e9;
+  double stuck_since_t_s_ = -1.0;
   std::uint64_t steps_ = 0;
 };
 

@@ -13,10 +13,11 @@ constexpr double kSampleStep_m = 0.25;
 constexpr double kClosureTolerance_m = 0.05;
 constexpr double kConeClearance_m = 0.35;  ///< cones stand this far outside the driven lane
 
-/// Raised-cosine taper 0 -> 1 over [0, 1]; C1-continuous so the lane's curvature is bounded.
+/// Quintic "smootherstep" taper 0 -> 1 over [0, 1]: C2-continuous, so the driven lane's
+/// curvature is continuous too (a raised cosine would make it jump at the ramp ends).
 double taper(double x) {
   x = std::clamp(x, 0.0, 1.0);
-  return 0.5 * (1.0 - std::cos(kPi * x));
+  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
 }
 
 }  // namespace

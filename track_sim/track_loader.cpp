@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <functional>
 #include <map>
 #include <optional>
@@ -104,6 +106,16 @@ class MapReader {
   YAML::Node child(const std::string& key) {
     seen_.insert(key);
     return node_[key];
+  }
+
+  /// Fails on the first key not in `known` (called before parsing, so that a typo is
+  /// reported as itself rather than as the required field it misspells).
+  void only(std::initializer_list<const char*> known) const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (std::none_of(known.begin(), known.end(), [&](const char* x) { return k == x; }))
+        fail(kv.first, field(k), "unknown field");
+    }
   }
 
   void reject_unknown() const {
@@ -274,6 +286,8 @@ TrackSpec parse_track_spec(const std::string& yaml_text, const std::string& sour
   spec.source = source_name;
   if (!root || root.IsNull()) throw TrackFileError(source_name, 1, "<root>", "file is empty");
   MapReader r(root, "", spec.source);
+  r.only({"name", "lane_width_m", "speed_limit_kph", "checkpoints", "start", "segments", "zones",
+          "features"});
   spec.name = r.text("name");
   spec.lane_width_m = positive(r, "lane_width_m", spec.lane_width_m);
   spec.speed_limit_kph = positive(r, "speed_limit_kph", spec.speed_limit_kph);

@@ -1,0 +1,61 @@
+// A scripted swerve into the chicane's cones yields a collision event naming a cone, and the
+// lap in which it happened is failed even though the expert completes it afterwards.
+#include <gtest/gtest.h>
+
+#include "support/test_tracks.h"
+#include "track_sim/expert_driver.h"
+#include "track_sim/sim_session.h"
+
+namespace sp::sim {
+namespace {
+
+TEST(Collision, DrivingStraightIntoTheConesFailsTheLap) {
+  const Track track = Track::load(test::kDefaultTrack);
+  SimConfig cfg;
+  cfg.randomize_start = false;
+  SimSession s(track, cfg);
+  ExpertDriver expert(track, driver_style("normal"));
+  bool hit_cone = false;
+  bool recovered = false;
+  std::optional<LapRecord> lap;
+  for (int i = 0; i < 30000 && !lap; ++i) {
+    const GroundTruth g = s.ground_truth();
+    // The expert drives, except that in the chicane's entry taper the wheel is yanked left,
+    // toward the cone line, until the first contact.
+    ActuatorCommand cmd = expert.drive(g, cfg.physics_dt_s);
+    if (!hit_cone && g.ego_s_m > 27.0 && g.ego_s_m < 45.0) cmd.curvature_1pm = 0.15;
+    StepResult r = s.step(cmd);
+    for (const Contact& c : r.contacts) hit_cone = hit_cone || c.kind == ObjectKind::Cone;
+    recovered = recovered || r.recovered;
+    lap = r.lap_finished;
+  }
+  ASSERT_TRUE(hit_cone);
+  EXPECT_TRUE(recovered);  // pinned against the static cone, then towed back onto the lane
+  ASSERT_TRUE(lap.has_value());
+  EXPECT_TRUE(lap->completed);
+  EXPECT_FALSE(lap->valid());
+  ASSERT_GE(lap->count(LapEvent::Kind::Collision), 1);
+  EXPECT_EQ(lap->events.front().kind, LapEvent::Kind::Collision);
+  EXPECT_EQ(lap->events.front().detail.rfind("cone#", 0), 0u) << lap->events.front().detail;
+}
+
+TEST(Collision, ObstacleAheadSeesTheTriangleByRayCast) {
+  const Track track = Track::load(test::kDefaultTrack);
+  SimConfig cfg;
+  cfg.randomize_start = false;
+  SimSession s(track, cfg);
+  World& w = s.world();
+  const double tri_s = track.spec().triangles.front().s_m;
+  w.reset_ego(tri_s - 12.0, 0.0, 0.0);  // past the chicane, in the lane
+  w.place_triangle(0);
+  const auto hit = w.obstacle_ahead(60.0);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->kind, ObjectKind::Triangle);
+  // Front bumper is 2.15 m ahead of the centre; the triangle's near edge ~0.2 m before its centre.
+  EXPECT_NEAR(hit->distance_m, 12.0 - 2.15 - 0.2, 0.5);
+  w.remove_triangle(0);
+  EXPECT_FALSE(w.obstacle_ahead(60.0).has_value());
+}
+
+}  // namespace
+}  // namespace sp::sim
