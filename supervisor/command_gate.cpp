@@ -24,14 +24,20 @@ GateResult gate_command(const SupervisorDecision& d, const ActuatorCommand& prop
     if (d.forced_accel_mps2) {
       a = *d.forced_accel_mps2;
     } else {
-      a = accel_ok ? proposed.accel_mps2 : std::min(0.0, d.accel.max_mps2);
-      a = std::clamp(a, d.accel.min_mps2, d.accel.max_mps2);
+      // A malformed interval (never produced by Supervisor::step) allows nothing.
+      const bool interval_ok = std::isfinite(d.accel.min_mps2) &&
+                               std::isfinite(d.accel.max_mps2) &&
+                               d.accel.min_mps2 <= d.accel.max_mps2;
+      const AccelInterval iv = interval_ok ? d.accel : AccelInterval{0.0, 0.0};
+      a = accel_ok ? proposed.accel_mps2 : std::min(0.0, iv.max_mps2);
+      a = std::clamp(a, iv.min_mps2, iv.max_mps2);
     }
     r.command.accel_mps2 = finite_or_zero(a);
   }
   if (d.lateral_active) {
     const double k = curv_ok ? proposed.curvature_1pm : hold_curvature_1pm;
-    const double lim = std::abs(d.curvature_limit_1pm);
+    const double lim =
+        std::isfinite(d.curvature_limit_1pm) ? std::abs(d.curvature_limit_1pm) : 0.0;
     r.command.curvature_1pm = finite_or_zero(std::clamp(finite_or_zero(k), -lim, lim));
   }
   return r;

@@ -12,6 +12,7 @@ std::string_view event_kind_name(EventKind k) {
     case EventKind::kSpeedCapReleased: return "speed_cap_released";
     case EventKind::kEmergencyBrakeStart: return "emergency_brake_start";
     case EventKind::kEmergencyBrakeEnd: return "emergency_brake_end";
+    case EventKind::kStandstillHoldReleased: return "standstill_hold_released";
     case EventKind::kTakeoverRequest: return "takeover_request";
     case EventKind::kMinimalRiskStop: return "minimal_risk_stop";
     case EventKind::kOperatorTakeover: return "operator_takeover";

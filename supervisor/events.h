@@ -20,11 +20,13 @@ enum class EventKind : std::uint8_t {
   kSpeedCapApplied,      ///< target speed started being reduced; detail: binding cap
   kSpeedCapReleased,     ///< target speed no longer reduced
   kEmergencyBrakeStart,  ///< obstacle inside the stop distance while in control
-  kEmergencyBrakeEnd,
+  kEmergencyBrakeEnd,    ///< standstill reached (brake hold follows) or control released
+  kStandstillHoldReleased,  ///< the obstacle moved away after an emergency stop
   kTakeoverRequest,      ///< soft disable started: audible/visual request to the operator
   kMinimalRiskStop,      ///< minimal-risk stop started; detail: "soft" or "critical"
   kOperatorTakeover,     ///< the operator took control while the system was in control
   kCommandReplaced,      ///< gate() replaced a non-finite proposed command
+  kLast = kCommandReplaced,
 };
 
 [[nodiscard]] std::string_view event_kind_name(EventKind k);

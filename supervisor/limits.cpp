@@ -50,6 +50,8 @@ std::string StopDistanceParams::validate() const {
       {std::isfinite(t_react_s) && t_react_s >= 0.0, "t_react_s: must be >= 0"},
       {positive(a_brake_mps2), "a_brake_mps2: must be > 0"},
       {std::isfinite(margin_m) && margin_m >= 0.0, "margin_m: must be >= 0"},
+      {std::isfinite(restart_clearance_m) && restart_clearance_m >= 0.0,
+       "restart_clearance_m: must be >= 0"},
   });
 }
 

@@ -42,6 +42,8 @@ struct StopDistanceParams {
   double t_react_s = 0.5;     ///< supervisor tick + actuator lag (0.3 s) + allowance
   double a_brake_mps2 = 4.0;  ///< braking the distance assumes (> 0, <= |emergency decel|)
   double margin_m = 1.5;      ///< distance kept to the obstacle at standstill
+  double restart_clearance_m = 2.0;  ///< after an emergency stop, hold until the obstacle
+                                     ///< is this much farther than where the car stopped
 
   [[nodiscard]] std::string validate() const;
 };

@@ -240,22 +240,39 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
       break;
   }
 
-  const bool emergency = d.longitudinal_active && c.stop.inside;
-  if (emergency) {
+  // Emergency brake: starts when the obstacle is inside the stop distance, stays latched to
+  // standstill (releasing early would hand a too-close car back to a comfort-limited
+  // controller), then holds the car until the obstacle is restart_clearance_m farther away.
+  const StopDistanceParams& sp = limits_.stop;
+  const bool standstill = c.speed_mps <= limits_.mrm.standstill_speed_mps;
+  const bool was_emergency = emergency_;
+  emergency_ = d.longitudinal_active && (c.stop.inside || (emergency_ && !standstill));
+  if (was_emergency && !emergency_ && d.longitudinal_active) {
+    standstill_hold_ = true;
+    hold_distance_m_ = c.stop.distance_m;
+  }
+  if (standstill_hold_ && (!d.longitudinal_active || emergency_ ||
+                           c.stop.distance_m >= hold_distance_m_ + sp.restart_clearance_m)) {
+    standstill_hold_ = false;
+    if (d.longitudinal_active && !emergency_) emit(d, EventKind::kStandstillHoldReleased, "");
+  }
+  if (emergency_) {
     d.forced_accel_mps2 = a.emergency_decel_mps2;
     d.accel = {a.emergency_decel_mps2, a.emergency_decel_mps2};
     mrm_accel_mps2_ = a.emergency_decel_mps2;  // a later profile ramps back from here
+  } else if (standstill_hold_) {
+    d.forced_accel_mps2 = a.accel_min_mps2;  // firm brake hold at standstill
+    d.accel = {a.accel_min_mps2, a.accel_min_mps2};
   }
   if (!d.longitudinal_active) {
     d.forced_accel_mps2.reset();
     d.accel = {0.0, 0.0};
   }
-  if (emergency != last_emergency_) {
-    if (emergency) ++counters_.emergency_brakes;
-    emit(d, emergency ? EventKind::kEmergencyBrakeStart : EventKind::kEmergencyBrakeEnd,
+  if (emergency_ != was_emergency) {
+    if (emergency_) ++counters_.emergency_brakes;
+    emit(d, emergency_ ? EventKind::kEmergencyBrakeStart : EventKind::kEmergencyBrakeEnd,
          "distance_m=" + std::to_string(c.stop.distance_m) +
              " required_m=" + std::to_string(c.stop.required_m));
-    last_emergency_ = emergency;
   }
 
   constexpr double kCapEps_mps = 1e-6;

@@ -59,7 +59,9 @@ class Supervisor {
   bool last_engage_button_ = false;
   FaultSet last_faults_;
   bool last_cap_applied_ = false;
-  bool last_emergency_ = false;
+  bool emergency_ = false;         ///< emergency brake latched until standstill
+  bool standstill_hold_ = false;   ///< holding after an emergency stop
+  double hold_distance_m_ = 0.0;   ///< obstacle distance when the hold began
   double last_valid_target_mps_ = 0.0;
   double last_valid_curvature_1pm_ = 0.0;
 

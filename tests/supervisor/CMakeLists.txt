@@ -1,0 +1,26 @@
+# Tests for supervisor/ (one file per unit). Suites are named Sup* so that
+#   ctest --test-dir <build> -R '^Sup'
+# runs exactly these.
+sp_add_test(supervisor_unit_tests
+  SOURCES
+    bus_watchdog_test.cpp
+    camera_watchdog_test.cpp
+    command_gate_test.cpp
+    faults_test.cpp
+    limits_test.cpp
+    minimal_risk_profile_test.cpp
+    network_watchdog_test.cpp
+    speed_agreement_test.cpp
+    speed_caps_test.cpp
+    stop_distance_test.cpp
+    supervisor_test.cpp
+    takeover_state_machine_test.cpp
+  LIBS sp::supervisor)
+
+sp_add_test(supervisor_property_tests
+  SOURCES supervisor_properties_test.cpp
+  LIBS sp::supervisor rapidcheck rapidcheck_gtest)
+
+sp_add_test(supervisor_fault_injection_tests
+  SOURCES fault_injection_test.cpp
+  LIBS sp::supervisor)

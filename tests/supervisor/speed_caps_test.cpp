@@ -1,0 +1,69 @@
+#include "supervisor/speed_caps.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace sp::sup {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(SupSpeedCaps, CurvatureCapIsSqrtOfLateralAccelOverCurvature) {
+  const SpeedLimits l;
+  // Hairpin of the default track: 16 m diameter -> kappa = 1/8.
+  EXPECT_NEAR(curvature_speed_cap_mps(0.125, l), std::sqrt(3.0 / 0.125), 1e-12);
+  EXPECT_NEAR(curvature_speed_cap_mps(-0.125, l), std::sqrt(3.0 / 0.125), 1e-12) << "sign-free";
+  EXPECT_EQ(curvature_speed_cap_mps(0.0, l), kInf) << "straight: no curvature cap";
+  EXPECT_EQ(curvature_speed_cap_mps(std::nan(""), l), 0.0) << "unknown curvature: deny";
+  EXPECT_EQ(curvature_speed_cap_mps(kInf, l), 0.0);
+}
+
+TEST(SupSpeedCaps, ZoneCapResolvesBadValuesToZero) {
+  EXPECT_EQ(zone_speed_cap_mps(5.0), 5.0);
+  EXPECT_EQ(zone_speed_cap_mps(kInf), kInf);
+  EXPECT_EQ(zone_speed_cap_mps(-1.0), 0.0);
+  EXPECT_EQ(zone_speed_cap_mps(std::nan("")), 0.0);
+}
+
+TEST(SupSpeedCaps, EffectiveCapIsTheMinimumAndNamesItsSource) {
+  const SpeedLimits l;
+  struct Case {
+    double zone, curvature, stop, expected;
+    CapSource source;
+  };
+  const Case cases[] = {
+      {kInf, 0.0, kInf, l.global_cap_mps, CapSource::kGlobal},
+      {5.0, 0.0, kInf, 5.0, CapSource::kZone},
+      {kInf, 0.125, kInf, std::sqrt(24.0), CapSource::kCurvature},
+      {kInf, 0.0, 2.0, 2.0, CapSource::kStopDistance},
+      {3.0, 0.125, 4.0, 3.0, CapSource::kZone},
+      {std::nan(""), 0.0, kInf, 0.0, CapSource::kZone},
+      {kInf, 0.0, std::nan(""), 0.0, CapSource::kStopDistance},
+  };
+  for (const Case& c : cases) {
+    const SpeedCaps caps = combine_speed_caps(l, c.zone, c.curvature, c.stop);
+    EXPECT_NEAR(caps.effective_mps, c.expected, 1e-12);
+    EXPECT_EQ(caps.binding, c.source) << cap_source_name(c.source);
+    EXPECT_TRUE(std::isfinite(caps.effective_mps));
+  }
+}
+
+TEST(SupSpeedCaps, OverCapUsesTolerance) {
+  const SpeedLimits l;
+  EXPECT_FALSE(over_cap(10.0, 10.0, l));
+  EXPECT_FALSE(over_cap(10.0 + 0.5 * l.cap_tolerance_mps, 10.0, l));
+  EXPECT_TRUE(over_cap(10.0 + 2.0 * l.cap_tolerance_mps, 10.0, l));
+}
+
+TEST(SupSpeedCaps, SourceNames) {
+  EXPECT_EQ(cap_source_name(CapSource::kGlobal), "global");
+  EXPECT_EQ(cap_source_name(CapSource::kZone), "zone");
+  EXPECT_EQ(cap_source_name(CapSource::kCurvature), "curvature");
+  EXPECT_EQ(cap_source_name(CapSource::kStopDistance), "stop_distance");
+  EXPECT_EQ(cap_source_name(static_cast<CapSource>(42)), "unknown");
+}
+
+}  // namespace
+}  // namespace sp::sup

@@ -1,0 +1,44 @@
+#include "supervisor/stop_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace sp::sup {
+namespace {
+
+TEST(SupStopDistance, RequiredDistanceFormula) {
+  const StopDistanceParams p;  // t 0.5 s, a 4 m/s^2, margin 1.5 m
+  EXPECT_DOUBLE_EQ(required_stop_distance_m(0.0, p), 1.5);
+  EXPECT_DOUBLE_EQ(required_stop_distance_m(10.0, p), 10.0 * 0.5 + 100.0 / 8.0 + 1.5);
+  EXPECT_DOUBLE_EQ(required_stop_distance_m(-3.0, p), 1.5) << "no reverse";
+}
+
+TEST(SupStopDistance, MaxSpeedIsTheInverseOfRequiredDistance) {
+  const StopDistanceParams p;
+  for (double v : {0.5, 2.0, 5.0, 11.1, 16.0}) {
+    EXPECT_NEAR(max_speed_to_stop_within_mps(required_stop_distance_m(v, p), p), v, 1e-9);
+  }
+  EXPECT_EQ(max_speed_to_stop_within_mps(1.0, p), 0.0) << "inside the margin";
+  EXPECT_EQ(max_speed_to_stop_within_mps(std::nan(""), p), 0.0);
+  EXPECT_EQ(max_speed_to_stop_within_mps(std::numeric_limits<double>::infinity(), p),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(SupStopDistance, InsideMeansTheCarCanNoLongerStopInTime) {
+  const StopDistanceParams p;
+  const double v = 10.0;
+  const double req = required_stop_distance_m(v, p);
+  EXPECT_FALSE(check_stop_distance(v, req + 0.01, p).inside);
+  EXPECT_TRUE(check_stop_distance(v, req - 0.01, p).inside);
+  EXPECT_FALSE(check_stop_distance(v, std::numeric_limits<double>::infinity(), p).inside);
+  const StopDistanceCheck unknown = check_stop_distance(v, std::nan(""), p);
+  EXPECT_TRUE(unknown.inside) << "unknown distance is an obstacle at 0 m";
+  EXPECT_EQ(unknown.distance_m, 0.0);
+  EXPECT_EQ(unknown.speed_cap_mps, 0.0);
+  EXPECT_TRUE(check_stop_distance(v, -5.0, p).inside);
+}
+
+}  // namespace
+}  // namespace sp::sup

@@ -1,0 +1,272 @@
+// Properties of the supervisor over random sequences of operator inputs, faults, obstacles
+// and controller proposals (rapidcheck). A sequence is a list of episodes (what, when, how
+// long, how much) expanded over kTicks supervisor ticks in the closed loop of
+// support/harness.h; shrinking removes and shortens episodes.
+//
+// Each property runs an explicit number of sequences (kCases below): together >= 10 000
+// (static_assert), and each property checks that rapidcheck really ran all of them.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+#include "support/harness.h"
+
+namespace sp::sup {
+namespace {
+
+using test::kTick_s;
+
+enum class What : int {
+  kEngage, kCancel, kBrake, kGas, kSteer,                                   // operator
+  kCameraFreeze, kCameraStall, kHalfRate, kNetNaN, kNetOutOfRange, kNetLate, // perception
+  kMsgLoss, kCounterErrors, kChecksumErrors, kHeartbeatLoss, kSpeedDisagree, // vehicle bus
+  kObstacle, kZoneCap, kCurvature,                                          // world
+  kControllerNaN, kControllerHuge, kTimeGlitch, kSpeedNaN,                  // bad numbers
+  kCount
+};
+
+struct Episode {
+  int what = 0;
+  int start = 0;
+  int length = 1;
+  int param = 0;  // 0..1000, scaled per kind
+};
+
+struct Sequence {
+  std::vector<Episode> episodes;
+  int v0_dmps = 0;          // initial speed, 0.1 m/s units
+  bool short_takeover = false;
+};
+
+constexpr int kTicks = 400;  // 4 s per sequence
+
+rc::Gen<Sequence> gen_sequence() {
+  const auto episode = rc::gen::build<Episode>(
+      rc::gen::set(&Episode::what, rc::gen::inRange(0, static_cast<int>(What::kCount))),
+      rc::gen::set(&Episode::start, rc::gen::inRange(0, kTicks)),
+      rc::gen::set(&Episode::length, rc::gen::inRange(1, 150)),
+      rc::gen::set(&Episode::param, rc::gen::inRange(0, 1001)));
+  return rc::gen::build<Sequence>(
+      rc::gen::set(&Sequence::episodes,
+                   rc::gen::mapcat(rc::gen::inRange<std::size_t>(0, 12),
+                                   [episode](std::size_t n) {
+                                     return rc::gen::container<std::vector<Episode>>(n, episode);
+                                   })),
+      rc::gen::set(&Sequence::v0_dmps, rc::gen::inRange(0, 140)),
+      rc::gen::set(&Sequence::short_takeover, rc::gen::arbitrary<bool>()));
+}
+
+// Engage presses are added every 50 ticks (rising edges), so that engaged states are
+// explored whatever the random episodes are.
+void apply(const Sequence& s, int k, SupervisorInput& in) {
+  in.op.engage = (k % 50) < 2;
+  for (const Episode& e : s.episodes) {
+    if (k < e.start || k >= e.start + e.length) continue;
+    const double p = e.param / 1000.0;
+    switch (static_cast<What>(e.what)) {
+      case What::kEngage: in.op.engage = (k - e.start) % 4 < 2; break;
+      case What::kCancel: in.op.cancel = true; break;
+      case What::kBrake: in.op.brake_pressed = true; break;
+      case What::kGas: in.op.gas_pressed = true; break;
+      case What::kSteer: in.op.steer_torque_nm = 4.0 * p - 2.0; break;
+      case What::kCameraFreeze: in.frame.content_hash = 7; break;
+      case What::kCameraStall: in.frame = test::camera_frame(e.start); break;
+      case What::kHalfRate: in.frame = test::camera_frame(k, 10); in.frame.sequence += 5000; break;
+      case What::kNetNaN: in.nets.target_speed_mps = std::nan(""); in.nets.curvature_1pm = p > 0.5 ? std::nan("") : 0.0; break;
+      case What::kNetOutOfRange: in.nets.target_speed_mps = 100.0 * p - 20.0; in.nets.curvature_1pm = 2.0 * p - 1.0; break;
+      case What::kNetLate: in.nets.speed_stamp_s -= p; in.nets.curvature_stamp_s -= p; break;
+      case What::kMsgLoss: in.bus.vehicle_msg_age_s = (k - e.start) * kTick_s; break;
+      case What::kCounterErrors: in.bus.counter_errors_total = static_cast<std::uint64_t>(k - e.start); break;
+      case What::kChecksumErrors: in.bus.checksum_errors_total = static_cast<std::uint64_t>(k - e.start); break;
+      case What::kHeartbeatLoss: in.bus.heartbeat_age_s = (k - e.start) * kTick_s; break;
+      case What::kSpeedDisagree: in.second_speed_mps = in.vehicle.speed_mps * p + (p > 0.9 ? std::nan("") : 0.0); break;
+      case What::kObstacle: in.obstacle_distance_m = 40.0 * p - 2.0; break;
+      case What::kZoneCap: in.zone_speed_cap_mps = p > 0.95 ? std::nan("") : 15.0 * p; break;
+      case What::kCurvature: in.path_curvature_1pm = p > 0.95 ? std::nan("") : 0.3 * p - 0.15; break;
+      case What::kTimeGlitch: in.dt_s = p > 0.5 ? -kTick_s : std::numeric_limits<double>::infinity(); break;
+      case What::kSpeedNaN: in.vehicle.speed_mps = std::nan(""); break;
+      case What::kControllerNaN: case What::kControllerHuge: case What::kCount: break;
+    }
+  }
+}
+
+void corrupt(const Sequence& s, int k, ActuatorCommand& cmd) {
+  for (const Episode& e : s.episodes) {
+    if (k < e.start || k >= e.start + e.length) continue;
+    const double p = e.param / 1000.0;
+    if (e.what == static_cast<int>(What::kControllerNaN)) {
+      (p > 0.5 ? cmd.accel_mps2 : cmd.curvature_1pm) = p > 0.75 ? std::nan("") : -std::numeric_limits<double>::infinity();
+    } else if (e.what == static_cast<int>(What::kControllerHuge)) {
+      cmd = ActuatorCommand{2e3 * p - 1e3, 20.0 * p - 10.0};
+    }
+  }
+}
+
+SupervisorLimits limits_for(const Sequence& s) {
+  SupervisorLimits l;
+  if (s.short_takeover) l.takeover.takeover_request_ticks = 40;  // reach the MRM within 4 s
+  return l;
+}
+
+std::vector<test::TraceRow> run(const Sequence& s, const SupervisorLimits& l) {
+  Supervisor sup(l);
+  test::Plant plant;
+  plant.speed_mps = s.v0_dmps * 0.1;
+  test::Injector inj;
+  inj.inputs = [&](int k, SupervisorInput& in) { apply(s, k, in); };
+  inj.proposal = [&](int k, ActuatorCommand& cmd) { corrupt(s, k, cmd); };
+  return test::run_loop(sup, plant, 0, kTicks, inj);
+}
+
+// Runs `prop` for exactly `cases` sequences (rapidcheck's seed and size settings from
+// RC_PARAMS still apply) and checks that all of them ran. This is RC_GTEST_PROP with an
+// explicit count: rapidcheck's gtest macro only takes the global max_success.
+template <typename Prop>
+void check_sequences(int cases, Prop prop) {
+  const auto& config = rc::detail::configuration();
+  rc::detail::TestParams params = config.testParams;
+  params.maxSuccess = cases;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  rc::detail::TestMetadata meta;
+  meta.id = std::string(info->test_suite_name()) + "/" + info->name();
+  meta.description = info->name();
+  const auto result = rc::detail::checkProperty(
+      rc::detail::toProperty([prop] { prop(*gen_sequence()); }), meta, params);
+  if (result.template is<rc::detail::SuccessResult>()) {
+    EXPECT_EQ(result.template get<rc::detail::SuccessResult>().numSuccess, cases)
+        << "every requested sequence must have run";
+  } else {
+    std::ostringstream ss;
+    rc::detail::printResultMessage(result, ss);
+    FAIL() << ss.str();
+  }
+}
+
+// clang-format off
+enum Prop { kInsideLimits, kNotEngagedInactive, kBrakeWins, kCapNoAccel, kStopBrakes,
+            kFiniteActuation, kNoAutoReengage, kMrmJerk, kPropCount };
+constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 500};
+// clang-format on
+static_assert(std::accumulate(std::begin(kCases), std::end(kCases), 0) >= 10000);
+
+TEST(SupProperties, CommandsAlwaysInsideTheLimits) {
+  // Also measures how often each state is visited, so that the generator is known to
+  // exercise the whole state machine (not just Disengaged).
+  std::array<int, kAllStates.size()> sequences_visiting{};
+  check_sequences(kCases[kInsideLimits], [&](const Sequence& s) {
+    const SupervisorLimits l = limits_for(s);
+    std::array<bool, kAllStates.size()> visited{};
+    for (const auto& r : run(s, l)) {
+      visited[static_cast<std::size_t>(r.d.state)] = true;
+      RC_ASSERT(r.cmd.accel_mps2 >= r.d.accel.min_mps2 && r.cmd.accel_mps2 <= r.d.accel.max_mps2);
+      RC_ASSERT(r.cmd.accel_mps2 >= l.accel.emergency_decel_mps2);
+      RC_ASSERT(r.cmd.accel_mps2 <= l.accel.accel_max_mps2);
+      if (!r.d.forced_accel_mps2) RC_ASSERT(r.cmd.accel_mps2 >= l.accel.accel_min_mps2);
+      RC_ASSERT(std::abs(r.cmd.curvature_1pm) <= r.d.curvature_limit_1pm);
+      RC_ASSERT(r.d.curvature_limit_1pm <= l.speed.max_curvature_1pm);
+      RC_ASSERT(r.d.target_speed_mps <= l.speed.global_cap_mps);
+    }
+    for (std::size_t i = 0; i < visited.size(); ++i) sequences_visiting[i] += visited[i];
+  });
+  for (State st : kAllStates) {
+    EXPECT_GE(sequences_visiting[static_cast<std::size_t>(st)], kCases[kInsideLimits] / 50)
+        << state_name(st) << " visited by too few sequences";
+  }
+}
+
+TEST(SupProperties, NotEngagedMeansInactiveCommand) {
+  check_sequences(kCases[kNotEngagedInactive], [](const Sequence& s) {
+    for (const auto& r : run(s, limits_for(s))) {
+      if (r.d.state != State::kDisengaged) continue;
+      RC_ASSERT(!r.d.longitudinal_active && !r.d.lateral_active && !r.d.forced_accel_mps2);
+      RC_ASSERT(r.cmd.accel_mps2 == 0.0 && r.cmd.curvature_1pm == 0.0);
+    }
+  });
+}
+
+TEST(SupProperties, OperatorBrakeAlwaysWinsWithinOneTick) {
+  check_sequences(kCases[kBrakeWins], [](const Sequence& s) {
+    for (const auto& r : run(s, limits_for(s))) {
+      if (!r.in.op.brake_pressed) continue;
+      RC_ASSERT(r.d.state == State::kDisengaged);
+      RC_ASSERT(r.cmd.accel_mps2 == 0.0);  // the driver's brake pedal acts, nothing opposes it
+    }
+  });
+}
+
+TEST(SupProperties, OverTheCapNoPositiveAcceleration) {
+  check_sequences(kCases[kCapNoAccel], [](const Sequence& s) {
+    const SupervisorLimits l = limits_for(s);
+    for (const auto& r : run(s, l)) {
+      if (over_cap(r.true_speed_mps, r.d.caps.effective_mps, l.speed)) {
+        RC_ASSERT(r.cmd.accel_mps2 <= 0.0);
+      }
+    }
+  });
+}
+
+TEST(SupProperties, InsideTheStopDistanceBrakes) {
+  check_sequences(kCases[kStopBrakes], [](const Sequence& s) {
+    const SupervisorLimits l = limits_for(s);
+    for (const auto& r : run(s, l)) {
+      const bool inside = check_stop_distance(r.true_speed_mps, r.in.obstacle_distance_m, l.stop).inside;
+      if (inside && r.d.longitudinal_active) {
+        RC_ASSERT(r.cmd.accel_mps2 == l.accel.emergency_decel_mps2);
+      }
+    }
+  });
+}
+
+TEST(SupProperties, NonFiniteInputNeverReachesActuation) {
+  check_sequences(kCases[kFiniteActuation], [](const Sequence& s) {
+    int previous_replaced = 0;
+    for (const auto& r : run(s, limits_for(s))) {
+      RC_ASSERT(std::isfinite(r.cmd.accel_mps2) && std::isfinite(r.cmd.curvature_1pm));
+      RC_ASSERT(std::isfinite(r.d.target_speed_mps) && std::isfinite(r.d.target_curvature_1pm));
+      const bool bad = !std::isfinite(r.proposed.accel_mps2) || !std::isfinite(r.proposed.curvature_1pm);
+      if (previous_replaced) RC_ASSERT(r.d.faults.test(Fault::kControllerNonFinite));
+      previous_replaced = bad;
+    }
+  });
+}
+
+TEST(SupProperties, NoAutomaticReEngage) {
+  check_sequences(kCases[kNoAutoReengage], [](const Sequence& s) {
+    bool engage_button = false;
+    for (const auto& r : run(s, limits_for(s))) {
+      const bool edge = r.in.op.engage && !engage_button;
+      engage_button = r.in.op.engage;
+      const bool entered = r.d.state == State::kEngaged && r.prev_state != State::kEngaged;
+      if (!entered) continue;
+      // Engaged is entered from Disengaged on an engage press, or at the end of an override.
+      RC_ASSERT((r.prev_state == State::kDisengaged && edge) || r.prev_state == State::kOverriding);
+      RC_ASSERT(!r.d.faults.any());
+    }
+  });
+}
+
+TEST(SupProperties, MinimalRiskStopIsJerkBoundedAndNeverAccelerates) {
+  check_sequences(kCases[kMrmJerk], [](const Sequence& s) {
+    const SupervisorLimits l = limits_for(s);
+    const double jerk_step = l.mrm.critical_jerk_mps3 * l.takeover.tick_s + 1e-9;
+    std::optional<double> previous;
+    for (const auto& r : run(s, l)) {
+      const bool mrm = r.d.state == State::kMinimalRiskStop && r.d.longitudinal_active;
+      const bool emergency = r.cmd.accel_mps2 == l.accel.emergency_decel_mps2;
+      if (mrm) RC_ASSERT(r.cmd.accel_mps2 <= 0.0);
+      if (mrm && previous && !emergency && r.prev_state == State::kMinimalRiskStop) {
+        RC_ASSERT(std::abs(r.cmd.accel_mps2 - *previous) <= jerk_step);
+      }
+      previous = mrm && !emergency ? std::optional<double>(r.cmd.accel_mps2) : std::nullopt;
+    }
+  });
+}
+
+}  // namespace
+}  // namespace sp::sup
