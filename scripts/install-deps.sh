@@ -11,6 +11,7 @@ PACKAGES=(
   libspdlog-dev nlohmann-json3-dev librapidcheck-dev
   libsocketcan-dev can-utils
   libgtest-dev libgmock-dev
+  gcovr
   xvfb xauth
 )
 
