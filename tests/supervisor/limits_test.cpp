@@ -33,6 +33,7 @@ TEST(SupLimits, EachBrokenFieldIsNamed) {
       {[](SupervisorLimits& l) { l.stop.t_react_s = -0.1; }, "stop.t_react_s"},
       {[](SupervisorLimits& l) { l.stop.a_brake_mps2 = 0.0; }, "stop.a_brake_mps2"},
       {[](SupervisorLimits& l) { l.stop.margin_m = std::nan(""); }, "stop.margin_m"},
+      {[](SupervisorLimits& l) { l.stop.restart_clearance_m = -1.0; }, "stop.restart_clearance_m"},
       {[](SupervisorLimits& l) { l.mrm.soft_decel_mps2 = 0.0; }, "mrm.soft_decel_mps2"},
       {[](SupervisorLimits& l) { l.mrm.soft_jerk_mps3 = 0.0; }, "mrm.soft_jerk_mps3"},
       {[](SupervisorLimits& l) { l.mrm.critical_decel_mps2 = 1.0; }, "mrm.critical_decel_mps2"},
