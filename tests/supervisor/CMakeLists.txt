@@ -1,6 +1,6 @@
-# Tests for supervisor/ (one file per unit). Suites are named Sup* so that
-#   ctest --test-dir <build> -R '^Sup'
-# runs exactly these.
+# Tests for supervisor/ (one file per unit). ctest names carry the executable, so
+#   ctest --test-dir <build> -R '^supervisor_'
+# runs exactly these (gtest suites are named Sup*).
 sp_add_test(supervisor_unit_tests
   SOURCES
     bus_watchdog_test.cpp
