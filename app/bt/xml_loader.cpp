@@ -88,7 +88,7 @@ class Validator {
       fail(line, "unknown node '" + id + "' (not registered in the factory)");
     }
     if (is_explicit && tag_type != manifest->type) {
-      fail(line, "<" + tag + " ID=\"" + id + "\">: '" + id + "' is registered as a " +
+      fail(line, "<" + tag + " ID=\"" + id + "\">: '" + id + "' is registered with type " +
                      std::string(toStr(manifest->type)));
     }
 
