@@ -5,7 +5,8 @@ add_library(sp::vehicle_model ALIAS speedpilot_vehicle_model)
 
 add_library(speedpilot_track_sim
   path.cpp track.cpp track_loader.cpp world.cpp scenario.cpp lap_validator.cpp sim_session.cpp
-  expert_driver.cpp expert_run.cpp run_summary.cpp map_renderer.cpp)
+  expert_driver.cpp expert_run.cpp run_summary.cpp map_renderer.cpp
+  appearance.cpp camera_model.cpp camera_ground.cpp camera_scene.cpp camera_renderer.cpp)
 target_link_libraries(speedpilot_track_sim
   PUBLIC sp::common sp::vehicle_model Eigen3::Eigen box2d::box2d ${OpenCV_LIBS}
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json speedpilot_warnings)
