@@ -10,6 +10,7 @@ PACKAGES=(
   libfuzzylite-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev nlohmann-json3-dev librapidcheck-dev
   libsocketcan-dev can-utils
+  clang libclang-rt-14-dev   # libFuzzer targets (-DSPEEDPILOT_FUZZ=ON), see docs/can.md
   libgtest-dev libgmock-dev
   gcovr
   xvfb xauth

@@ -9,11 +9,14 @@ namespace sp::io {
 
 void DeviceConfig::validate() const {
   if (device.empty()) throw std::invalid_argument("DeviceConfig.device is empty");
-  if (width <= 0 || height <= 0) throw std::invalid_argument("DeviceConfig.width/height must be > 0");
-  if (!std::isfinite(fps) || fps < 0.0) throw std::invalid_argument("DeviceConfig.fps must be >= 0");
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("DeviceConfig.width/height must be > 0");
+  if (!std::isfinite(fps) || fps < 0.0)
+    throw std::invalid_argument("DeviceConfig.fps must be >= 0");
 }
 
-DeviceSource::DeviceSource(DeviceConfig config, const sp::Clock* clock) : config_(std::move(config)), clock_(clock) {
+DeviceSource::DeviceSource(DeviceConfig config, const sp::Clock* clock)
+    : config_(std::move(config)), clock_(clock) {
   config_.validate();
   if (config_.stamps == StampSource::kClock && clock_ == nullptr) {
     throw std::invalid_argument("DeviceSource: StampSource::kClock needs a clock");
@@ -22,14 +25,16 @@ DeviceSource::DeviceSource(DeviceConfig config, const sp::Clock* clock) : config
   const bool opened = is_index ? capture_.open(std::stoi(config_.device), cv::CAP_V4L2)
                                : capture_.open(config_.device, cv::CAP_V4L2);
   if (!opened || !capture_.isOpened()) {
-    throw std::runtime_error("camera " + config_.device + ": cannot open with V4L2 (missing, busy or no permission)");
+    throw std::runtime_error("camera " + config_.device +
+                             ": cannot open with V4L2 (missing, busy or no permission)");
   }
   capture_.set(cv::CAP_PROP_FRAME_WIDTH, config_.width);
   capture_.set(cv::CAP_PROP_FRAME_HEIGHT, config_.height);
   if (config_.fps > 0.0) capture_.set(cv::CAP_PROP_FPS, config_.fps);
   const double fps = config_.fps > 0.0 ? config_.fps : capture_.get(cv::CAP_PROP_FPS);
   if (!std::isfinite(fps) || fps <= 0.0) {
-    throw std::runtime_error("camera " + config_.device + ": reports no frame rate; set DeviceConfig.fps");
+    throw std::runtime_error("camera " + config_.device +
+                             ": reports no frame rate; set DeviceConfig.fps");
   }
   drops_ = FrameDropDetector(FrameDropConfig{1.0 / fps, 1.5});
 }
@@ -46,7 +51,8 @@ std::optional<Frame> DeviceSource::next() {
     ++read_failures_;
     return std::nullopt;
   }
-  f.stamp_s = config_.stamps == StampSource::kClock ? clock_->now_s() : capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
+  f.stamp_s = config_.stamps == StampSource::kClock ? clock_->now_s()
+                                                    : capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
   f.seq = seq_++;
   drops_.observe(f.stamp_s);
   return f;

@@ -22,11 +22,11 @@ enum class StampSource { kDriver, kClock };
 
 struct DeviceConfig {
   std::string device = "/dev/video0";  ///< a path, or a number ("0") for the index
-  int width = 320;                      ///< requested capture size; frames are resized to it
+  int width = 320;                     ///< requested capture size; frames are resized to it
   int height = 240;
-  double fps = 30.0;                    ///< requested; 0 = use what the device reports
+  double fps = 30.0;  ///< requested; 0 = use what the device reports
   StampSource stamps = StampSource::kDriver;
-  void validate() const;                ///< throws std::invalid_argument
+  void validate() const;  ///< throws std::invalid_argument
 };
 
 class DeviceSource final : public FrameSource {

@@ -15,7 +15,9 @@ void FrameDropConfig::validate() const {
   }
 }
 
-FrameDropDetector::FrameDropDetector(FrameDropConfig config) : config_(config) { config_.validate(); }
+FrameDropDetector::FrameDropDetector(FrameDropConfig config) : config_(config) {
+  config_.validate();
+}
 
 std::uint64_t FrameDropDetector::observe(double stamp_s) {
   if (!std::isfinite(stamp_s) || (last_s_ && stamp_s <= *last_s_)) {

@@ -21,7 +21,7 @@ struct VideoFileConfig {
   double fps_override = 0.0;  ///< > 0 replaces the file's fps
   int width = 0;              ///< 0 keeps the file's size (both or neither)
   int height = 0;
-  void validate() const;      ///< throws std::invalid_argument
+  void validate() const;  ///< throws std::invalid_argument
 };
 
 class VideoFileSource final : public FrameSource {

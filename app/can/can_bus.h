@@ -17,8 +17,8 @@ namespace sp::can {
 struct BusStats {
   std::uint64_t sent = 0;
   std::uint64_t received = 0;
-  std::uint64_t send_failures = 0;   ///< rejected or could not be written
-  std::uint64_t rx_dropped = 0;      ///< overflowed the receive queue / unreadable frames
+  std::uint64_t send_failures = 0;  ///< rejected or could not be written
+  std::uint64_t rx_dropped = 0;     ///< overflowed the receive queue / unreadable frames
 };
 
 class CanBus {

@@ -36,9 +36,11 @@ std::int64_t stamp_to_us(double stamp_s) {
 
 std::string format_candump_line(const LogEntry& e) {
   char stamp[48];
-  const std::int64_t sec = e.stamp_us >= 0 ? e.stamp_us / 1000000 : -((-e.stamp_us + 999999) / 1000000);
+  const std::int64_t sec =
+      e.stamp_us >= 0 ? e.stamp_us / 1000000 : -((-e.stamp_us + 999999) / 1000000);
   const std::int64_t usec = e.stamp_us - sec * 1000000;
-  std::snprintf(stamp, sizeof stamp, "(%010lld.%06lld) ", static_cast<long long>(sec), static_cast<long long>(usec));
+  std::snprintf(stamp, sizeof stamp, "(%010lld.%06lld) ", static_cast<long long>(sec),
+                static_cast<long long>(usec));
   return std::string(stamp) + e.interface + " " + to_compact_string(e.frame);
 }
 
@@ -49,25 +51,29 @@ std::optional<LogEntry> parse_candump_line(std::string_view line, std::string& e
   if (close == std::string_view::npos) return fail(error, "missing ')' after timestamp");
   const std::string_view stamp = line.substr(1, close - 1);
   const std::size_t dot = stamp.find('.');
-  if (dot == std::string_view::npos || !all_digits(stamp.substr(0, dot)) || stamp.size() - dot - 1 != 6 ||
-      !all_digits(stamp.substr(dot + 1)) || dot > 12) {
+  if (dot == std::string_view::npos || !all_digits(stamp.substr(0, dot)) ||
+      stamp.size() - dot - 1 != 6 || !all_digits(stamp.substr(dot + 1)) || dot > 12) {
     return fail(error, "timestamp must be seconds.microseconds (6 digits)");
   }
   LogEntry e;
-  e.stamp_us = std::stoll(std::string(stamp.substr(0, dot))) * 1000000 + std::stoll(std::string(stamp.substr(dot + 1)));
+  e.stamp_us = std::stoll(std::string(stamp.substr(0, dot))) * 1000000 +
+               std::stoll(std::string(stamp.substr(dot + 1)));
   std::string_view rest = line.substr(close + 1);
   if (rest.empty() || rest.front() != ' ') return fail(error, "expected ' ' after timestamp");
   rest.remove_prefix(1);
   const std::size_t space = rest.find(' ');
-  if (space == std::string_view::npos || space == 0) return fail(error, "expected interface and frame");
+  if (space == std::string_view::npos || space == 0)
+    return fail(error, "expected interface and frame");
   e.interface = std::string(rest.substr(0, space));
   std::string_view frame = rest.substr(space + 1);
   const std::size_t hash = frame.find('#');
   if (hash == std::string_view::npos) return fail(error, "frame needs ID#DATA");
   const std::string_view id = frame.substr(0, hash);
   std::string_view data = frame.substr(hash + 1);
-  if (!data.empty() && data.front() == '#') return fail(error, "CAN FD frames (##) are not supported");
-  if (id.size() != 3 && id.size() != 8) return fail(error, "id must have 3 (standard) or 8 (extended) hex digits");
+  if (!data.empty() && data.front() == '#')
+    return fail(error, "CAN FD frames (##) are not supported");
+  if (id.size() != 3 && id.size() != 8)
+    return fail(error, "id must have 3 (standard) or 8 (extended) hex digits");
   std::uint32_t v = 0;
   for (char c : id) {
     const int h = hex_value(c);

@@ -14,7 +14,8 @@
 
 namespace sp::can {
 
-[[nodiscard]] std::uint8_t crc8_sae_j1850(std::span<const std::uint8_t> bytes, std::uint8_t crc = 0xFF);
+[[nodiscard]] std::uint8_t crc8_sae_j1850(std::span<const std::uint8_t> bytes,
+                                          std::uint8_t crc = 0xFF);
 
 /// The speedpilot checksum of `frame`, treating data[checksum_byte] as 0.
 [[nodiscard]] std::uint8_t speedpilot_checksum(const CanFrame& frame, int checksum_byte);

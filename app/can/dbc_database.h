@@ -15,7 +15,7 @@
 namespace sp::can {
 
 enum class ByteOrder { kIntel, kMotorola };  ///< DBC @1 (little endian) / @0 (big endian)
-enum class ValueType { kInteger, kFloat32, kFloat64 };  ///< SIG_VALTYPE_ 0/1/2
+enum class ValueType { kInteger, kFloat32, kFloat64 };     ///< SIG_VALTYPE_ 0/1/2
 enum class MuxRole { kNone, kMultiplexer, kMultiplexed };  ///< plain, "M", "mN"
 
 struct Signal {
@@ -48,8 +48,8 @@ struct Message {
   std::string sender;
   std::vector<Signal> signals;
   std::string comment;
-  std::optional<double> cycle_time_s;              ///< BA_ "GenMsgCycleTime" (ms in the file)
-  std::map<std::string, std::string> attributes;   ///< every BA_ on this message, as text
+  std::optional<double> cycle_time_s;             ///< BA_ "GenMsgCycleTime" (ms in the file)
+  std::map<std::string, std::string> attributes;  ///< every BA_ on this message, as text
   int line = 0;
 
   [[nodiscard]] const Signal* find_signal(const std::string& signal_name) const;
@@ -71,7 +71,7 @@ class Database {
   std::vector<Message> messages;
   std::vector<AttributeDefinition> attribute_definitions;
   std::map<std::string, std::string> value_tables;  ///< VAL_TABLE_ names (contents kept as text)
-  std::vector<std::string> warnings;  ///< "file:line: reason" for tolerated oddities
+  std::vector<std::string> warnings;                ///< "file:line: reason" for tolerated oddities
 
   [[nodiscard]] const Message* find(std::uint32_t id, bool extended) const;
   [[nodiscard]] const Message* find(const std::string& message_name) const;

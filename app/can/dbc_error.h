@@ -11,7 +11,9 @@ class DbcError : public std::runtime_error {
  public:
   DbcError(std::string file, int line, std::string reason)
       : std::runtime_error(file + ":" + std::to_string(line) + ": " + reason),
-        file_(std::move(file)), line_(line), reason_(std::move(reason)) {}
+        file_(std::move(file)),
+        line_(line),
+        reason_(std::move(reason)) {}
 
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }

@@ -79,9 +79,11 @@ Database build_database(DbcDocument doc, std::vector<std::string> warnings) {
   db.warnings = std::move(warnings);
   for (const auto& c : doc.comments) {
     if (c.target.object == "BO_") {
-      if (Message* m = find_message(db.messages, c.target.id, c.target.extended)) m->comment = c.text;
+      if (Message* m = find_message(db.messages, c.target.id, c.target.extended))
+        m->comment = c.text;
     } else if (c.target.object == "SG_") {
-      if (Signal* s = find_signal(db.messages, c.target.id, c.target.extended, c.target.name)) s->comment = c.text;
+      if (Signal* s = find_signal(db.messages, c.target.id, c.target.extended, c.target.name))
+        s->comment = c.text;
     }
   }
   for (const auto& c : doc.choices) {
@@ -89,12 +91,15 @@ Database build_database(DbcDocument doc, std::vector<std::string> warnings) {
   }
   for (const auto& v : doc.value_types) {
     if (Signal* s = find_signal(db.messages, v.id, v.extended, v.signal)) {
-      s->value_type = v.type == 1 ? ValueType::kFloat32 : v.type == 2 ? ValueType::kFloat64 : ValueType::kInteger;
+      s->value_type = v.type == 1   ? ValueType::kFloat32
+                      : v.type == 2 ? ValueType::kFloat64
+                                    : ValueType::kInteger;
     }
   }
   for (const auto& a : doc.attribute_values) {
     if (a.target.object != "BO_") continue;
-    if (Message* m = find_message(db.messages, a.target.id, a.target.extended)) m->attributes[a.name] = a.value;
+    if (Message* m = find_message(db.messages, a.target.id, a.target.extended))
+      m->attributes[a.name] = a.value;
   }
   std::optional<double> default_cycle_ms;
   for (const auto& d : db.attribute_definitions) {
@@ -102,7 +107,8 @@ Database build_database(DbcDocument doc, std::vector<std::string> warnings) {
   }
   for (auto& m : db.messages) {
     const auto it = m.attributes.find("GenMsgCycleTime");
-    const std::optional<double> ms = it != m.attributes.end() ? to_double(it->second) : default_cycle_ms;
+    const std::optional<double> ms =
+        it != m.attributes.end() ? to_double(it->second) : default_cycle_ms;
     if (ms && *ms > 0.0) m.cycle_time_s = *ms * 1e-3;
   }
   db.reindex();

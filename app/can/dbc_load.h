@@ -22,6 +22,7 @@ namespace sp::can {
                                         const DbcValidateOptions& options = {});
 
 /// Reads the file (DbcError with line 0 when it cannot be read) and parses it.
-[[nodiscard]] Database load_dbc_file(const std::string& path, const DbcValidateOptions& options = {});
+[[nodiscard]] Database load_dbc_file(const std::string& path,
+                                     const DbcValidateOptions& options = {});
 
 }  // namespace sp::can

@@ -1,143 +1,101 @@
 #include "app/can/dbc_parser.h"
 
 #include <charconv>
-#include <cmath>
 #include <set>
 
 #include "app/can/dbc_error.h"
 #include "app/can/dbc_lexer.h"
+#include "app/can/dbc_token_cursor.h"
 
 namespace sp::can {
 namespace {
 
 const std::set<std::string, std::less<>>& keywords() {
-  static const std::set<std::string, std::less<>> k = {
-      "VERSION", "NS_", "BS_", "BU_", "BO_", "SG_", "CM_", "BA_DEF_", "BA_", "BA_DEF_DEF_",
-      "VAL_", "VAL_TABLE_", "SIG_VALTYPE_", "BO_TX_BU_", "EV_", "ENVVAR_DATA_", "SGTYPE_",
-      "SGTYPE_VAL_", "SIG_GROUP_", "SIG_TYPE_REF_", "BA_DEF_SGTYPE_", "BA_SGTYPE_",
-      "BA_DEF_REL_", "BA_REL_", "BA_DEF_DEF_REL_", "BU_SG_REL_", "BU_EV_REL_", "BU_BO_REL_",
-      "SG_MUL_VAL_", "CAT_DEF_", "CAT_", "FILTER", "SIGTYPE_VALTYPE_", "NS_DESC_", "EV_DATA_"};
+  static const std::set<std::string, std::less<>> k = {"VERSION",
+                                                       "NS_",
+                                                       "BS_",
+                                                       "BU_",
+                                                       "BO_",
+                                                       "SG_",
+                                                       "CM_",
+                                                       "BA_DEF_",
+                                                       "BA_",
+                                                       "BA_DEF_DEF_",
+                                                       "VAL_",
+                                                       "VAL_TABLE_",
+                                                       "SIG_VALTYPE_",
+                                                       "BO_TX_BU_",
+                                                       "EV_",
+                                                       "ENVVAR_DATA_",
+                                                       "SGTYPE_",
+                                                       "SGTYPE_VAL_",
+                                                       "SIG_GROUP_",
+                                                       "SIG_TYPE_REF_",
+                                                       "BA_DEF_SGTYPE_",
+                                                       "BA_SGTYPE_",
+                                                       "BA_DEF_REL_",
+                                                       "BA_REL_",
+                                                       "BA_DEF_DEF_REL_",
+                                                       "BU_SG_REL_",
+                                                       "BU_EV_REL_",
+                                                       "BU_BO_REL_",
+                                                       "SG_MUL_VAL_",
+                                                       "CAT_DEF_",
+                                                       "CAT_",
+                                                       "FILTER",
+                                                       "SIGTYPE_VALTYPE_",
+                                                       "NS_DESC_",
+                                                       "EV_DATA_"};
   return k;
 }
 
-class Parser {
+class Parser : private TokenCursor {
  public:
   Parser(std::vector<Token> tokens, std::string source)
-      : t_(std::move(tokens)), src_(std::move(source)) {}
+      : TokenCursor(std::move(tokens), std::move(source)) {}
 
   DbcDocument run() {
-    doc_.source = src_;
+    doc_.source = source();
     while (peek().kind != TokenKind::kEnd) statement();
     return std::move(doc_);
   }
 
  private:
-  // ---- token helpers ---------------------------------------------------------------------
-  const Token& peek(std::size_t ahead = 0) const {
-    return t_[std::min(pos_ + ahead, t_.size() - 1)];
-  }
-  const Token& take() {
-    const Token& tok = t_[pos_];
-    if (pos_ + 1 < t_.size()) ++pos_;
-    return tok;
-  }
-  [[noreturn]] void fail(const Token& at, const std::string& reason) const {
-    throw DbcError(src_, at.line, reason);
-  }
-  static std::string describe(const Token& tok) {
-    switch (tok.kind) {
-      case TokenKind::kEnd: return "end of file";
-      case TokenKind::kString: return "string \"" + tok.text + "\"";
-      default: return "'" + tok.text + "'";
-    }
-  }
-  void expect_punct(char c, const char* what) {
-    const Token& tok = take();
-    if (!tok.is_punct(c)) fail(tok, std::string("expected '") + c + "' " + what + ", got " + describe(tok));
-  }
-  bool accept_punct(char c) {
-    if (!peek().is_punct(c)) return false;
-    take();
-    return true;
-  }
-  std::string expect_ident(const char* what) {
-    const Token& tok = take();
-    if (tok.kind != TokenKind::kIdent) fail(tok, std::string("expected ") + what + ", got " + describe(tok));
-    return tok.text;
-  }
-  std::string expect_string(const char* what) {
-    const Token& tok = take();
-    if (tok.kind != TokenKind::kString) fail(tok, std::string("expected quoted ") + what + ", got " + describe(tok));
-    return tok.text;
-  }
-  std::uint64_t expect_uint(const char* what) {
-    const Token& tok = take();
-    std::uint64_t v = 0;
-    if (tok.kind != TokenKind::kNumber) fail(tok, std::string("expected ") + what + ", got " + describe(tok));
-    const char* b = tok.text.data();
-    const char* e = b + tok.text.size();
-    const auto r = std::from_chars(b, e, v);
-    if (r.ec != std::errc() || r.ptr != e) fail(tok, std::string("bad ") + what + " '" + tok.text + "'");
-    return v;
-  }
-  std::int64_t expect_int(const char* what) {
-    const bool neg = accept_punct('-');
-    if (!neg) accept_punct('+');
-    const Token& at = peek();
-    const std::uint64_t mag = expect_uint(what);
-    if (mag > (neg ? 0x8000000000000000ull : 0x7FFFFFFFFFFFFFFFull)) fail(at, std::string(what) + " out of range");
-    return neg ? static_cast<std::int64_t>(0 - mag) : static_cast<std::int64_t>(mag);
-  }
-  double expect_double(const char* what) {
-    const bool neg = accept_punct('-');
-    if (!neg) accept_punct('+');
-    const Token& tok = take();
-    if (tok.kind != TokenKind::kNumber) fail(tok, std::string("expected ") + what + ", got " + describe(tok));
-    double v = 0.0;
-    const char* b = tok.text.data();
-    const char* e = b + tok.text.size();
-    const auto r = std::from_chars(b, e, v);
-    if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) fail(tok, std::string("bad ") + what + " '" + tok.text + "'");
-    return neg ? -v : v;
-  }
-  std::pair<std::uint32_t, bool> expect_message_id() {
-    const Token& at = peek();
-    const std::uint64_t raw = expect_uint("message id");
-    if (raw > 0xFFFFFFFFull) fail(at, "message id " + at.text + " does not fit 32 bits");
-    return split_dbc_id(raw);
-  }
-  /// Skips to and including the ';' that ends the statement begun at `start`.
-  void skip_statement(const Token& start) {
-    while (!peek().is_punct(';')) {
-      if (peek().kind == TokenKind::kEnd) fail(start, "missing ';' for " + start.text + " statement");
-      take();
-    }
-    take();
-  }
-  void expect_semicolon(const Token& start) {
-    if (!accept_punct(';')) fail(start, "missing ';' at the end of this " + start.text + " statement, got " + describe(peek()));
-  }
-
   // ---- statements ------------------------------------------------------------------------
   void statement() {
     const Token& kw = take();
     if (kw.kind != TokenKind::kIdent) fail(kw, "expected a DBC keyword, got " + describe(kw));
     const std::string& k = kw.text;
-    if (k == "VERSION") doc_.version = expect_string("version");
-    else if (k == "NS_") new_symbols();
-    else if (k == "BS_") bit_timing();
-    else if (k == "BU_") node_list();
-    else if (k == "BO_") message(kw);
-    else if (k == "SG_") fail(kw, "SG_ outside a BO_ message");
-    else if (k == "CM_") comment(kw);
-    else if (k == "VAL_") choices(kw);
-    else if (k == "VAL_TABLE_") value_table(kw);
-    else if (k == "BA_DEF_") attribute_definition(kw);
-    else if (k == "BA_DEF_DEF_") attribute_default(kw);
-    else if (k == "BA_") attribute_value(kw);
-    else if (k == "SIG_VALTYPE_") value_type(kw);
-    else if (keywords().contains(k)) skip_statement(kw);
-    else fail(kw, "unknown keyword '" + k + "'");
+    if (k == "VERSION")
+      doc_.version = expect_string("version");
+    else if (k == "NS_")
+      new_symbols();
+    else if (k == "BS_")
+      bit_timing();
+    else if (k == "BU_")
+      node_list();
+    else if (k == "BO_")
+      message(kw);
+    else if (k == "SG_")
+      fail(kw, "SG_ outside a BO_ message");
+    else if (k == "CM_")
+      comment(kw);
+    else if (k == "VAL_")
+      choices(kw);
+    else if (k == "VAL_TABLE_")
+      value_table(kw);
+    else if (k == "BA_DEF_")
+      attribute_definition(kw);
+    else if (k == "BA_DEF_DEF_")
+      attribute_default(kw);
+    else if (k == "BA_")
+      attribute_value(kw);
+    else if (k == "SIG_VALTYPE_")
+      value_type(kw);
+    else if (keywords().contains(k))
+      skip_statement(kw);
+    else
+      fail(kw, "unknown keyword '" + k + "'");
   }
 
   void new_symbols() {
@@ -162,7 +120,8 @@ class Parser {
 
   void node_list() {
     expect_punct(':', "after BU_");
-    while (peek().kind == TokenKind::kIdent && !keywords().contains(peek().text)) doc_.nodes.push_back(take().text);
+    while (peek().kind == TokenKind::kIdent && !keywords().contains(peek().text))
+      doc_.nodes.push_back(take().text);
   }
 
   void message(const Token& kw) {
@@ -199,13 +158,19 @@ class Parser {
     s.length = static_cast<int>(length);
     expect_punct('@', "before byte order");
     const Token& order = take();
-    if (order.is(TokenKind::kNumber, "1")) s.byte_order = ByteOrder::kIntel;
-    else if (order.is(TokenKind::kNumber, "0")) s.byte_order = ByteOrder::kMotorola;
-    else fail(order, "byte order must be 0 (Motorola) or 1 (Intel), got " + describe(order));
+    if (order.is(TokenKind::kNumber, "1"))
+      s.byte_order = ByteOrder::kIntel;
+    else if (order.is(TokenKind::kNumber, "0"))
+      s.byte_order = ByteOrder::kMotorola;
+    else
+      fail(order, "byte order must be 0 (Motorola) or 1 (Intel), got " + describe(order));
     const Token& sign = take();
-    if (sign.is_punct('+')) s.is_signed = false;
-    else if (sign.is_punct('-')) s.is_signed = true;
-    else fail(sign, "value type must be '+' (unsigned) or '-' (signed), got " + describe(sign));
+    if (sign.is_punct('+'))
+      s.is_signed = false;
+    else if (sign.is_punct('-'))
+      s.is_signed = true;
+    else
+      fail(sign, "value type must be '+' (unsigned) or '-' (signed), got " + describe(sign));
     expect_punct('(', "before factor");
     s.factor = expect_double("factor");
     expect_punct(',', "between factor and offset");
@@ -217,7 +182,8 @@ class Parser {
     s.maximum = expect_double("maximum");
     expect_punct(']', "after maximum");
     s.unit = expect_string("unit");
-    if (peek().kind == TokenKind::kIdent && peek().text != "SG_" && !keywords().contains(peek().text)) {
+    if (peek().kind == TokenKind::kIdent && peek().text != "SG_" &&
+        !keywords().contains(peek().text)) {
       s.receivers.push_back(take().text);
       while (accept_punct(',')) s.receivers.push_back(expect_ident("receiver node"));
     }
@@ -321,7 +287,8 @@ class Parser {
     if (peek().kind == TokenKind::kString) return take().text;
     const bool neg = accept_punct('-');
     const Token& tok = take();
-    if (tok.kind != TokenKind::kNumber) fail(tok, std::string("expected ") + what + ", got " + describe(tok));
+    if (tok.kind != TokenKind::kNumber)
+      fail(tok, std::string("expected ") + what + ", got " + describe(tok));
     return (neg ? "-" : "") + tok.text;
   }
 
@@ -358,9 +325,6 @@ class Parser {
     doc_.value_types.push_back(v);
   }
 
-  std::vector<Token> t_;
-  std::string src_;
-  std::size_t pos_ = 0;
   DbcDocument doc_;
 };
 

@@ -22,8 +22,8 @@
 
 namespace sp::can {
 
-struct DbcObjectRef {  ///< what a CM_ / BA_ statement is attached to
-  std::string object;  ///< "" (database), "BU_", "BO_", "SG_", "EV_"
+struct DbcObjectRef {    ///< what a CM_ / BA_ statement is attached to
+  std::string object;    ///< "" (database), "BU_", "BO_", "SG_", "EV_"
   std::uint32_t id = 0;  ///< for BO_ / SG_, without the extended flag
   bool extended = false;
   std::string name;  ///< node, signal or environment variable name

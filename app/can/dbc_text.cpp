@@ -65,7 +65,8 @@ std::string dump_dbc(const Database& db) {
   std::sort(sorted.begin(), sorted.end(), [](const Message* a, const Message* b) {
     return std::pair(a->extended, a->id) < std::pair(b->extended, b->id);
   });
-  o << "DBC " << db.source << ": " << db.messages.size() << " messages, version \"" << db.version << "\"\n";
+  o << "DBC " << db.source << ": " << db.messages.size() << " messages, version \"" << db.version
+    << "\"\n";
   if (!db.nodes.empty()) o << "Nodes: " << join(db.nodes, " ") << "\n";
   for (const Message* m : sorted) {
     o << "\n" << hex_id(*m) << " " << m->name << "  dlc " << m->dlc << "  sender " << m->sender;
@@ -73,18 +74,24 @@ std::string dump_dbc(const Database& db) {
     if (m->cycle_time_s) o << "  cycle " << num(*m->cycle_time_s * 1e3) << " ms";
     o << "\n";
     if (!m->comment.empty()) o << "  comment: " << m->comment << "\n";
-    o << "  " << pad("signal", 28) << pad("start", 6) << pad("len", 4) << pad("order", 9) << pad("sign", 9)
-      << pad("factor", 10) << pad("offset", 10) << pad("range", 22) << pad("unit", 12) << pad("mux", 6)
-      << "receivers\n";
+    o << "  " << pad("signal", 28) << pad("start", 6) << pad("len", 4) << pad("order", 9)
+      << pad("sign", 9) << pad("factor", 10) << pad("offset", 10) << pad("range", 22)
+      << pad("unit", 12) << pad("mux", 6) << "receivers\n";
     for (const auto& s : m->signals) {
       std::string mux = "-";
       if (s.mux == MuxRole::kMultiplexer) mux = "M";
-      if (s.mux == MuxRole::kMultiplexed) mux = std::string(1, 'm').append(std::to_string(s.mux_value));
-      std::string sign = s.value_type == ValueType::kFloat32 ? "float" : s.value_type == ValueType::kFloat64 ? "double" : s.is_signed ? "signed" : "unsigned";
-      o << "  " << pad(s.name, 28) << pad(std::to_string(s.start_bit), 6) << pad(std::to_string(s.length), 4)
-        << pad(s.byte_order == ByteOrder::kIntel ? "intel" : "motorola", 9) << pad(sign, 9) << pad(num(s.factor), 10)
-        << pad(num(s.offset), 10) << pad(range_text(s), 22)
-        << pad(s.unit.empty() ? "-" : s.unit, 12) << pad(mux, 6) << (s.receivers.empty() ? "-" : join(s.receivers, ",")) << "\n";
+      if (s.mux == MuxRole::kMultiplexed)
+        mux = std::string(1, 'm').append(std::to_string(s.mux_value));
+      std::string sign = s.value_type == ValueType::kFloat32   ? "float"
+                         : s.value_type == ValueType::kFloat64 ? "double"
+                         : s.is_signed                         ? "signed"
+                                                               : "unsigned";
+      o << "  " << pad(s.name, 28) << pad(std::to_string(s.start_bit), 6)
+        << pad(std::to_string(s.length), 4)
+        << pad(s.byte_order == ByteOrder::kIntel ? "intel" : "motorola", 9) << pad(sign, 9)
+        << pad(num(s.factor), 10) << pad(num(s.offset), 10) << pad(range_text(s), 22)
+        << pad(s.unit.empty() ? "-" : s.unit, 12) << pad(mux, 6)
+        << (s.receivers.empty() ? "-" : join(s.receivers, ",")) << "\n";
       if (!s.choices.empty()) {
         std::vector<std::string> labels;
         for (const auto& [v, l] : s.choices) labels.push_back(std::to_string(v) + "=" + l);
@@ -111,7 +118,8 @@ std::string format_decoded(const Message& m, const DecodeResult& decoded) {
   return m.name + "(" + join(parts, ", ") + ")";
 }
 
-DecodeLogStats decode_log(const Database& db, std::istream& log, std::ostream& out, const std::string& source) {
+DecodeLogStats decode_log(const Database& db, std::istream& log, std::ostream& out,
+                          const std::string& source) {
   DecodeLogStats stats;
   for (const LogEntry& e : read_candump_log(log, source)) {
     ++stats.frames;

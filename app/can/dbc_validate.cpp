@@ -72,13 +72,20 @@ DbcValidation check_dbc(const DbcDocument& doc, const DbcValidateOptions& opt) {
   std::map<std::uint64_t, const Message*> ids;
   std::set<std::string> names;
   for (const Message& m : doc.messages) {
-    if (m.dlc > 8) out.errors.push_back({m.line, "message " + m.name + ": dlc " + std::to_string(m.dlc) + " > 8 (CAN FD is not supported)"});
+    if (m.dlc > 8)
+      out.errors.push_back({m.line, "message " + m.name + ": dlc " + std::to_string(m.dlc) +
+                                        " > 8 (CAN FD is not supported)"});
     if (!m.extended && m.id > 0x7FF) {
-      out.errors.push_back({m.line, "message " + m.name + ": standard id " + std::to_string(m.id) + " exceeds 11 bits (set bit 31 for extended ids)"});
+      out.errors.push_back({m.line, "message " + m.name + ": standard id " + std::to_string(m.id) +
+                                        " exceeds 11 bits (set bit 31 for extended ids)"});
     }
-    if (m.extended && m.id > 0x1FFFFFFF) out.errors.push_back({m.line, "message " + m.name + ": extended id exceeds 29 bits"});
-    if (!ids.emplace(key(m.id, m.extended), &m).second) out.errors.push_back({m.line, "duplicate message id " + std::to_string(m.id) + " (" + m.name + ")"});
-    if (!names.insert(m.name).second) out.errors.push_back({m.line, "duplicate message name " + m.name});
+    if (m.extended && m.id > 0x1FFFFFFF)
+      out.errors.push_back({m.line, "message " + m.name + ": extended id exceeds 29 bits"});
+    if (!ids.emplace(key(m.id, m.extended), &m).second)
+      out.errors.push_back(
+          {m.line, "duplicate message id " + std::to_string(m.id) + " (" + m.name + ")"});
+    if (!names.insert(m.name).second)
+      out.errors.push_back({m.line, "duplicate message name " + m.name});
     if (m.dlc <= 8) check_signals(m, opt, out);
   }
   auto find_signal = [&](std::uint32_t id, bool ext, const std::string& sig) -> const Signal* {
@@ -89,20 +96,25 @@ DbcValidation check_dbc(const DbcDocument& doc, const DbcValidateOptions& opt) {
     if (r.object == "BO_" && !ids.contains(key(r.id, r.extended))) {
       dangling(line, std::string(what) + " refers to unknown message id " + std::to_string(r.id));
     } else if (r.object == "SG_" && find_signal(r.id, r.extended, r.name) == nullptr) {
-      dangling(line, std::string(what) + " refers to unknown signal " + std::to_string(r.id) + " " + r.name);
+      dangling(line, std::string(what) + " refers to unknown signal " + std::to_string(r.id) + " " +
+                         r.name);
     }
   };
   for (const auto& c : doc.comments) check_ref(c.target, c.line, "CM_");
   for (const auto& a : doc.attribute_values) check_ref(a.target, a.line, "BA_");
   for (const auto& c : doc.choices) {
-    if (find_signal(c.id, c.extended, c.signal) == nullptr) dangling(c.line, "VAL_ refers to unknown signal " + std::to_string(c.id) + " " + c.signal);
+    if (find_signal(c.id, c.extended, c.signal) == nullptr)
+      dangling(c.line, "VAL_ refers to unknown signal " + std::to_string(c.id) + " " + c.signal);
   }
   for (const auto& v : doc.value_types) {
     const Signal* s = find_signal(v.id, v.extended, v.signal);
     if (s == nullptr) {
-      dangling(v.line, "SIG_VALTYPE_ refers to unknown signal " + std::to_string(v.id) + " " + v.signal);
+      dangling(v.line,
+               "SIG_VALTYPE_ refers to unknown signal " + std::to_string(v.id) + " " + v.signal);
     } else if ((v.type == 1 && s->length != 32) || (v.type == 2 && s->length != 64)) {
-      out.errors.push_back({v.line, "SIG_VALTYPE_ " + v.signal + ": float needs 32 bits, double 64, signal has " + std::to_string(s->length)});
+      out.errors.push_back({v.line, "SIG_VALTYPE_ " + v.signal +
+                                        ": float needs 32 bits, double 64, signal has " +
+                                        std::to_string(s->length)});
     }
   }
   return out;
@@ -112,11 +124,13 @@ std::vector<std::string> validate_dbc(const DbcDocument& doc, const DbcValidateO
   const DbcValidation v = check_dbc(doc, opt);
   if (!v.errors.empty()) {
     std::string reason = v.errors.front().reason;
-    if (v.errors.size() > 1) reason += " (and " + std::to_string(v.errors.size() - 1) + " more errors)";
+    if (v.errors.size() > 1)
+      reason += " (and " + std::to_string(v.errors.size() - 1) + " more errors)";
     throw DbcError(doc.source, v.errors.front().line, reason);
   }
   std::vector<std::string> warnings;
-  for (const auto& w : v.warnings) warnings.push_back(doc.source + ":" + std::to_string(w.line) + ": " + w.reason);
+  for (const auto& w : v.warnings)
+    warnings.push_back(doc.source + ":" + std::to_string(w.line) + ": " + w.reason);
   return warnings;
 }
 

@@ -35,12 +35,18 @@ void MessageCheckerConfig::validate() const {
 
 const char* to_string(FrameVerdict v) {
   switch (v) {
-    case FrameVerdict::kOk: return "ok";
-    case FrameVerdict::kIgnored: return "ignored";
-    case FrameVerdict::kUnknownId: return "unknown id";
-    case FrameVerdict::kMalformed: return "malformed";
-    case FrameVerdict::kBadChecksum: return "bad checksum";
-    case FrameVerdict::kBadCounter: return "bad counter";
+    case FrameVerdict::kOk:
+      return "ok";
+    case FrameVerdict::kIgnored:
+      return "ignored";
+    case FrameVerdict::kUnknownId:
+      return "unknown id";
+    case FrameVerdict::kMalformed:
+      return "malformed";
+    case FrameVerdict::kBadChecksum:
+      return "bad checksum";
+    case FrameVerdict::kBadCounter:
+      return "bad counter";
   }
   return "?";
 }
@@ -53,7 +59,8 @@ const MessageHealth* BusHealth::find(const std::string& name) const {
 }
 
 bool BusHealth::any_timed_out() const {
-  return std::any_of(messages.begin(), messages.end(), [](const MessageHealth& m) { return m.timed_out; });
+  return std::any_of(messages.begin(), messages.end(),
+                     [](const MessageHealth& m) { return m.timed_out; });
 }
 
 std::uint64_t BusHealth::total_errors() const {
@@ -62,7 +69,8 @@ std::uint64_t BusHealth::total_errors() const {
   return n;
 }
 
-MessageChecker::MessageChecker(const Database& db, const std::string& rx_node, MessageCheckerConfig config)
+MessageChecker::MessageChecker(const Database& db, const std::string& rx_node,
+                               MessageCheckerConfig config)
     : db_(db), config_(std::move(config)) {
   config_.validate();
   for (const auto& m : db_.messages) {
@@ -71,10 +79,14 @@ MessageChecker::MessageChecker(const Database& db, const std::string& rx_node, M
     w.message = &m;
     w.counter = m.find_signal(config_.counter_signal);
     w.checksum = m.find_signal(config_.checksum_signal);
-    if (w.checksum != nullptr && (w.checksum->length != 8 || w.checksum->start_bit % 8 != (w.checksum->byte_order == ByteOrder::kIntel ? 0 : 7))) {
-      throw std::invalid_argument(db_.source + ": " + m.name + "." + w.checksum->name + " must be one whole byte");
+    if (w.checksum != nullptr &&
+        (w.checksum->length != 8 ||
+         w.checksum->start_bit % 8 != (w.checksum->byte_order == ByteOrder::kIntel ? 0 : 7))) {
+      throw std::invalid_argument(db_.source + ": " + m.name + "." + w.checksum->name +
+                                  " must be one whole byte");
     }
-    if (m.cycle_time_s) w.timeout_s = std::max(config_.timeout_cycles * *m.cycle_time_s, config_.min_timeout_s);
+    if (m.cycle_time_s)
+      w.timeout_s = std::max(config_.timeout_cycles * *m.cycle_time_s, config_.min_timeout_s);
     w.health.name = m.name;
     w.health.id = m.id;
     w.health.extended = m.extended;

@@ -52,12 +52,14 @@ void insert_raw(const Signal& s, std::uint64_t raw, CanFrame& frame) {
   for_each_bit(s, kMaxDlc * 8, [&](int pos, int bit) {
     auto& byte = frame.data[static_cast<std::size_t>(pos / 8)];
     const auto m = static_cast<std::uint8_t>(1u << (pos % 8));
-    byte = ((raw >> bit) & 1ull) ? static_cast<std::uint8_t>(byte | m) : static_cast<std::uint8_t>(byte & ~m);
+    byte = ((raw >> bit) & 1ull) ? static_cast<std::uint8_t>(byte | m)
+                                 : static_cast<std::uint8_t>(byte & ~m);
   });
 }
 
 std::int64_t raw_as_integer(const Signal& s, std::uint64_t raw) {
-  if (s.is_signed && s.value_type == ValueType::kInteger && s.length < 64 && ((raw >> (s.length - 1)) & 1ull)) {
+  if (s.is_signed && s.value_type == ValueType::kInteger && s.length < 64 &&
+      ((raw >> (s.length - 1)) & 1ull)) {
     raw |= ~low_mask(s.length);
   }
   return static_cast<std::int64_t>(raw);
@@ -66,8 +68,12 @@ std::int64_t raw_as_integer(const Signal& s, std::uint64_t raw) {
 double raw_to_physical(const Signal& s, std::uint64_t raw) {
   double v = 0.0;
   switch (s.value_type) {
-    case ValueType::kFloat32: v = static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(raw))); break;
-    case ValueType::kFloat64: v = std::bit_cast<double>(raw); break;
+    case ValueType::kFloat32:
+      v = static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(raw)));
+      break;
+    case ValueType::kFloat64:
+      v = std::bit_cast<double>(raw);
+      break;
     case ValueType::kInteger:
       v = s.is_signed ? static_cast<double>(raw_as_integer(s, raw)) : static_cast<double>(raw);
       break;
@@ -82,18 +88,21 @@ std::uint64_t physical_to_raw(const Signal& s, double physical, bool& clamped) {
     clamped = true;
   }
   const double scaled = (physical - s.offset) / s.factor;
-  if (s.value_type == ValueType::kFloat32) return std::bit_cast<std::uint32_t>(static_cast<float>(scaled));
+  if (s.value_type == ValueType::kFloat32)
+    return std::bit_cast<std::uint32_t>(static_cast<float>(scaled));
   if (s.value_type == ValueType::kFloat64) return std::bit_cast<std::uint64_t>(scaled);
   // Representable raw range, as doubles (exact for the bounds we compare against).
   const double lo = s.is_signed ? -std::ldexp(1.0, s.length - 1) : 0.0;
-  const double hi = s.is_signed ? std::ldexp(1.0, s.length - 1) - 1.0 : std::ldexp(1.0, s.length) - 1.0;
+  const double hi =
+      s.is_signed ? std::ldexp(1.0, s.length - 1) - 1.0 : std::ldexp(1.0, s.length) - 1.0;
   double r = std::nearbyint(scaled);
   if (r < lo || r > hi) {
     r = std::clamp(r, lo, hi);
     clamped = true;
   }
   if (s.is_signed) {
-    const auto v = r >= 9.2e18 ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(r);
+    const auto v =
+        r >= 9.2e18 ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(r);
     return static_cast<std::uint64_t>(v) & low_mask(s.length);
   }
   return r >= 1.8e19 ? ~0ull : static_cast<std::uint64_t>(r);

@@ -54,6 +54,7 @@ void insert_raw(const Signal& s, std::uint64_t raw, CanFrame& frame);
 
 /// Builds a frame with id, extended and dlc from `m`. Signals absent from `physical` are encoded
 /// as raw 0. For multiplexed messages the multiplexer must be given.
-[[nodiscard]] EncodeResult encode_message(const Message& m, const std::map<std::string, double>& physical);
+[[nodiscard]] EncodeResult encode_message(const Message& m,
+                                          const std::map<std::string, double>& physical);
 
 }  // namespace sp::can

@@ -89,13 +89,20 @@ std::optional<std::string> SocketCanBus::controller_state() const {
   int state = 0;
   if (can_get_state(ifname_.c_str(), &state) != 0) return std::nullopt;
   switch (state) {
-    case CAN_STATE_ERROR_ACTIVE: return "error-active";
-    case CAN_STATE_ERROR_WARNING: return "error-warning";
-    case CAN_STATE_ERROR_PASSIVE: return "error-passive";
-    case CAN_STATE_BUS_OFF: return "bus-off";
-    case CAN_STATE_STOPPED: return "stopped";
-    case CAN_STATE_SLEEPING: return "sleeping";
-    default: return "unknown";
+    case CAN_STATE_ERROR_ACTIVE:
+      return "error-active";
+    case CAN_STATE_ERROR_WARNING:
+      return "error-warning";
+    case CAN_STATE_ERROR_PASSIVE:
+      return "error-passive";
+    case CAN_STATE_BUS_OFF:
+      return "bus-off";
+    case CAN_STATE_STOPPED:
+      return "stopped";
+    case CAN_STATE_SLEEPING:
+      return "sleeping";
+    default:
+      return "unknown";
   }
 }
 

@@ -21,7 +21,13 @@ namespace sp::can {
 inline constexpr const char* kAppNode = "SPEEDPILOT";
 inline constexpr const char* kVehicleNode = "VEHICLE";
 
-enum class AppState : std::uint8_t { kDisengaged = 0, kEngaged, kSoftDisable, kMinimalRiskStop, kFault };
+enum class AppState : std::uint8_t {
+  kDisengaged = 0,
+  kEngaged,
+  kSoftDisable,
+  kMinimalRiskStop,
+  kFault
+};
 enum class DbwState : std::uint8_t { kManual = 0, kReady, kActive, kOverride, kFault };
 
 struct AccelRequest {
@@ -64,11 +70,14 @@ class SpeedpilotCodec {
 
   [[nodiscard]] const Database& database() const { return db_; }
 
-  [[nodiscard]] EncodeResult encode_accel_request(double accel_mps2, bool enable, std::uint8_t counter) const;
-  [[nodiscard]] EncodeResult encode_steer_request(double curvature_1pm, bool enable, std::uint8_t counter) const;
+  [[nodiscard]] EncodeResult encode_accel_request(double accel_mps2, bool enable,
+                                                  std::uint8_t counter) const;
+  [[nodiscard]] EncodeResult encode_steer_request(double curvature_1pm, bool enable,
+                                                  std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_app_heartbeat(AppState state, std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_car_heartbeat(DbwState state, std::uint8_t counter) const;
-  [[nodiscard]] EncodeResult encode_vehicle_speed(const VehicleSpeed& v, std::uint8_t counter) const;
+  [[nodiscard]] EncodeResult encode_vehicle_speed(const VehicleSpeed& v,
+                                                  std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_wheel_speeds(const WheelSpeeds& w, std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_driver_input(const DriverInput& d, std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_range(const RangeReading& r, std::uint8_t counter) const;
@@ -83,7 +92,8 @@ class SpeedpilotCodec {
   [[nodiscard]] std::optional<RangeReading> decode_range(const CanFrame& f) const;
 
   /// Generic: encode `values` into message `m`, then set COUNTER and CHECKSUM.
-  [[nodiscard]] EncodeResult encode_with_integrity(const Message& m, std::map<std::string, double> values,
+  [[nodiscard]] EncodeResult encode_with_integrity(const Message& m,
+                                                   std::map<std::string, double> values,
                                                    std::uint8_t counter) const;
 
   const Message& accel_request;

@@ -19,8 +19,12 @@ CyclicSender::Slot& CyclicSender::slot(const Message& m) {
   return slots_.back();
 }
 
-CarCanNode::CarCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s, MessageCheckerConfig config)
-    : codec_(codec), bus_(bus), checker_(codec.database(), kVehicleNode, std::move(config)), sender_(bus, start_s) {}
+CarCanNode::CarCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
+                       MessageCheckerConfig config)
+    : codec_(codec),
+      bus_(bus),
+      checker_(codec.database(), kVehicleNode, std::move(config)),
+      sender_(bus, start_s) {}
 
 void CarCanNode::step(double now_s, const CarOutputs& out) {
   while (auto f = bus_.receive()) {
@@ -30,15 +34,23 @@ void CarCanNode::step(double now_s, const CarOutputs& out) {
     keep(heartbeat_, codec_.decode_app_heartbeat(*f));
   }
   const SpeedpilotCodec& c = codec_;
-  sender_.maybe_send(c.vehicle_speed, now_s, [&](std::uint8_t n) { return c.encode_vehicle_speed(out.speed, n); });
-  sender_.maybe_send(c.wheel_speeds, now_s, [&](std::uint8_t n) { return c.encode_wheel_speeds(out.wheels, n); });
-  sender_.maybe_send(c.driver_input, now_s, [&](std::uint8_t n) { return c.encode_driver_input(out.driver, n); });
+  sender_.maybe_send(c.vehicle_speed, now_s,
+                     [&](std::uint8_t n) { return c.encode_vehicle_speed(out.speed, n); });
+  sender_.maybe_send(c.wheel_speeds, now_s,
+                     [&](std::uint8_t n) { return c.encode_wheel_speeds(out.wheels, n); });
+  sender_.maybe_send(c.driver_input, now_s,
+                     [&](std::uint8_t n) { return c.encode_driver_input(out.driver, n); });
   sender_.maybe_send(c.range, now_s, [&](std::uint8_t n) { return c.encode_range(out.range, n); });
-  sender_.maybe_send(c.car_heartbeat, now_s, [&](std::uint8_t n) { return c.encode_car_heartbeat(out.state, n); });
+  sender_.maybe_send(c.car_heartbeat, now_s,
+                     [&](std::uint8_t n) { return c.encode_car_heartbeat(out.state, n); });
 }
 
-AppCanNode::AppCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s, MessageCheckerConfig config)
-    : codec_(codec), bus_(bus), checker_(codec.database(), kAppNode, std::move(config)), sender_(bus, start_s) {}
+AppCanNode::AppCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
+                       MessageCheckerConfig config)
+    : codec_(codec),
+      bus_(bus),
+      checker_(codec.database(), kAppNode, std::move(config)),
+      sender_(bus, start_s) {}
 
 void AppCanNode::step(double now_s, const AppOutputs& out) {
   while (auto f = bus_.receive()) {
@@ -56,7 +68,8 @@ void AppCanNode::step(double now_s, const AppOutputs& out) {
   sender_.maybe_send(c.steer_request, now_s, [&](std::uint8_t n) {
     return c.encode_steer_request(out.steer.curvature_1pm, out.steer.enable, n);
   });
-  sender_.maybe_send(c.app_heartbeat, now_s, [&](std::uint8_t n) { return c.encode_app_heartbeat(out.state, n); });
+  sender_.maybe_send(c.app_heartbeat, now_s,
+                     [&](std::uint8_t n) { return c.encode_app_heartbeat(out.state, n); });
 }
 
 }  // namespace sp::can

@@ -70,7 +70,8 @@ struct AppOutputs {  ///< what speedpilot publishes
 
 class CarCanNode {
  public:
-  CarCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s, MessageCheckerConfig config = {});
+  CarCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
+             MessageCheckerConfig config = {});
   void step(double now_s, const CarOutputs& out);
 
   // Latest frames that passed every check (nullopt until the first one).
@@ -92,7 +93,8 @@ class CarCanNode {
 
 class AppCanNode {
  public:
-  AppCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s, MessageCheckerConfig config = {});
+  AppCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
+             MessageCheckerConfig config = {});
   void step(double now_s, const AppOutputs& out);
 
   [[nodiscard]] const std::optional<VehicleSpeed>& vehicle_speed() const { return speed_; }

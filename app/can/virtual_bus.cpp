@@ -4,7 +4,9 @@
 
 namespace sp::can {
 
-VirtualBusEndpoint::~VirtualBusEndpoint() { bus_.detach(this); }
+VirtualBusEndpoint::~VirtualBusEndpoint() {
+  bus_.detach(this);
+}
 
 bool VirtualBusEndpoint::send(const CanFrame& frame) {
   if (!is_well_formed(frame)) {

@@ -30,16 +30,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double t = 0.0;
   for (std::size_t off = 0; off + 14 <= size; off += 14, t += 0.01) {
     sp::can::CanFrame f;
-    f.id = static_cast<std::uint32_t>(data[off] | data[off + 1] << 8 | data[off + 2] << 16 | data[off + 3] << 24);
+    f.id = static_cast<std::uint32_t>(data[off] | data[off + 1] << 8 | data[off + 2] << 16 |
+                                      data[off + 3] << 24);
     const std::uint8_t flags = data[off + 4];
     if (flags & 0x80) f.id &= 0x7FF;  // bias toward real ids
     f.extended = flags & 1;
     f.rtr = flags & 2;
     f.error_frame = flags & 4;
     f.dlc = data[off + 5];  // may be > 8: must be refused, not read past the array
-    for (int i = 0; i < 8; ++i) f.data[static_cast<std::size_t>(i)] = data[off + 6 + static_cast<std::size_t>(i)];
+    for (int i = 0; i < 8; ++i)
+      f.data[static_cast<std::size_t>(i)] = data[off + 6 + static_cast<std::size_t>(i)];
     (void)checker.check(f, t);
-    if (const auto* m = db.find(f.id & 0x1FFFFFFF, f.extended)) (void)sp::can::decode_message(*m, f);
+    if (const auto* m = db.find(f.id & 0x1FFFFFFF, f.extended))
+      (void)sp::can::decode_message(*m, f);
     (void)codec.decode_vehicle_speed(f);
     (void)codec.decode_driver_input(f);
     (void)codec.decode_accel_request(f);

@@ -16,7 +16,8 @@ TEST(CameraDevice, MissingDeviceIsAConfigurationError) {
     DeviceSource src(c);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/video_speedpilot_none"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/dev/video_speedpilot_none"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,7 +22,8 @@ class CameraVideoFile : public ::testing::Test {
   static constexpr double kFps = 20.0;
 
   void SetUp() override {
-    cv::VideoWriter w(path.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), kFps, cv::Size(64, 48));
+    cv::VideoWriter w(path.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), kFps,
+                      cv::Size(64, 48));
     if (!w.isOpened()) GTEST_SKIP() << "this OpenCV build cannot write MJPG .avi";
     for (int i = 0; i < kFrames; ++i) {
       cv::Mat img(48, 64, CV_8UC3, cv::Scalar(0, 0, 0));

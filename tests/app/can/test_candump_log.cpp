@@ -99,7 +99,8 @@ TEST(CanCandumpLog, Log2ascReadsOurLog) {
   if (std::system("command -v log2asc >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "log2asc (can-utils) not installed";
   }
-  const auto dir = std::filesystem::temp_directory_path() / ("sp_can_log2asc_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sp_can_log2asc_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto log_path = dir / "frames.log";
   const auto asc_path = dir / "frames.asc";

@@ -37,7 +37,8 @@ TEST(CanChecksum, CoversIdAndPayloadButNotTheChecksumByte) {
   }
   // Known value, pinned so that the car side can be implemented from docs/can.md alone:
   // CRC over {A0 00 10 20 30 00}.
-  const std::uint8_t expect = crc8_sae_j1850(std::array<std::uint8_t, 6>{0xA0, 0x00, 0x10, 0x20, 0x30, 0x00});
+  const std::uint8_t expect =
+      crc8_sae_j1850(std::array<std::uint8_t, 6>{0xA0, 0x00, 0x10, 0x20, 0x30, 0x00});
   EXPECT_EQ(c, expect);
 }
 

@@ -130,16 +130,21 @@ TEST(CanDbcParser, RefusesMalformedFilesWithLineAndReason) {
       {"BO_ 1 M: 8 A\n SG_ S : 0|8@2+ (1,0) [0|1] \"\" A\n", 4, "byte order must be 0"},
       {"BO_ 1 M: 8 A\n SG_ S : 0|8@1* (1,0) [0|1] \"\" A\n", 4, "unexpected character"},
       {"BO_ 1 M: 2 A\n SG_ S : 8|16@1+ (1,0) [0|1] \"\" A\n", 4, "exceeds the message's dlc of 2"},
-      {"BO_ 1 M: 2 A\n SG_ S : 7|16@0+ (1,0) [0|1] \"\" A\n SG_ T : 1|1@1+ (1,0) [0|1] \"\" A\n", 5, "overlaps S at bit 1"},
+      {"BO_ 1 M: 2 A\n SG_ S : 7|16@0+ (1,0) [0|1] \"\" A\n SG_ T : 1|1@1+ (1,0) [0|1] \"\" A\n", 5,
+       "overlaps S at bit 1"},
       {"BO_ 1 M: 8 A\n SG_ S : 0|0@1+ (1,0) [0|1] \"\" A\n", 4, "signal length 0 not in 1..64"},
       {"BO_ 1 M: 8 A\n SG_ S : 0|8@1+ (0,0) [0|1] \"\" A\n", 4, "factor must not be 0"},
-      {"BO_ 1 M: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S : 8|8@1+ (1,0) [0|1] \"\" A\n", 5, "duplicate signal M.S"},
+      {"BO_ 1 M: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S : 8|8@1+ (1,0) [0|1] \"\" A\n", 5,
+       "duplicate signal M.S"},
       {"BO_ 1 M: 12 A\n", 3, "CAN FD is not supported"},
       {"BO_ 4096 M: 8 A\n", 3, "exceeds 11 bits"},
       {"BO_ 1 M: 8 A\nBO_ 1 N: 8 A\n", 4, "duplicate message id 1"},
       {"BO_ 1 M: 8 A\n SG_ S m1 : 0|8@1+ (1,0) [0|1] \"\" A\n", 3, "no multiplexer"},
-      {"BO_ 1 M: 8 A\n SG_ X M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S m1M : 8|8@1+ (1,0) [0|1] \"\" A\n", 5, "extended multiplexing"},
-      {"BO_ 1 M: 8 A\n SG_ X q1 : 0|8@1+ (1,0) [0|1] \"\" A\n", 4, "bad multiplexer indicator 'q1'"},
+      {"BO_ 1 M: 8 A\n SG_ X M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S m1M : 8|8@1+ (1,0) [0|1] \"\" "
+       "A\n",
+       5, "extended multiplexing"},
+      {"BO_ 1 M: 8 A\n SG_ X q1 : 0|8@1+ (1,0) [0|1] \"\" A\n", 4,
+       "bad multiplexer indicator 'q1'"},
       {"BO_ 1 M: 8 A\nCM_ BO_ 1 \"text\"\n", 4, "missing ';'"},  // reported at end of file
       {"BO_ 1 M: 8 A\nFOO_ 1;\n", 4, "unknown keyword 'FOO_'"},
       {"SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n", 3, "SG_ outside a BO_"},
@@ -155,8 +160,9 @@ TEST(CanDbcParser, RefusesMalformedFilesWithLineAndReason) {
 }
 
 TEST(CanDbcParser, OverlapIsAWarningOutsideStrictMode) {
-  const std::string text = std::string(kHead) +
-                           "BO_ 1 M: 2 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ ALIAS : 4|4@1+ (1,0) [0|1] \"\" A\n";
+  const std::string text =
+      std::string(kHead) +
+      "BO_ 1 M: 2 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ ALIAS : 4|4@1+ (1,0) [0|1] \"\" A\n";
   const Database db = parse_dbc_string(text, "alias.dbc");
   ASSERT_EQ(db.warnings.size(), 1u);
   EXPECT_EQ(db.warnings[0], "alias.dbc:5: signal M.ALIAS overlaps S at bit 4");
@@ -164,7 +170,8 @@ TEST(CanDbcParser, OverlapIsAWarningOutsideStrictMode) {
 }
 
 TEST(CanDbcParser, DanglingReferencesAreWarnings) {
-  const std::string text = std::string(kHead) + "BO_ 1 M: 8 A\nCM_ SG_ 1 NOPE \"x\";\nVAL_ 7 X 1 \"a\" ;\n";
+  const std::string text =
+      std::string(kHead) + "BO_ 1 M: 8 A\nCM_ SG_ 1 NOPE \"x\";\nVAL_ 7 X 1 \"a\" ;\n";
   const Database db = parse_dbc_string(text, "d.dbc");
   ASSERT_EQ(db.warnings.size(), 2u);
   EXPECT_NE(db.warnings[0].find("d.dbc:4: CM_ refers to unknown signal 1 NOPE"), std::string::npos);

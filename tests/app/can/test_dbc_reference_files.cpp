@@ -18,10 +18,10 @@ Database load_reference(const std::string& name) {
   return load_dbc_file(kDir + name);
 }
 
-#define REQUIRE_REFERENCE(name)                                                                \
-  if (!std::filesystem::exists(kDir + (name))) {                                               \
+#define REQUIRE_REFERENCE(name)                                                                 \
+  if (!std::filesystem::exists(kDir + (name))) {                                                \
     GTEST_SKIP() << "reference DBC " << kDir << (name) << " not available (tests run from the " \
-                 << "repo root with shared/ beside it)";                                       \
+                 << "repo root with shared/ beside it)";                                        \
   }
 
 double decoded(const Message& m, const CanFrame& f, const std::string& signal) {
@@ -79,10 +79,12 @@ TEST(CanDbcReference, ToyotaPriusLoadsAndDecodesAccelCmd) {
   EXPECT_DOUBLE_EQ(decoded(steer, frame_for(steer, {0x00, 0x64}), "STEER_ANGLE"), 150.0);
   // WHEEL_SPEED_FR 7|16@0+ (0.0062,-67.67): raw 0x2AAA = 10922 -> 0.0964 mph.
   const Message& ws = *db.find("WHEEL_SPEEDS");
-  EXPECT_NEAR(decoded(ws, frame_for(ws, {0x2A, 0xAA}), "WHEEL_SPEED_FR"), 10922 * 0.0062 - 67.67, 1e-9);
+  EXPECT_NEAR(decoded(ws, frame_for(ws, {0x2A, 0xAA}), "WHEEL_SPEED_FR"), 10922 * 0.0062 - 67.67,
+              1e-9);
   // Choices and multi-word comments survive.
   EXPECT_EQ(db.find("GEAR_PACKET")->find_signal("GEAR")->choices.at(3), "D");
-  EXPECT_NE(db.find(466, false)->find_signal("CRUISE_STATE")->comment.find("Active state is 8"), std::string::npos);
+  EXPECT_NE(db.find(466, false)->find_signal("CRUISE_STATE")->comment.find("Active state is 8"),
+            std::string::npos);
 }
 
 TEST(CanDbcReference, VwMqbLoadsAndDecodesMultiplexedVin) {
@@ -94,11 +96,14 @@ TEST(CanDbcReference, VwMqbLoadsAndDecodesMultiplexedVin) {
   int overlaps = 0;
   for (const auto& w : db.warnings) {
     overlaps += w.find("overlaps") != std::string::npos;
-    EXPECT_TRUE(w.find("overlaps") != std::string::npos || w.find("CM_ refers to unknown") != std::string::npos) << w;
+    EXPECT_TRUE(w.find("overlaps") != std::string::npos ||
+                w.find("CM_ refers to unknown") != std::string::npos)
+        << w;
   }
   EXPECT_EQ(overlaps, 2);
   EXPECT_NE(std::find(db.warnings.begin(), db.warnings.end(),
-                      kDir + "vw_mqb.dbc:91: signal PLA_01.PLA_Bremsverzoegerung overlaps PLA_Bremsmoment at bit 36"),
+                      kDir + "vw_mqb.dbc:91: signal PLA_01.PLA_Bremsverzoegerung overlaps "
+                             "PLA_Bremsmoment at bit 36"),
             db.warnings.end());
 
   // Extended id: BO_ 2549088277 = 0x80000000 | 0x17F00015.

@@ -28,13 +28,22 @@ TEST(CanDbcText, DumpListsMessagesAndSignals) {
   const Database db = parse_dbc_string(kDbc, "t.dbc");
   const std::string dump = dump_dbc(db);
   EXPECT_NE(dump.find("2 messages"), std::string::npos);
-  EXPECT_NE(dump.find("0x343 ACC_CONTROL  dlc 8  sender ECU  cycle 30 ms"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("0x343 ACC_CONTROL  dlc 8  sender ECU  cycle 30 ms"), std::string::npos)
+      << dump;
   EXPECT_NE(dump.find("comment: acceleration command"), std::string::npos);
-  EXPECT_NE(dump.find("ACCEL_CMD                   7     16  motorola signed   0.001     0         [-20|20]"), std::string::npos) << dump;
+  EXPECT_NE(
+      dump.find(
+          "ACCEL_CMD                   7     16  motorola signed   0.001     0         [-20|20]"),
+      std::string::npos)
+      << dump;
   EXPECT_NE(dump.find("m/s2"), std::string::npos);
   EXPECT_NE(dump.find("values: 0=off, 1=on"), std::string::npos);
   EXPECT_NE(dump.find("0x00000160 EXT  dlc 1  sender GW  extended"), std::string::npos) << dump;
-  EXPECT_NE(dump.find("intel    unsigned 2         0         [0|254]               -           m1    ECU"), std::string::npos) << dump;
+  EXPECT_NE(
+      dump.find(
+          "intel    unsigned 2         0         [0|254]               -           m1    ECU"),
+      std::string::npos)
+      << dump;
   // Sorted by id: standard 0x343 before extended.
   EXPECT_LT(dump.find("ACC_CONTROL"), dump.find("EXT"));
 }
@@ -49,10 +58,15 @@ TEST(CanDbcText, DecodeLogPrintsEveryFrame) {
   std::ostringstream out;
   const DecodeLogStats stats = decode_log(db, log, out);
   const std::string text = out.str();
-  EXPECT_NE(text.find("(0000000001.000000) vcan0 343#FF38010000000000 :: ACC_CONTROL(ACCEL_CMD: -0.200 m/s2, MODE: on)"), std::string::npos) << text;
+  EXPECT_NE(text.find("(0000000001.000000) vcan0 343#FF38010000000000 :: ACC_CONTROL(ACCEL_CMD: "
+                      "-0.200 m/s2, MODE: on)"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find(":: EXT(SEL: 1, A: 2)"), std::string::npos) << text;
   EXPECT_NE(text.find("7FF#00 :: unknown frame id"), std::string::npos) << text;
-  EXPECT_NE(text.find("343#FF38 :: [dlc 2 != 8] ACC_CONTROL(ACCEL_CMD: -0.200 m/s2)"), std::string::npos) << text;
+  EXPECT_NE(text.find("343#FF38 :: [dlc 2 != 8] ACC_CONTROL(ACCEL_CMD: -0.200 m/s2)"),
+            std::string::npos)
+      << text;
   EXPECT_EQ(stats.frames, 4u);
   EXPECT_EQ(stats.decoded, 3u);
   EXPECT_EQ(stats.unknown_id, 1u);

@@ -25,8 +25,8 @@ TEST_F(CanMessageChecker, WatchesWhatTheNodeReceives) {
   EXPECT_NE(h.find("SP_VEHICLE_SPEED"), nullptr);
   EXPECT_NE(h.find("SP_RANGE_SENSOR"), nullptr);
   EXPECT_NE(h.find("SP_CAR_HEARTBEAT"), nullptr);
-  EXPECT_EQ(h.find("SP_ACCEL_REQUEST"), nullptr);  // our own tx
-  EXPECT_TRUE(h.any_timed_out());                  // nothing received yet
+  EXPECT_EQ(h.find("SP_ACCEL_REQUEST"), nullptr);                 // our own tx
+  EXPECT_TRUE(h.any_timed_out());                                 // nothing received yet
   EXPECT_DOUBLE_EQ(h.find("SP_VEHICLE_SPEED")->timeout_s, 0.05);  // 5 x 10 ms
   EXPECT_DOUBLE_EQ(h.find("SP_CAR_HEARTBEAT")->timeout_s, 0.5);   // 5 x 100 ms
 }
@@ -39,9 +39,9 @@ TEST_F(CanMessageChecker, CountsEachKindOfError) {
   CanFrame bad_crc = speed(10.0, 4);  // counter 20 % 16 = 4 expected
   bad_crc.data[0] ^= 0x01;
   EXPECT_EQ(app.check(bad_crc, t), FrameVerdict::kBadChecksum);
-  EXPECT_EQ(app.check(speed(10.0, 4), t), FrameVerdict::kOk);      // checksum failure did not advance
+  EXPECT_EQ(app.check(speed(10.0, 4), t), FrameVerdict::kOk);  // checksum failure did not advance
   EXPECT_EQ(app.check(speed(10.0, 7), t), FrameVerdict::kBadCounter);  // 5, 6 lost
-  EXPECT_EQ(app.check(speed(10.0, 8), t), FrameVerdict::kOk);      // re-synchronised
+  EXPECT_EQ(app.check(speed(10.0, 8), t), FrameVerdict::kOk);          // re-synchronised
   EXPECT_EQ(app.check(speed(10.0, 8), t), FrameVerdict::kBadCounter);  // repeated
   CanFrame short_frame = speed(10.0, 9);
   short_frame.dlc = 3;

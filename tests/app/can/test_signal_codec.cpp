@@ -12,7 +12,8 @@
 namespace sp::can {
 namespace {
 
-Signal make(int start, int length, ByteOrder order, bool is_signed, double factor = 1.0, double offset = 0.0) {
+Signal make(int start, int length, ByteOrder order, bool is_signed, double factor = 1.0,
+            double offset = 0.0) {
   Signal s;
   s.name = "S";
   s.start_bit = start;
@@ -111,10 +112,14 @@ TEST(CanSignalCodec, MultiplexedMessagesEncodeAndDecodeOnlyTheSelectedSignals) {
   EXPECT_DOUBLE_EQ(d1.find("Y")->value, 200);
   EXPECT_EQ(d1.find("X"), nullptr);
 
-  EXPECT_NE(encode_message(m, {{"SEL", 1}, {"X", 1}}).error.find("belongs to multiplexer value 0"), std::string::npos);
-  EXPECT_NE(encode_message(m, {{"X", 1}}).error.find("give its multiplexer SEL"), std::string::npos);
-  EXPECT_NE(encode_message(m, {{"SEL", 0}, {"NOPE", 1}}).error.find("no signal NOPE"), std::string::npos);
-  EXPECT_NE(encode_message(m, {{"SEL", 0}, {"X", std::nan("")}}).error.find("not finite"), std::string::npos);
+  EXPECT_NE(encode_message(m, {{"SEL", 1}, {"X", 1}}).error.find("belongs to multiplexer value 0"),
+            std::string::npos);
+  EXPECT_NE(encode_message(m, {{"X", 1}}).error.find("give its multiplexer SEL"),
+            std::string::npos);
+  EXPECT_NE(encode_message(m, {{"SEL", 0}, {"NOPE", 1}}).error.find("no signal NOPE"),
+            std::string::npos);
+  EXPECT_NE(encode_message(m, {{"SEL", 0}, {"X", std::nan("")}}).error.find("not finite"),
+            std::string::npos);
 }
 
 TEST(CanSignalCodec, ShortFrameDecodesOnlyWhatFitsAndSaysSo) {
@@ -139,11 +144,13 @@ RC_GTEST_PROP(CanSignalCodec, EncodeDecodeRoundTripsAnyLayout, ()) {
   const int start = motorola ? *rc::gen::inRange(0, 64) : lsb_pos;
   const double factor = *rc::gen::element(0.001, 0.01, 0.5, 1.0, 2.5);
   const double offset = *rc::gen::element(0.0, -40.0, 12.5);
-  Signal s = make(start, length, motorola ? ByteOrder::kMotorola : ByteOrder::kIntel, is_signed, factor, offset);
+  Signal s = make(start, length, motorola ? ByteOrder::kMotorola : ByteOrder::kIntel, is_signed,
+                  factor, offset);
   RC_PRE(!motorola || extract_raw(s, full_frame()).has_value());
   const double lo = is_signed ? -std::ldexp(1.0, length - 1) : 0.0;
   const double hi = is_signed ? std::ldexp(1.0, length - 1) - 1 : std::ldexp(1.0, length) - 1;
-  const auto raw_int = static_cast<double>(*rc::gen::inRange<std::int64_t>(static_cast<std::int64_t>(lo), static_cast<std::int64_t>(hi) + 1));
+  const auto raw_int = static_cast<double>(*rc::gen::inRange<std::int64_t>(
+      static_cast<std::int64_t>(lo), static_cast<std::int64_t>(hi) + 1));
   const double physical = raw_int * factor + offset;
   CanFrame f = full_frame();
   f.data.fill(0xA5);  // surrounding bits must survive

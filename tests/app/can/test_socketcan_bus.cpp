@@ -8,10 +8,10 @@
 namespace sp::can {
 namespace {
 
-#define REQUIRE_VCAN0()                                                                         \
-  if (!can_interface_exists("vcan0")) {                                                         \
-    GTEST_SKIP() << "vcan0 not available: needs the vcan kernel module and "                    \
-                    "`ip link add dev vcan0 type vcan && ip link set up vcan0` (root)";          \
+#define REQUIRE_VCAN0()                                                                 \
+  if (!can_interface_exists("vcan0")) {                                                 \
+    GTEST_SKIP() << "vcan0 not available: needs the vcan kernel module and "            \
+                    "`ip link add dev vcan0 type vcan && ip link set up vcan0` (root)"; \
   }
 
 TEST(CanSocketCan, MissingInterfaceIsAConfigurationError) {

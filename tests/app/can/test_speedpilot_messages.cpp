@@ -27,7 +27,8 @@ TEST_F(CanSpeedpilotMessages, DbcIsCleanAndEveryMessageHasCycleCounterAndChecksu
     ASSERT_NE(m.find_signal("COUNTER"), nullptr) << m.name;
     EXPECT_EQ(m.find_signal("COUNTER")->length, 4) << m.name;
     ASSERT_NE(m.find_signal("CHECKSUM"), nullptr) << m.name;
-    EXPECT_EQ(m.find_signal("CHECKSUM")->start_bit, (m.dlc - 1) * 8) << m.name << ": checksum is the last byte";
+    EXPECT_EQ(m.find_signal("CHECKSUM")->start_bit, (m.dlc - 1) * 8)
+        << m.name << ": checksum is the last byte";
   }
   EXPECT_DOUBLE_EQ(*codec.accel_request.cycle_time_s, 0.010);
   EXPECT_DOUBLE_EQ(*codec.app_heartbeat.cycle_time_s, 0.100);
@@ -46,19 +47,23 @@ TEST_F(CanSpeedpilotMessages, TypedRoundTrips) {
 
   const auto steer = codec.decode_steer_request(codec.encode_steer_request(-0.0123, true, 1).frame);
   EXPECT_NEAR(steer->curvature_1pm, -0.0123, 1e-5);
-  EXPECT_EQ(codec.decode_app_heartbeat(codec.encode_app_heartbeat(AppState::kSoftDisable, 2).frame)->state,
+  EXPECT_EQ(codec.decode_app_heartbeat(codec.encode_app_heartbeat(AppState::kSoftDisable, 2).frame)
+                ->state,
             AppState::kSoftDisable);
-  EXPECT_EQ(codec.decode_car_heartbeat(codec.encode_car_heartbeat(DbwState::kOverride, 3).frame)->state,
-            DbwState::kOverride);
+  EXPECT_EQ(
+      codec.decode_car_heartbeat(codec.encode_car_heartbeat(DbwState::kOverride, 3).frame)->state,
+      DbwState::kOverride);
   const auto v = codec.decode_vehicle_speed(codec.encode_vehicle_speed({11.11, true}, 4).frame);
   EXPECT_NEAR(v->speed_mps, 11.11, 0.005);
   EXPECT_TRUE(v->valid);
-  const auto w = codec.decode_wheel_speeds(codec.encode_wheel_speeds({1.0, 2.0, 3.0, 81.0}, 5).frame);
+  const auto w =
+      codec.decode_wheel_speeds(codec.encode_wheel_speeds({1.0, 2.0, 3.0, 81.0}, 5).frame);
   EXPECT_NEAR(w->fl_mps, 1.0, 0.005);
   EXPECT_NEAR(w->fr_mps, 2.0, 0.005);
   EXPECT_NEAR(w->rl_mps, 3.0, 0.005);
   EXPECT_NEAR(w->rr_mps, 81.0, 0.005);
-  const auto d = codec.decode_driver_input(codec.encode_driver_input({true, false, true, false, 42.5, -3.21}, 6).frame);
+  const auto d = codec.decode_driver_input(
+      codec.encode_driver_input({true, false, true, false, 42.5, -3.21}, 6).frame);
   EXPECT_TRUE(d->brake_pressed);
   EXPECT_FALSE(d->gas_pressed);
   EXPECT_TRUE(d->engage_button);
@@ -83,7 +88,8 @@ TEST_F(CanSpeedpilotMessages, EveryEncodedFramePassesTheChecker) {
   MessageChecker car(db, kVehicleNode);
   for (int i = 0; i < 40; ++i) {
     const auto n = static_cast<std::uint8_t>(i);
-    EXPECT_EQ(car.check(codec.encode_accel_request(0.1 * i, true, n).frame, 0.01 * i), FrameVerdict::kOk);
+    EXPECT_EQ(car.check(codec.encode_accel_request(0.1 * i, true, n).frame, 0.01 * i),
+              FrameVerdict::kOk);
   }
   EXPECT_EQ(car.snapshot(0.4).find("SP_ACCEL_REQUEST")->received_ok, 40u);
 }
@@ -94,7 +100,8 @@ TEST(CanSpeedpilotCodec, RefusesADatabaseWithoutOurMessages) {
     SpeedpilotCodec codec(other);
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("SP_ACCEL_REQUEST missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("SP_ACCEL_REQUEST missing"), std::string::npos)
+        << e.what();
   }
 }
 

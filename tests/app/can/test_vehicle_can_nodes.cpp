@@ -26,7 +26,8 @@ struct PointMassCar {
   void step(double dt_s, const CarCanNode& node, const BusHealth& health) {
     const MessageHealth* hb = health.find("SP_APP_HEARTBEAT");
     const MessageHealth* rq = health.find("SP_ACCEL_REQUEST");
-    const bool commanded = node.accel_request() && node.accel_request()->enable && !hb->timed_out && !rq->timed_out;
+    const bool commanded =
+        node.accel_request() && node.accel_request()->enable && !hb->timed_out && !rq->timed_out;
     const double target = commanded ? node.accel_request()->accel_mps2 : kCoast_mps2;
     accel_mps2 += (target - accel_mps2) * dt_s / kLag_s;
     speed_mps = std::max(0.0, speed_mps + accel_mps2 * dt_s);
@@ -92,7 +93,9 @@ TEST_F(CanClosedLoop, ReachesTargetSpeedWithEveryFrameChecked) {
   EXPECT_NEAR(static_cast<double>(h.find("SP_VEHICLE_SPEED")->received_ok), 3000.0, 2.0);
   EXPECT_NEAR(static_cast<double>(h.find("SP_WHEEL_SPEEDS")->received_ok), 1500.0, 2.0);
   EXPECT_NEAR(static_cast<double>(h.find("SP_CAR_HEARTBEAT")->received_ok), 300.0, 2.0);
-  EXPECT_NEAR(static_cast<double>(car_node.health(clock.now_s()).find("SP_APP_HEARTBEAT")->received_ok), 300.0, 2.0);
+  EXPECT_NEAR(
+      static_cast<double>(car_node.health(clock.now_s()).find("SP_APP_HEARTBEAT")->received_ok),
+      300.0, 2.0);
   EXPECT_EQ(car_end->stats().rx_dropped + app_end->stats().rx_dropped, 0u);
   EXPECT_EQ(car_node.encode_failures() + app_node.encode_failures(), 0u);
 }
