@@ -63,7 +63,8 @@ struct BusHealth {
 
 class MessageChecker {
  public:
-  /// Watches every message with a signal received by `rx_node` and not sent by it.
+  /// Watches every message with a signal received by `rx_node` and not sent by it. `db` must
+  /// outlive the checker.
   /// An empty rx_node watches every message. Throws std::invalid_argument on a bad config.
   MessageChecker(const Database& db, const std::string& rx_node, MessageCheckerConfig config = {});
 

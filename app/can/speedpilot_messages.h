@@ -66,7 +66,7 @@ struct RangeReading {
 
 class SpeedpilotCodec {
  public:
-  explicit SpeedpilotCodec(const Database& db);
+  explicit SpeedpilotCodec(const Database& db);  ///< `db` must outlive the codec
 
   [[nodiscard]] const Database& database() const { return db_; }
 
