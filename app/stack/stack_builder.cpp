@@ -1,0 +1,31 @@
+#include "app/stack/stack_builder.h"
+
+#include <stdexcept>
+
+#include "app/stack/oracle_policy.h"
+#include "track_sim/rng.h"
+
+namespace sp::app {
+
+bool net_policy_built() { return false; }
+
+StackParts make_parts(const sim::Track& track, const StackOptions& options) {
+  StackParts parts;
+  ChaseMapCameraConfig cam;
+  cam.seed = sim::mix_seed(options.seed, 0xCA3E7Aull);
+  parts.camera = std::make_unique<ChaseMapCamera>(track, cam);
+  parts.op = options.op;
+  const sim::DriverStyle& style = sim::driver_style(options.style);
+  if (options.policy == "oracle") {
+    parts.speed = std::make_unique<OracleSpeedPolicy>(track, style);
+    parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
+  } else if (options.policy == "net") {
+    throw std::runtime_error("--policy net: this build has no networks (configure with "
+                             "-DSPEEDPILOT_BUILD_NETS=ON once nets/ ships its predictor and models)");
+  } else {
+    throw std::invalid_argument("unknown policy '" + options.policy + "' (net or oracle)");
+  }
+  return parts;
+}
+
+}  // namespace sp::app
