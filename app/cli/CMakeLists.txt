@@ -1,3 +1,9 @@
 # The speedpilot executable: sub-commands as wiring over the libraries.
-add_executable(speedpilot main.cpp asset_path.cpp cmd_sim.cpp cmd_track.cpp)
-target_link_libraries(speedpilot PRIVATE sp::track_sim CLI11::CLI11 ${OpenCV_LIBS} speedpilot_warnings)
+add_executable(speedpilot main.cpp asset_path.cpp cmd_sim.cpp cmd_track.cpp cmd_can.cpp)
+target_link_libraries(speedpilot PRIVATE sp::track_sim sp::can CLI11::CLI11 ${OpenCV_LIBS} speedpilot_warnings)
+# record / import / dataset: need sp::dataset (built with nets/, see app/recording).
+if(SPEEDPILOT_BUILD_NETS)
+  target_sources(speedpilot PRIVATE cmd_record.cpp cmd_import.cpp cmd_dataset.cpp)
+  target_link_libraries(speedpilot PRIVATE sp::recording)
+  target_compile_definitions(speedpilot PRIVATE SPEEDPILOT_HAS_RECORDING=1)
+endif()

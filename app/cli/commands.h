@@ -9,6 +9,10 @@ namespace sp::app {
 
 void register_sim(CLI::App& app);
 void register_track(CLI::App& app);
+void register_can(CLI::App& app);
+void register_record(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
+void register_import(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
+void register_dataset(CLI::App& app);  // needs SPEEDPILOT_HAS_RECORDING
 
 /// Repository-relative default asset paths, resolved against SPEEDPILOT_ROOT or the
 /// executable's location so that `build/bin/speedpilot` works from any directory.

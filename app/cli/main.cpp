@@ -12,6 +12,12 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Show help for every command");
   sp::app::register_sim(app);
   sp::app::register_track(app);
+  sp::app::register_can(app);
+#ifdef SPEEDPILOT_HAS_RECORDING
+  sp::app::register_record(app);
+  sp::app::register_import(app);
+  sp::app::register_dataset(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
