@@ -1,0 +1,76 @@
+// `speedpilot record`: the expert drives randomized laps; frames + labels become a dataset.
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "app/cli/commands.h"
+#include "app/recording/recorder.h"
+
+namespace sp::app {
+namespace {
+
+struct RecordArgs {
+  int laps = 20;
+  unsigned long long seed = 1;
+  std::string track;
+  std::string styles = "calm,normal,sporty";
+  bool no_appearance_random = false;
+  bool no_lateral_aug = false;
+  std::string out;
+};
+
+std::vector<std::string> split_csv(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void run_record(const RecordArgs& a) {
+  const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
+  const sim::Track track = sim::Track::load(track_file);
+  rec::RecordOptions o;
+  o.laps = a.laps;
+  o.seed = a.seed;
+  o.styles = split_csv(a.styles);
+  o.randomize_appearance = !a.no_appearance_random;
+  o.lateral_aug = !a.no_lateral_aug;
+  o.track_file = track_file;
+  if (const std::string e = o.validate(); !e.empty()) throw std::invalid_argument(e);
+  // Wall time is read here, at the edge, for the progress line only; the recording itself is
+  // a function of the seed.
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  o.on_progress = [&](const rec::RecordProgress& p) {
+    const double e = elapsed();
+    const double eta = p.lap > 0 ? e / p.lap * (p.laps - p.lap) : 0.0;
+    std::fprintf(stderr, "\r  lap %d/%d  %zu frames  sim %.0f s  elapsed %.0f s  ETA %.0f s   ", p.lap, p.laps, p.frames,
+                 p.sim_time_s, e, eta);
+    if (p.lap == p.laps) std::fprintf(stderr, "\n");
+  };
+  std::printf("record: track %s, %d laps, seed %llu, styles %s, appearance %s, lateral aug %s -> %s\n",
+              track.name().c_str(), a.laps, a.seed, a.styles.c_str(), o.randomize_appearance ? "random" : "neutral",
+              o.lateral_aug ? "on" : "off", a.out.c_str());
+  const rec::RecordSummary s = rec::record_dataset(track, a.out, o);
+  std::printf("summary: id %s\n  %d/%d laps valid, %zu sequences, %zu frames (%zu lateral_aug), %.0f s simulated in %.1f s\n",
+              s.id.c_str(), s.laps_valid, s.laps, s.sequences, s.frames, s.lateral_frames, s.sim_time_s, elapsed());
+  for (const auto& [cause, n] : s.stops_by_cause) std::printf("  stops behind %s: %d\n", cause.c_str(), n);
+}
+
+}  // namespace
+
+void register_record(CLI::App& app) {
+  auto args = std::make_shared<RecordArgs>();
+  CLI::App* cmd = app.add_subcommand("record", "Record a dataset: the expert drives randomized laps under the camera");
+  cmd->add_option("--laps", args->laps, "Number of laps")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Scenario and appearance seed")->capture_default_str();
+  cmd->add_option("--track", args->track, "Track file (default: assets/tracks/test_track.yaml)");
+  cmd->add_option("--styles", args->styles, "Driver styles, cycled per lap")->capture_default_str();
+  cmd->add_flag("--no-appearance-random", args->no_appearance_random, "Clear noon, no noise, no jitter");
+  cmd->add_flag("--no-lateral-aug", args->no_lateral_aug, "Do not record lateral_aug frames");
+  cmd->add_option("--out", args->out, "Output dataset directory (must not hold a dataset)")->required();
+  cmd->callback([args] { run_record(*args); });
+}
+
+}  // namespace sp::app

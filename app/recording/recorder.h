@@ -1,0 +1,66 @@
+// `speedpilot record`: the expert drives randomized laps (SimSession + ExpertDriver), the
+// forward camera renders every 5th physics step (20 Hz at 100 Hz), and frames with their labels
+// go to a DatasetWriter. Each lap gets its own appearance seed mix_seed(seed, lap) and the next
+// driver style of `styles`. label_speed_mps is the measured speed 0.5 s later (a look-ahead
+// queue, not a guess), held at the end of the recording.
+//
+// Lateral augmentation (kind "lateral_aug"): `lateral_aug_per_s` times a second the camera also
+// renders from the pose shifted by +-[0.5, 1] m and rotated by +-[3, 6] deg, labelled with the
+// pure-pursuit curvature that brings the car back to the lane from there (the expert's own
+// look-ahead law, lateral_correction_curvature()).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/vehicle_state.h"
+#include "track_sim/track.h"
+
+namespace sp::rec {
+
+struct RecordProgress {
+  int lap = 0;          ///< laps finished
+  int laps = 0;         ///< laps wanted
+  std::size_t frames = 0;
+  double sim_time_s = 0.0;
+};
+
+struct RecordOptions {
+  int laps = 20;
+  std::uint64_t seed = 1;
+  std::vector<std::string> styles{"calm", "normal", "sporty"};
+  bool randomize_appearance = true;
+  bool lateral_aug = true;
+  double lateral_aug_per_s = 2.0;
+  double camera_rate_hz = 20.0;
+  double label_horizon_s = 0.5;
+  std::string track_file;   ///< for the dataset id and metadata
+  std::function<void(const RecordProgress&)> on_progress;
+
+  [[nodiscard]] std::string validate() const;
+};
+
+struct RecordSummary {
+  int laps = 0;
+  int laps_valid = 0;
+  std::size_t sequences = 0;
+  std::size_t frames = 0;
+  std::size_t lateral_frames = 0;
+  std::map<std::string, int> stops_by_cause;
+  double sim_time_s = 0.0;
+  std::string id;
+};
+
+/// Records into out_dir (which must not hold a dataset yet).
+RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir, const RecordOptions& options);
+
+/// Pure pursuit from `pose` to the driven lane at the expert's look-ahead (2.5 + 0.35 v, 3..8 m).
+double lateral_correction_curvature(const sim::Track& track, const Pose2& pose, double s_m, double speed_mps);
+
+/// "sim-<track>-seed<S>-laps<N>-<8 hex of the options>".
+std::string dataset_id(const std::string& track_name, const RecordOptions& options);
+
+}  // namespace sp::rec
