@@ -1,0 +1,14 @@
+# speedpilot_faults (sp::faults, namespace sp::app): the closed loop over CAN without the
+# networks (expert perception, operator model, drive-by-wire gateway) and the fault-injection
+# harness that runs the closed-loop fault matrix (docs/fault_matrix.md).
+add_library(speedpilot_faults
+  app_side.cpp
+  can_loop.cpp
+  car_side.cpp
+  expert_perception.cpp
+  faulty_bus.cpp
+  sim_operator.cpp)
+add_library(sp::faults ALIAS speedpilot_faults)
+target_link_libraries(speedpilot_faults
+  PUBLIC sp::common sp::can sp::supervisor sp::controllers sp::track_sim
+  PRIVATE speedpilot_warnings)
