@@ -3,7 +3,10 @@
 # policies talk to nets/ through its torch-free predictor headers.
 add_library(speedpilot_stack
   control_core.cpp
+  comfort.cpp
   driving_stack.cpp
+  endurance.cpp
+  forward_camera.cpp
   lap_events.cpp
   operator.cpp
   operator_script.cpp
@@ -15,6 +18,6 @@ add_library(speedpilot_stack
 )
 target_link_libraries(speedpilot_stack
   PUBLIC sp::common sp::bt sp::supervisor sp::controllers sp::track_sim ${OpenCV_LIBS}
-  PRIVATE speedpilot_warnings)
+  PRIVATE nlohmann_json::nlohmann_json speedpilot_warnings)
 target_include_directories(speedpilot_stack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 add_library(sp::stack ALIAS speedpilot_stack)

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "app/stack/forward_camera.h"
 #include "app/stack/oracle_policy.h"
 #include "track_sim/rng.h"
 
@@ -11,9 +12,16 @@ bool net_policy_built() { return false; }
 
 StackParts make_parts(const sim::Track& track, const StackOptions& options) {
   StackParts parts;
-  ChaseMapCameraConfig cam;
-  cam.seed = sim::mix_seed(options.seed, 0xCA3E7Aull);
-  parts.camera = std::make_unique<ChaseMapCamera>(track, cam);
+  const std::uint64_t camera_seed = sim::mix_seed(options.seed, 0xCA3E7Aull);
+  if (options.camera == "forward") {
+    parts.camera = std::make_unique<ForwardCamera>(track, camera_seed);
+  } else if (options.camera == "chase") {
+    ChaseMapCameraConfig cam;
+    cam.seed = camera_seed;
+    parts.camera = std::make_unique<ChaseMapCamera>(track, cam);
+  } else {
+    throw std::invalid_argument("unknown camera '" + options.camera + "' (forward or chase)");
+  }
   parts.op = options.op;
   const sim::DriverStyle& style = sim::driver_style(options.style);
   if (options.policy == "oracle") {

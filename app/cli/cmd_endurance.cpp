@@ -1,0 +1,140 @@
+// `speedpilot endurance`: the full stack over randomized laps; lap table, JSON, plots; exit
+// non-zero when any lap fails.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/cli/commands.h"
+#include "app/report/figure.h"
+#include "app/runlog/run_log.h"
+#include "app/stack/endurance.h"
+#include "common/units.h"
+
+namespace sp::app {
+namespace {
+
+struct EnduranceArgs {
+  int laps = 10;
+  unsigned long long seed = 1;
+  std::string track;
+  std::string policy = "net";
+  bool no_lateral_net = false;
+  std::string json;
+  std::string plots;
+  std::string log;
+  std::string camera = "forward";
+};
+
+void write_plots(const EnduranceResult& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  // Speed vs arc length: every lap (thin) against the expert's (dashed), first 6 laps.
+  report::Figure fig(1, 1, 1400, 600);
+  fig.title("Speed vs arc length: stack (" + r.policy + ") vs expert");
+  report::Panel& p = fig.panel(0, 0).xlabel("s [m]").ylabel("v [kph]");
+  const std::size_t shown = std::min<std::size_t>(r.laps.size(), 6);
+  for (std::size_t k = 0; k < shown; ++k) {
+    const LapMetrics& m = r.laps[k];
+    std::vector<double> s, v, ve;
+    for (std::size_t i = 0; i < m.speed_by_s_mps.size(); ++i) {
+      s.push_back(static_cast<double>(i));
+      v.push_back(mps_to_kph(m.speed_by_s_mps[i]));
+      ve.push_back(mps_to_kph(m.expert_by_s_mps[i]));
+    }
+    const report::Color c = report::palette(k);
+    p.line(s, ve, k == 0 ? "expert" : "", c, report::LineStyle::kDashed, 1);
+    p.line(s, v, "lap " + std::to_string(m.record.index), c, report::LineStyle::kSolid, 2);
+  }
+  fig.save(dir + "/speed_vs_s.png");
+  // Lap times vs the expert's.
+  report::Figure ft(1, 1, 1000, 450);
+  ft.title("Lap time");
+  std::vector<double> lap, t, te;
+  for (const LapMetrics& m : r.laps) {
+    lap.push_back(m.record.index);
+    t.push_back(m.record.time_s());
+    te.push_back(m.expert_time_s);
+  }
+  ft.panel(0, 0).xlabel("lap").ylabel("t [s]").line(lap, te, "expert", report::kGray, report::LineStyle::kDashed)
+      .line(lap, t, r.policy);
+  ft.save(dir + "/lap_times.png");
+}
+
+int run(const EnduranceArgs& a) {
+  const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
+  const sim::Track track = sim::Track::load(track_file);
+  EnduranceOptions opt;
+  opt.laps = a.laps;
+  opt.seed = a.seed;
+  opt.stack.policy = a.policy;
+  opt.stack.lateral_net = !a.no_lateral_net;
+  opt.stack.seed = a.seed;
+  opt.stack.camera = a.camera;
+  opt.stack.models_dir = asset_path("assets/models");
+  opt.stack.op.expert_longitudinal = true;  // the safety driver drives when the system does not
+  opt.stack.op.auto_engage_after_s = 1.0;   // ... and re-engages after 1 s
+  opt.config.tree_file = asset_path(opt.config.tree_file);
+  opt.config.speed_controller_file = asset_path(opt.config.speed_controller_file);
+  std::unique_ptr<runlog::RunLogWriter> log;
+  if (!a.log.empty()) {
+    runlog::RunLogHeader h;
+    h.track = track.name();
+    h.seed = a.seed;
+    h.policy = a.policy;
+    log = std::make_unique<runlog::RunLogWriter>(a.log, h);
+    opt.observer = [&](const TickRecord& r) { log->write(r); };
+  }
+  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s, camera %s\n", track.name().c_str(), a.laps,
+              a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "", a.camera.c_str());
+  opt.on_lap = [](int done, int total, const sim::LapRecord& l) {
+    std::fprintf(stderr, "\r  lap %d/%d  %.1f s  %s   ", done, total, l.time_s(), l.valid() ? "ok" : "FAIL");
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+  const EnduranceResult r = run_endurance(track, opt);
+  std::printf("%s", endurance_table(r).c_str());
+  using K = sim::LapEvent::Kind;
+  std::printf("summary: %d laps completed, %d failed, collisions %d, off-track %d, barrier violations %d, "
+              "interventions %d, emergency brakes %d, takeovers %d\n",
+              r.run.laps_completed(), r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack),
+              r.run.count(K::BarrierViolation), r.run.count(K::Intervention), r.run.count(K::EmergencyBrake),
+              r.run.count(K::Takeover));
+  std::printf("comfort: accel %.2f .. %.2f m/s^2 outside emergencies, filtered jerk p99 %.2f m/s^3; "
+              "lap time %.1f%% of the expert's\n",
+              r.accel_min_mps2, r.accel_max_mps2, r.jerk_p99_mps3, 100.0 * r.lap_time_ratio);
+  if (!a.json.empty()) {
+    std::ofstream out(a.json);
+    if (!out) throw std::runtime_error("cannot write " + a.json);
+    out << endurance_json(r, track, a.seed) << "\n";
+    std::printf("json: %s\n", a.json.c_str());
+  }
+  if (!a.plots.empty()) {
+    write_plots(r, a.plots);
+    std::printf("plots: %s/speed_vs_s.png, %s/lap_times.png\n", a.plots.c_str(), a.plots.c_str());
+  }
+  return r.run.laps_failed() == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void register_endurance(CLI::App& app) {
+  auto a = std::make_shared<EnduranceArgs>();
+  CLI::App* cmd = app.add_subcommand("endurance", "Run the full stack over randomized laps; fail on any failed lap");
+  cmd->add_option("--laps", a->laps, "Number of laps")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Run seed (per-lap scenarios and appearance derive from it)")->capture_default_str();
+  cmd->add_option("--track", a->track, "Track file (default: assets/tracks/test_track.yaml)");
+  cmd->add_option("--policy", a->policy, "net (shipped models) or oracle (privileged expert)")
+      ->check(CLI::IsMember({"net", "oracle"}))->capture_default_str();
+  cmd->add_flag("--no-lateral-net", a->no_lateral_net, "Steer with the oracle instead of LateralNet");
+  cmd->add_option("--camera", a->camera, "forward (renderer) or chase (top-down view)")
+      ->check(CLI::IsMember({"forward", "chase"}))->capture_default_str();
+  cmd->add_option("--json", a->json, "Write the summary JSON");
+  cmd->add_option("--plots", a->plots, "Write speed-vs-s and lap-time plots into this folder");
+  cmd->add_option("--log", a->log, "Write the run log (JSON lines, see docs/demo.md)");
+  cmd->callback([a] {
+    const int rc = run(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace sp::app
