@@ -13,6 +13,10 @@ void register_can(CLI::App& app);
 void register_record(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
 void register_import(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
 void register_dataset(CLI::App& app);  // needs SPEEDPILOT_HAS_RECORDING
+void register_demo(CLI::App& app);
+void register_endurance(CLI::App& app);
+void register_replay(CLI::App& app);
+void register_tree(CLI::App& app);
 
 /// Repository-relative default asset paths, resolved against SPEEDPILOT_ROOT or the
 /// executable's location so that `build/bin/speedpilot` works from any directory.

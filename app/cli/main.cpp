@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   sp::app::register_sim(app);
   sp::app::register_track(app);
   sp::app::register_can(app);
+  sp::app::register_demo(app);
+  sp::app::register_endurance(app);
+  sp::app::register_replay(app);
+  sp::app::register_tree(app);
 #ifdef SPEEDPILOT_HAS_RECORDING
   sp::app::register_record(app);
   sp::app::register_import(app);
