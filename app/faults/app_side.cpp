@@ -70,8 +70,21 @@ sup::SupervisorInput AppSide::build_input(double t_s, double dt_s, const AppInpu
   return in;
 }
 
+namespace {
+
+bool perception_fault(const sup::FaultSet& f) {
+  using sup::Fault;
+  for (Fault x : {Fault::kCameraStale, Fault::kCameraFrozen, Fault::kCameraRateLow,
+                  Fault::kCameraStampInvalid, Fault::kLateralNetNonFinite,
+                  Fault::kLateralNetOutOfRange, Fault::kLateralNetLate})
+    if (f.test(x)) return true;
+  return false;
+}
+
+}  // namespace
+
 ActuatorCommand AppSide::control(const sup::SupervisorDecision& d, double speed_mps,
-                                 double dt_s) {
+                                 double dt_s, double map_follow_curvature_1pm) {
   ActuatorCommand proposed;
   const double v = std::isfinite(speed_mps) ? speed_mps : 0.0;
   if (d.longitudinal_active) {
@@ -82,9 +95,10 @@ ActuatorCommand AppSide::control(const sup::SupervisorDecision& d, double speed_
     speed_.reset(0.0);
   }
   if (d.lateral_active) {
+    const double request =
+        perception_fault(d.faults) ? map_follow_curvature_1pm : d.target_curvature_1pm;
     proposed.curvature_1pm =
-        ctl::limit_curvature(curvature_limits_, curvature_state_, d.target_curvature_1pm, v, dt_s)
-            .curvature_1pm;
+        ctl::limit_curvature(curvature_limits_, curvature_state_, request, v, dt_s).curvature_1pm;
   } else {
     proposed.curvature_1pm = curvature_state_.curvature_1pm;
   }
@@ -104,7 +118,8 @@ const AppTick& AppSide::step(double t_s, double dt_s, const AppInputs& inputs,
   tick_.input = build_input(t_s, dt_s, inputs);
   if (hook) hook(tick_.input);
   tick_.decision = supervisor_.step(tick_.input);
-  tick_.proposed = control(tick_.decision, tick_.input.vehicle.speed_mps, dt_s);
+  tick_.proposed = control(tick_.decision, tick_.input.vehicle.speed_mps, dt_s,
+                           inputs.map_follow_curvature_1pm);
   tick_.command = supervisor_.gate(tick_.decision, tick_.proposed);
   return tick_;
 }

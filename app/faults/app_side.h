@@ -7,7 +7,11 @@
 // MessageChecker health = bus health) -> optional fault hook edits the input -> Supervisor::step
 // -> controllers on the decision (SpeedController while longitudinal is active, reset when
 // not; limit_curvature while lateral is active) -> Supervisor::gate -> requests enabled per
-// axis as the decision says, app heartbeat carries the state. AppCanNode drains and sends in
+// axis as the decision says, app heartbeat carries the state.
+// Lateral fallback: while a perception fault is active (camera_*, lateral_net_*) the lateral
+// proposal follows the map path (AppInputs::map_follow_curvature_1pm) instead of the held
+// network curvature: holding one curvature through the 3 s takeover countdown drives an arc
+// off the lane in the chicane (the fault matrix found it). The gate still bounds it. AppCanNode drains and sends in
 // one call, so the requests decided on tick k leave with tick k + 1's call (20 ms from the
 // speed frame to the car executing the request, with CarSide's one tick).
 //
@@ -30,6 +34,8 @@ struct AppInputs {
   PerceptionSample perception;
   double zone_speed_cap_mps = sup::kNoZoneCap_mps;
   double path_curvature_1pm = 0.0;  ///< largest |curvature| over the preview ahead
+  /// Lateral fallback: the curvature a map path follower asks for at the localised pose.
+  double map_follow_curvature_1pm = 0.0;
 };
 
 struct AppTick {
@@ -61,7 +67,8 @@ class AppSide {
 
  private:
   sup::SupervisorInput build_input(double t_s, double dt_s, const AppInputs& inputs) const;
-  ActuatorCommand control(const sup::SupervisorDecision& d, double speed_mps, double dt_s);
+  ActuatorCommand control(const sup::SupervisorDecision& d, double speed_mps, double dt_s,
+                          double map_follow_curvature_1pm);
 
   can::AppCanNode node_;
   sup::Supervisor supervisor_;

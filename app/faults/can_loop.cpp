@@ -83,6 +83,8 @@ const LoopTick& CanLoop::tick() {
   // Map + localisation: the app knows where it is on the track it drives.
   inputs.zone_speed_cap_mps = track_.speed_limit_mps(truth.ego_s_m);
   inputs.path_curvature_1pm = preview_curvature_1pm(truth.ego_s_m, truth.ego.speed_mps);
+  // The expert's path follower runs on the same localised pose: the map lateral fallback.
+  inputs.map_follow_curvature_1pm = expert_cmd.curvature_1pm;
 
   const bool system_active = tick_.actuation.accel_by_app || tick_.actuation.steer_by_app;
   tick_.t_s = t;

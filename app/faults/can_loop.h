@@ -67,6 +67,7 @@ class CanLoop {
   void set_input_hook(AppSide::InputHook hook) { hook_ = std::move(hook); }
   [[nodiscard]] CarSensorFaults& car_faults() { return car_faults_; }
   [[nodiscard]] FaultyBus& app_rx() { return *app_rx_; }
+  [[nodiscard]] SimOperator& operator_model() { return operator_; }
   /// Sees every frame put on the bus, with the tick's time.
   void set_tap(std::function<void(double t_s, const can::CanFrame&)> tap);
 

@@ -3,8 +3,8 @@
 //
 //   drop(id)            frames with this id are lost (message loss, heartbeat loss)
 //   skip_counter(id)    on every other frame of this id the rolling counter jumps by 2 and the
-//                       checksum is recomputed, so only the counter check fails, on every
-//                       frame (bad counters)
+//                       checksum is recomputed, so only the counter check fails, on most
+//                       frames (bad counters)
 // Faults apply while enabled (set_active); send() and everything else pass through.
 //
 // Contract: never throws; frames of other ids are untouched. The inner bus must outlive it.

@@ -53,6 +53,8 @@ class SimOperator {
   OperatorOutput step(double t_s, double speed_mps, bool system_active,
                       const ActuatorCommand& expert);
 
+  /// Schedules (or replaces) the scripted override, e.g. at a run-time chosen instant.
+  void set_script(const ScriptedOverride& script) { script_ = script; }
   [[nodiscard]] const std::optional<ScriptedOverride>& script() const { return script_; }
 
  private:

@@ -1,0 +1,39 @@
+// The closed-loop fault matrix: every case of kFaultCases over several seeds, summarised per
+// case, and written as the markdown table of docs/fault_matrix.md.
+//
+// Contract: deterministic (same track, seeds and options -> same table). The report is
+// generated from the runs, never edited by hand: `speedpilot_fault_matrix --out FILE`.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "app/faults/fault_run.h"
+
+namespace sp::app {
+
+struct FaultCaseSummary {
+  FaultCaseId id = FaultCaseId::kCameraFreeze;
+  std::vector<FaultRunResult> runs;
+
+  [[nodiscard]] int passed() const;
+  [[nodiscard]] std::optional<double> max_reaction_s() const;
+  [[nodiscard]] std::optional<double> max_safe_s() const;
+  /// The safe-state bound of the run that reached its safe state last (the table's pair).
+  [[nodiscard]] double bound_of_slowest_safe_s() const;
+  [[nodiscard]] double max_decel_mps2() const;    ///< most negative
+  [[nodiscard]] double max_jerk_mps3() const;
+  [[nodiscard]] int collisions() const;
+};
+
+/// Seeds 1..n_seeds for every case.
+[[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track,
+                                                             int n_seeds,
+                                                             const FaultRunOptions& options = {});
+
+/// The markdown page: how the matrix runs, then one row per case.
+void write_fault_matrix_markdown(std::ostream& out, const std::vector<FaultCaseSummary>& matrix,
+                                 int n_seeds);
+
+}  // namespace sp::app
