@@ -1,1 +1,36 @@
+# nets/: SpeedNet (vanilla / LSTM / LSTM+Lp) and LateralNet in LibTorch, their model files, the
+# trainer, the evaluator and VisualBackProp. Torch stays inside this folder: the app talks to the
+# torch-free headers (predictor.h, trainer.h, evaluator.h, model_card.h).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dataset/CMakeLists.txt)
+  add_subdirectory(dataset)
+endif()
 
+# GLOBAL: the tests and benchmarks link the imported torch targets from other directories.
+find_package(Torch REQUIRED GLOBAL)
+
+add_library(speedpilot_nets
+  net_spec.cpp
+  conv_stack.cpp
+  speed_net.cpp
+  lateral_net.cpp
+  net_factory.cpp
+  preprocess.cpp
+  loss.cpp
+  model_card.cpp
+  model_io.cpp
+  visual_backprop.cpp
+  predictor.cpp
+  metrics.cpp
+  train_step.cpp
+  sequence_predict.cpp
+  training_set.cpp
+  train_log.cpp
+  trainer.cpp
+  evaluator.cpp)
+target_link_libraries(speedpilot_nets
+  PUBLIC sp::common sp::dataset ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
+  PRIVATE sp::report speedpilot_warnings)
+target_include_directories(speedpilot_nets SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})
+add_library(sp::nets ALIAS speedpilot_nets)
+# torch/torch.h costs ~15 s per translation unit: one precompiled header, reused by the tests.
+target_precompile_headers(speedpilot_nets PRIVATE <torch/torch.h>)

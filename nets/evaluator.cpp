@@ -1,0 +1,133 @@
+#include "nets/evaluator.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "nets/dataset/dataset.h"
+#include "nets/metrics.h"
+#include "nets/model_io.h"
+#include "nets/sequence_predict.h"
+
+namespace sp::nets {
+namespace {
+
+struct Acc {
+  MaeAccumulator mae, accel, f2f;
+  ErrorStats stats() const { return {mae.count(), mae.mean(), accel.mean(), f2f.mean()}; }
+};
+
+std::vector<std::string> situations_of(const data::FrameLabel& l, const EvalOptions& opt) {
+  std::vector<std::string> s{"all"};
+  if (l.stop_cause == "barrier" && std::isfinite(l.stop_dist_m) && l.stop_dist_m >= 0.0 &&
+      l.stop_dist_m <= opt.approach_barrier_m && l.speed_mps >= 0.1)
+    s.emplace_back("approach_barrier");
+  if (l.speed_mps < 0.1) s.emplace_back("stopped");
+  const double k = opt.track_curvature_1pm ? opt.track_curvature_1pm(l.s_m) : l.curvature_1pm;
+  if (std::abs(k) > 0.05) s.emplace_back("turn");
+  for (const auto& [a, b] : opt.chicane_s_m)
+    if (l.s_m >= a && l.s_m <= b) s.emplace_back("chicane");
+  return s;
+}
+
+}  // namespace
+
+std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,
+                                const EvalOptions& opt, std::ostream& progress) {
+  torch::set_num_threads(opt.threads);
+  std::vector<data::Dataset> sets;
+  for (const auto& d : data_dirs) sets.push_back(data::Dataset::open(d));
+  std::vector<ModelEval> out;
+  for (std::size_t mi = 0; mi < models.size(); ++mi) {
+    LoadedModel m = load_model(models[mi]);
+    const bool speed = is_speed(m.card.net.arch);
+    ModelEval ev{model_stem(models[mi]), to_string(m.card.net.arch), speed, {}, {}};
+    std::map<std::string, std::map<std::string, Acc>> acc;
+    for (const auto& ds : sets) {
+      const double dt_s = 1.0 / ds.meta().camera.rate_hz;
+      for (std::size_t s = 0; s < ds.size(); ++s) {
+        if (ds.info(s).kind != "drive") continue;
+        const auto& labels = ds.labels(s);
+        progress << "\reval " << to_string(m.card.net.arch) << " " << ds.id() << " " << ds.info(s).name << " ("
+                 << labels.size() << " frames)   " << std::flush;
+        auto pred = predict_frames(m.net, m.card, [&](std::size_t k) { return ds.frame(s, k); }, labels.size());
+        std::vector<double> label;
+        for (const auto& l : labels) label.push_back(speed ? l.label_speed_mps : l.curvature_1pm);
+        if (opt.on_sequence) opt.on_sequence(mi, ds.id(), ds.info(s).name, label, pred);
+        std::vector<double> ap, al, fp, fl;
+        if (speed) ap = central_accel(pred, dt_s), al = central_accel(label, dt_s), fp = frame_accel(pred, dt_s),
+                   fl = frame_accel(label, dt_s);
+        for (std::size_t k = 0; k < labels.size(); ++k)
+          for (const auto& sit : situations_of(labels[k], opt))
+            for (Acc* a : {&acc[ds.id()][sit], &acc["*"][sit]}) {
+              a->mae.add(pred[k] * (speed ? kMpsToKph : 1.0), label[k] * (speed ? kMpsToKph : 1.0));
+              if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
+            }
+      }
+    }
+    for (auto& [id, sits] : acc)
+      for (auto& [sit, a] : sits) (id == "*" ? ev.overall[sit] : ev.by_dataset[id][sit]) = a.stats();
+    out.push_back(std::move(ev));
+  }
+  progress << "\n";
+  return out;
+}
+
+std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem) {
+  const std::vector<std::string> sits{"all", "approach_barrier", "stopped", "turn", "chicane"};
+  std::string md = "| model | situation | frames | speed MAE [kph] | accel MAE 1 s [m/s²] | accel MAE frame-to-frame [m/s²] |\n"
+                   "|---|---|---:|---:|---:|---:|\n";
+  std::string csv = "model,arch,situation,frames,speed_mae_kph,accel_mae_mps2,accel_f2f_mae_mps2\n";
+  std::vector<std::vector<std::string>> rows;
+  char buf[256];
+  for (const auto& e : evals) {
+    if (!e.speed) continue;
+    for (const auto& sit : sits) {
+      auto it = e.overall.find(sit);
+      if (it == e.overall.end()) continue;
+      const ErrorStats& s = it->second;
+      std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %.2f | %.3f | %.3f |\n", e.arch.c_str(), sit.c_str(), s.frames,
+                    s.mae, s.accel_mae_mps2, s.accel_f2f_mae_mps2);
+      md += buf;
+      std::snprintf(buf, sizeof buf, "%s,%s,%s,%zu,%.4f,%.5f,%.5f\n", e.model.c_str(), e.arch.c_str(), sit.c_str(),
+                    s.frames, s.mae, s.accel_mae_mps2, s.accel_f2f_mae_mps2);
+      csv += buf;
+      char a[32], b[32], c[32];
+      std::snprintf(a, sizeof a, "%.2f", s.mae);
+      std::snprintf(b, sizeof b, "%.3f", s.accel_mae_mps2);
+      std::snprintf(c, sizeof c, "%.3f", s.accel_f2f_mae_mps2);
+      rows.push_back({e.arch, sit, std::to_string(s.frames), a, b, c});
+    }
+  }
+  auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream f(path);
+    if (!(f << text)) throw std::runtime_error(path + ": cannot write");
+  };
+  write(stem + ".md", md);
+  write(stem + ".csv", csv);
+  // PNG: the table drawn as text (OpenCV Hershey, ASCII).
+  const std::vector<std::string> head{"model", "situation", "frames", "speed MAE kph", "accel MAE 1s m/s^2", "accel f2f m/s^2"};
+  const std::vector<int> col_x{12, 110, 290, 380, 530, 720};
+  const int row_h = 26, w = 900, h = row_h * static_cast<int>(rows.size() + 2) + 10;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto put = [&](const std::string& t, int col, int row, bool bold) {
+    cv::putText(img, t, {col_x[static_cast<std::size_t>(col)], row_h * (row + 1)}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(0, 0, 0), bold ? 2 : 1, cv::LINE_AA);
+  };
+  for (std::size_t c = 0; c < head.size(); ++c) put(head[c], static_cast<int>(c), 0, true);
+  cv::line(img, {0, row_h + 8}, {w, row_h + 8}, cv::Scalar(0, 0, 0), 1);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (r > 0 && rows[r][0] != rows[r - 1][0])
+      cv::line(img, {0, row_h * static_cast<int>(r + 1) + 8}, {w, row_h * static_cast<int>(r + 1) + 8},
+               cv::Scalar(180, 180, 180), 1);
+    for (std::size_t c = 0; c < rows[r].size(); ++c) put(rows[r][c], static_cast<int>(c), static_cast<int>(r + 1), false);
+  }
+  if (!cv::imwrite(stem + ".png", img)) throw std::runtime_error(stem + ".png: cannot write");
+  return md;
+}
+
+}  // namespace sp::nets

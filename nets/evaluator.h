@@ -1,0 +1,57 @@
+// Offline evaluation behind `speedpilot eval`: every model streams every "drive" sequence of
+// every dataset (centre crop, state reset at each sequence start) and is scored per dataset and
+// per situation. Torch-free interface.
+//
+// Metrics (speed nets): speed MAE in kph; acceleration MAE in m/s^2 from the 1 s central
+// difference (metrics.h) applied identically to label and prediction, with the frame-to-frame
+// (camera rate) figure beside it. LateralNet: curvature MAE (1/m).
+// Situations of a frame (a frame can be in several; "all" holds every frame):
+//   approach_barrier  stop_cause == barrier, 0 <= stop_dist_m <= 40, speed >= 0.1 m/s
+//   stopped           speed_mps < 0.1
+//   turn              |track curvature at s| > 0.05 1/m (label curvature when no track is given)
+//   chicane           s inside a chicane's [s_m, s_m + length_m]
+//
+// Contract: throws DatasetError / ModelError naming the file for unreadable inputs.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sp::nets {
+
+struct ErrorStats {
+  std::size_t frames = 0;
+  double mae = 0.0;             ///< speed kph, or curvature 1/m
+  double accel_mae_mps2 = 0.0;  ///< 1 s central difference (speed nets)
+  double accel_f2f_mae_mps2 = 0.0;
+};
+
+struct ModelEval {
+  std::string model, arch;
+  bool speed = true;
+  std::map<std::string, std::map<std::string, ErrorStats>> by_dataset;  ///< dataset id -> situation -> stats
+  std::map<std::string, ErrorStats> overall;                            ///< situation -> stats, all datasets
+};
+
+struct EvalOptions {
+  std::vector<std::pair<double, double>> chicane_s_m;           ///< [start, end] arc-length ranges
+  std::function<double(double)> track_curvature_1pm;            ///< of s; empty: use the label's curvature
+  double approach_barrier_m = 40.0;
+  int threads = 2;
+  /// Optional per-sequence hook with (model index, dataset id, sequence name, label, prediction) in SI.
+  std::function<void(std::size_t, const std::string&, const std::string&, const std::vector<double>&,
+                     const std::vector<double>&)> on_sequence;
+};
+
+std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,
+                                const EvalOptions& opt, std::ostream& progress);
+
+/// The paper's Table 1 over the speed models: markdown, CSV and PNG next to `stem`
+/// (stem.md, stem.csv, stem.png); returns the markdown.
+std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem);
+
+}  // namespace sp::nets

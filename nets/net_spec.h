@@ -1,0 +1,46 @@
+// Network shapes as data: the architecture of SpeedNet / LateralNet is fully described by a
+// NetSpec, which the model card stores and the loader rebuilds from. Torch-free.
+//
+// Contract: validate() throws std::invalid_argument naming the offending field; a NetSpec that
+// validates builds a network (conv maps stay >= 1 x 1 for the input size).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sp::nets {
+
+struct ConvSpec {
+  int out_channels = 16;
+  int kernel = 3;  ///< square kernel, pixels
+  int stride = 1;  ///< pixels; no padding
+};
+
+/// Which network and which training loss.
+enum class Arch {
+  kVanilla,  ///< SpeedNet, an FC layer in place of the LSTM: no temporal state
+  kLstm,     ///< SpeedNet with LSTM, lambda_p = 0
+  kLstmLp,   ///< SpeedNet with LSTM, lambda_p > 0 (temporal-difference penalty)
+  kLateral,  ///< LateralNet: curvature from one frame
+};
+
+Arch arch_from_string(const std::string& name);  ///< "vanilla" | "lstm" | "lstm_lp" | "lateral"
+std::string to_string(Arch arch);
+[[nodiscard]] inline bool is_recurrent(Arch a) { return a == Arch::kLstm || a == Arch::kLstmLp; }
+[[nodiscard]] inline bool is_speed(Arch a) { return a != Arch::kLateral; }
+
+struct NetSpec {
+  Arch arch = Arch::kLstmLp;
+  int input_h = 240;  ///< network input, pixels (after the sub-crop)
+  int input_w = 300;
+  std::vector<ConvSpec> convs;
+  std::vector<int> fc;     ///< hidden FC widths before the temporal layer (SpeedNet: 2 of them)
+  int temporal = 32;       ///< LSTM hidden size (vanilla: width of the FC in its place); 0: none
+  void validate() const;
+};
+
+/// The default shapes: SpeedNet has 7 convs (kernels 7,5,5,3,3,3,3; strides 3,2,2,2,1,1,1),
+/// FC 100 -> 50, LSTM 32, FC -> 1 (3 FC + 1 LSTM); LateralNet has 5 convs, FC 64 -> 1.
+NetSpec default_spec(Arch arch);
+
+}  // namespace sp::nets

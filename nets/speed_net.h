@@ -1,0 +1,50 @@
+// SpeedNet: frame sequence -> target speed (normalized by the card's label scale).
+//
+//   frames [B,T,3,240,300] -> ConvStack (7 convs) -> flatten -> FC -> ReLU -> FC -> ReLU
+//     -> LSTM (vanilla: FC -> ReLU, no state) -> FC -> ReLU -> speed [B,T]
+//
+// ReLU follows every layer but the LSTM (paper, section 3); the output ReLU also keeps the
+// predicted speed >= 0. The output bias starts at `output_bias` so the ReLU starts in its
+// linear range.
+//
+// Contract:
+//  - forward(x [B,T,C,H,W], state) -> {speed [B,T], state'}; an undefined state means zeros
+//    (episode start). Feeding a sequence in pieces with the returned state gives the same
+//    outputs as feeding it whole (streaming equals batch-sequence inference).
+//  - The vanilla variant ignores and returns an empty state; every frame is independent.
+//  - Training callers detach() the state between windows (truncated BPTT).
+#pragma once
+
+#include <torch/torch.h>
+
+#include <utility>
+
+#include "nets/conv_stack.h"
+#include "nets/net_spec.h"
+
+namespace sp::nets {
+
+struct LstmState {
+  torch::Tensor h, c;  ///< [1,B,hidden] each; undefined = zeros (start of an episode)
+  [[nodiscard]] bool defined() const { return h.defined(); }
+  [[nodiscard]] LstmState detach() const;
+};
+
+class SpeedNetImpl : public torch::nn::Module {
+ public:
+  explicit SpeedNetImpl(NetSpec spec, float output_bias = 0.5F);
+
+  std::pair<torch::Tensor, LstmState> forward(const torch::Tensor& x, const LstmState& state = {});
+
+  [[nodiscard]] const NetSpec& spec() const { return spec_; }
+  ConvStack& trunk() { return trunk_; }
+
+ private:
+  NetSpec spec_;
+  ConvStack trunk_{nullptr};
+  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc_temporal_{nullptr}, out_{nullptr};
+  torch::nn::LSTM lstm_{nullptr};
+};
+TORCH_MODULE(SpeedNet);
+
+}  // namespace sp::nets

@@ -1,0 +1,64 @@
+// TrainingSet: which frames a training run sees, in which sequences, with which labels — the
+// paper's augmentations (nets/dataset/augment_*.h) applied to frame references, so that a
+// 20-lap dataset is planned without decoding a single image. Torch-free.
+//
+// Plan (speed nets):
+//   validation = val_fraction of the "drive" sequences (seeded draw), raw: no augmentation;
+//   training   = the other drive sequences, then
+//     filtering   keep_sequences() drops hidden-cause restarts, inferable_frames() drops the
+//                 unexplained restart-acceleration frames;
+//     zero cap    zero_cap_keep() cuts long runs of stopped frames;
+//     zoom-stop   a qualifying sequence gets a copy with K zoomed repeats of its last frame,
+//                 labelled 0 (zoom 1 -> max_zoom, as make_zoom_stop());
+//   the sub-crop offset is not stored: the trainer draws crop_offset(seed, epoch, seq).
+// LateralNet: training = drive + "lateral_aug" sequences (zero cap only), validation = drive.
+//
+// Contract: throws sp::data::DatasetError for an unreadable dataset and std::invalid_argument
+// for an invalid AugmentConfig or a plan with no training or no validation sequence.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nets/dataset/augment_config.h"
+#include "nets/dataset/dataset.h"
+
+namespace sp::nets {
+
+struct FrameRef {
+  std::uint32_t dataset = 0, seq = 0, frame = 0;
+  float zoom = 1.0F;   ///< centre zoom applied when loading (zoom-stop frames)
+  float label = 0.0F;  ///< the learned label, SI (m/s or 1/m)
+};
+
+struct TrainSequence {
+  std::vector<FrameRef> frames;
+  std::string kind;  ///< "drive" | "zoom_stop" | "lateral_aug"
+};
+
+struct TrainingSetOptions {
+  bool speed = true;             ///< SpeedNet (label_speed_mps) or LateralNet (curvature_1pm)
+  data::AugmentConfig augment;   ///< each augmentation's enabled flag switches it
+  bool filtering = true;         ///< both rules of augment_filter.h
+  double val_fraction = 0.15;
+  std::uint64_t seed = 1;
+};
+
+struct TrainingSet {
+  std::vector<data::Dataset> datasets;
+  std::vector<TrainSequence> train, val;
+  std::size_t dropped_sequences = 0;  ///< by the restart filter
+  std::size_t dropped_frames = 0;     ///< by the zero cap and the acceleration filter
+  std::size_t zoom_stop_sequences = 0;
+  [[nodiscard]] std::size_t train_frames() const;
+  [[nodiscard]] std::vector<std::string> ids() const;
+};
+
+TrainingSet build_training_set(const std::vector<std::string>& dirs, const TrainingSetOptions& opt);
+/// Decodes the frame and applies its zoom: BGR, camera size.
+cv::Mat load_frame(const TrainingSet& set, const FrameRef& ref);
+
+}  // namespace sp::nets
