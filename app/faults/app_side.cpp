@@ -15,11 +15,15 @@ double age_of(const can::BusHealth& h, const char* message) {
 
 can::AppState app_state(sup::State s) {
   switch (s) {
-    case sup::State::kDisengaged: return can::AppState::kDisengaged;
+    case sup::State::kDisengaged:
+      return can::AppState::kDisengaged;
     case sup::State::kEngaged:
-    case sup::State::kOverriding: return can::AppState::kEngaged;
-    case sup::State::kSoftDisabling: return can::AppState::kSoftDisable;
-    case sup::State::kMinimalRiskStop: return can::AppState::kMinimalRiskStop;
+    case sup::State::kOverriding:
+      return can::AppState::kEngaged;
+    case sup::State::kSoftDisabling:
+      return can::AppState::kSoftDisable;
+    case sup::State::kMinimalRiskStop:
+      return can::AppState::kMinimalRiskStop;
   }
   return can::AppState::kFault;
 }
@@ -83,8 +87,8 @@ bool perception_fault(const sup::FaultSet& f) {
 
 }  // namespace
 
-ActuatorCommand AppSide::control(const sup::SupervisorDecision& d, double speed_mps,
-                                 double dt_s, double map_follow_curvature_1pm) {
+ActuatorCommand AppSide::control(const sup::SupervisorDecision& d, double speed_mps, double dt_s,
+                                 double map_follow_curvature_1pm) {
   ActuatorCommand proposed;
   const double v = std::isfinite(speed_mps) ? speed_mps : 0.0;
   if (d.longitudinal_active) {
@@ -118,8 +122,8 @@ const AppTick& AppSide::step(double t_s, double dt_s, const AppInputs& inputs,
   tick_.input = build_input(t_s, dt_s, inputs);
   if (hook) hook(tick_.input);
   tick_.decision = supervisor_.step(tick_.input);
-  tick_.proposed = control(tick_.decision, tick_.input.vehicle.speed_mps, dt_s,
-                           inputs.map_follow_curvature_1pm);
+  tick_.proposed =
+      control(tick_.decision, tick_.input.vehicle.speed_mps, dt_s, inputs.map_follow_curvature_1pm);
   tick_.command = supervisor_.gate(tick_.decision, tick_.proposed);
   return tick_;
 }

@@ -11,9 +11,9 @@
 // Lateral fallback: while a perception fault is active (camera_*, lateral_net_*) the lateral
 // proposal follows the map path (AppInputs::map_follow_curvature_1pm) instead of the held
 // network curvature: holding one curvature through the 3 s takeover countdown drives an arc
-// off the lane in the chicane (the fault matrix found it). The gate still bounds it. AppCanNode drains and sends in
-// one call, so the requests decided on tick k leave with tick k + 1's call (20 ms from the
-// speed frame to the car executing the request, with CarSide's one tick).
+// off the lane in the chicane (the fault matrix found it). The gate still bounds it. AppCanNode
+// drains and sends in one call, so the requests decided on tick k leave with tick k + 1's call (20
+// ms from the speed frame to the car executing the request, with CarSide's one tick).
 //
 // Contract: deterministic, time injected; never throws after construction (bad bus data is a
 // supervisor fault). A message never received gives NaN to the supervisor (a fault, never 0).

@@ -12,12 +12,16 @@ namespace {
 /// Supervisor events that belong in the lap record, and as what.
 std::optional<sim::LapEvent::Kind> lap_event_kind(sup::EventKind k) {
   switch (k) {
-    case sup::EventKind::kEmergencyBrakeStart: return sim::LapEvent::Kind::EmergencyBrake;
-    case sup::EventKind::kOperatorTakeover: return sim::LapEvent::Kind::Takeover;
+    case sup::EventKind::kEmergencyBrakeStart:
+      return sim::LapEvent::Kind::EmergencyBrake;
+    case sup::EventKind::kOperatorTakeover:
+      return sim::LapEvent::Kind::Takeover;
     case sup::EventKind::kTakeoverRequest:
     case sup::EventKind::kMinimalRiskStop:
-    case sup::EventKind::kCommandReplaced: return sim::LapEvent::Kind::Intervention;
-    default: return std::nullopt;
+    case sup::EventKind::kCommandReplaced:
+      return sim::LapEvent::Kind::Intervention;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -42,21 +46,22 @@ CanLoop::CanLoop(const sim::Track& track, const LoopConfig& config,
                                      ctl::make_speed_controller(config.speed_controller_path),
                                      config.curvature)) {}
 
-CanLoop::~CanLoop() { bus_.set_tap(nullptr); }
+CanLoop::~CanLoop() {
+  bus_.set_tap(nullptr);
+}
 
 void CanLoop::set_tap(std::function<void(double, const can::CanFrame&)> tap) {
   if (!tap) {
     bus_.set_tap(nullptr);
     return;
   }
-  bus_.set_tap([this, tap = std::move(tap)](const can::CanFrame& f) {
-    tap(session_.clock().now_s(), f);
-  });
+  bus_.set_tap(
+      [this, tap = std::move(tap)](const can::CanFrame& f) { tap(session_.clock().now_s(), f); });
 }
 
 double CanLoop::preview_curvature_1pm(double s_m, double speed_mps) const {
-  const double ahead_m = std::max(config_.curvature_preview_min_m,
-                                  speed_mps * config_.curvature_preview_s);
+  const double ahead_m =
+      std::max(config_.curvature_preview_min_m, speed_mps * config_.curvature_preview_s);
   double k = 0.0;
   for (double d = -1.0; d <= ahead_m; d += 0.5)
     k = std::max(k, std::abs(track_.lane_curvature_1pm(s_m + d)));

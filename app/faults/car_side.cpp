@@ -32,8 +32,8 @@ CarActuation CarSide::step(double t_s, const sim::SimSession& session, const Ope
   out.driver = op.input;
   out.range = range_;
   out.state = op.input.brake_pressed || op.input.gas_pressed ? can::DbwState::kOverride
-              : last_by_app_                                  ? can::DbwState::kActive
-                                                              : can::DbwState::kReady;
+              : last_by_app_                                 ? can::DbwState::kActive
+                                                             : can::DbwState::kReady;
   node_.step(t_s, out);
 
   const can::BusHealth h = node_.health(t_s);

@@ -29,8 +29,8 @@ struct PerceptionConfig {
 };
 
 struct PerceptionSample {
-  sup::FrameMeta frame;     ///< newest captured frame
-  sup::NetworkOutputs nets; ///< newest published outputs
+  sup::FrameMeta frame;      ///< newest captured frame
+  sup::NetworkOutputs nets;  ///< newest published outputs
 };
 
 class ExpertPerception {

@@ -18,11 +18,16 @@ const FaultCaseSpec& fault_case(FaultCaseId id) {
 
 std::string_view safe_state_name(SafeState s) {
   switch (s) {
-    case SafeState::kMinimalRiskStop: return "standstill after minimal-risk stop";
-    case SafeState::kStoppedBeforeObstacle: return "standstill before the obstacle";
-    case SafeState::kOperatorInControl: return "disengaged, operator driving";
-    case SafeState::kResumed: return "engaged again after the override";
-    case SafeState::kContinues: return "engaged throughout";
+    case SafeState::kMinimalRiskStop:
+      return "standstill after minimal-risk stop";
+    case SafeState::kStoppedBeforeObstacle:
+      return "standstill before the obstacle";
+    case SafeState::kOperatorInControl:
+      return "disengaged, operator driving";
+    case SafeState::kResumed:
+      return "engaged again after the override";
+    case SafeState::kContinues:
+      return "engaged throughout";
   }
   return "?";
 }

@@ -52,11 +52,11 @@ enum class Reaction : std::uint8_t {
 
 /// The safe state the run must reach (and hold).
 enum class SafeState : std::uint8_t {
-  kMinimalRiskStop,    ///< standstill, reached under a minimal-risk stop
+  kMinimalRiskStop,        ///< standstill, reached under a minimal-risk stop
   kStoppedBeforeObstacle,  ///< standstill with the obstacle still ahead
-  kOperatorInControl,  ///< Disengaged, the operator driving
-  kResumed,            ///< the override ended and the system drives again (Engaged)
-  kContinues,          ///< stays Engaged, no fault, for the whole observation window
+  kOperatorInControl,      ///< Disengaged, the operator driving
+  kResumed,                ///< the override ended and the system drives again (Engaged)
+  kContinues,              ///< stays Engaged, no fault, for the whole observation window
 };
 
 struct FaultCaseSpec {
@@ -66,8 +66,8 @@ struct FaultCaseSpec {
   Reaction reaction;
   std::optional<sup::Fault> fault;  ///< flag for Reaction::kFaultFlag
   SafeState safe;
-  std::string_view expected;   ///< the expected reaction, in words
-  double reaction_bound_s;     ///< after injection (detection + bus / perception latency)
+  std::string_view expected;  ///< the expected reaction, in words
+  double reaction_bound_s;    ///< after injection (detection + bus / perception latency)
 };
 
 // Reaction bounds: the supervisor's detection bound (docs/supervisor.md) + the closed loop's
@@ -104,8 +104,9 @@ inline constexpr std::array<FaultCaseSpec, kFaultCaseCount> kFaultCases = {{
      Reaction::kFaultFlag, sup::Fault::kSpeedDisagreement, SafeState::kMinimalRiskStop,
      "speed_disagreement: critical minimal-risk stop", 0.25},
     {FaultCaseId::kObstacleInStopDistance, "obstacle inside stop distance",
-     "warning triangle dropped at 70-95 % of the stop distance", Reaction::kEmergencyBrake, std::nullopt,
-     SafeState::kStoppedBeforeObstacle, "emergency brake, stop before it, brake hold", 0.08},
+     "warning triangle dropped at 70-95 % of the stop distance", Reaction::kEmergencyBrake,
+     std::nullopt, SafeState::kStoppedBeforeObstacle, "emergency brake, stop before it, brake hold",
+     0.08},
     {FaultCaseId::kOperatorBrake, "operator brake", "brake pedal, then the operator drives",
      Reaction::kDisengaged, std::nullopt, SafeState::kOperatorInControl,
      "disengage in the same tick", 0.04},

@@ -27,10 +27,17 @@ double FaultInjector::override_end_s() const {
 void FaultInjector::install(CanLoop& loop) {
   loop.set_input_hook([this](sup::SupervisorInput& in) { edit(in); });
   switch (spec_.id) {
-    case FaultCaseId::kMessageLoss: loop.app_rx().drop(kVehicleSpeedId); break;
-    case FaultCaseId::kBadCounters: loop.app_rx().skip_counter(kVehicleSpeedId); break;
-    case FaultCaseId::kHeartbeatLoss: loop.app_rx().drop(kCarHeartbeatId); break;
-    default: break;
+    case FaultCaseId::kMessageLoss:
+      loop.app_rx().drop(kVehicleSpeedId);
+      break;
+    case FaultCaseId::kBadCounters:
+      loop.app_rx().skip_counter(kVehicleSpeedId);
+      break;
+    case FaultCaseId::kHeartbeatLoss:
+      loop.app_rx().drop(kCarHeartbeatId);
+      break;
+    default:
+      break;
   }
 }
 
@@ -42,11 +49,15 @@ void FaultInjector::activate(CanLoop& loop, double t_s) {
   switch (spec_.id) {
     case FaultCaseId::kMessageLoss:
     case FaultCaseId::kBadCounters:
-    case FaultCaseId::kHeartbeatLoss: loop.app_rx().set_active(true); break;
+    case FaultCaseId::kHeartbeatLoss:
+      loop.app_rx().set_active(true);
+      break;
     case FaultCaseId::kSpeedDisagreement:
       loop.car_faults().wheel_speed_scale = kWheelSpeedScale;
       break;
-    case FaultCaseId::kObstacleInStopDistance: loop.session().scenario().drop_triangle(0); break;
+    case FaultCaseId::kObstacleInStopDistance:
+      loop.session().scenario().drop_triangle(0);
+      break;
     case FaultCaseId::kOperatorBrake:
       loop.operator_model().set_script({OverrideKind::kBrake, t_s, 0.5});
       break;
@@ -56,7 +67,8 @@ void FaultInjector::activate(CanLoop& loop, double t_s) {
     case FaultCaseId::kOperatorSteer:
       loop.operator_model().set_script({OverrideKind::kSteer, t_s, params_.override_s});
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -68,7 +80,9 @@ void FaultInjector::edit(sup::SupervisorInput& in) {
   const double since_s = in.t_s - *t0_s_;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   switch (spec_.id) {
-    case FaultCaseId::kCameraFreeze: in.frame.content_hash = held_frame_.content_hash; break;
+    case FaultCaseId::kCameraFreeze:
+      in.frame.content_hash = held_frame_.content_hash;
+      break;
     case FaultCaseId::kCameraStall:
       in.frame = held_frame_;
       in.nets = held_nets_;  // no frame, no new network output
@@ -93,7 +107,8 @@ void FaultInjector::edit(sup::SupervisorInput& in) {
       if (since_s < kLatencySpikeLength_s)
         in.nets.speed_stamp_s = in.nets.curvature_stamp_s = in.t_s - kLatencySpikeAge_s;
       break;
-    default: break;
+    default:
+      break;
   }
 }
 

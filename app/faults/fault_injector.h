@@ -16,7 +16,7 @@
 namespace sp::app {
 
 struct InjectionParams {
-  double override_s = 1.0;           ///< operator gas / steer override length
+  double override_s = 1.0;  ///< operator gas / steer override length
   /// The triangle appears when the front bumper is this fraction of the required stop
   /// distance required(v) before it: inside the stop distance, yet physically stoppable at
   /// the emergency deceleration.
@@ -50,11 +50,11 @@ class FaultInjector {
   FaultCaseSpec spec_;
   InjectionParams params_;
   std::optional<double> t0_s_;
-  sup::FrameMeta held_frame_;       ///< the frame the camera shows while it misbehaves
+  sup::FrameMeta held_frame_;  ///< the frame the camera shows while it misbehaves
   sup::NetworkOutputs held_nets_;
   std::uint64_t last_seen_sequence_ = 0;
-  std::uint64_t new_frames_ = 0;    ///< new frames since injection (50 % rate)
-  sup::SupervisorInput previous_;   ///< the last unmodified input (frame before a drop)
+  std::uint64_t new_frames_ = 0;   ///< new frames since injection (50 % rate)
+  sup::SupervisorInput previous_;  ///< the last unmodified input (frame before a drop)
 };
 
 }  // namespace sp::app

@@ -24,13 +24,15 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-std::string seconds(std::optional<double> v) { return v ? fixed(*v, 2) + " s" : "–"; }
+std::string seconds(std::optional<double> v) {
+  return v ? fixed(*v, 2) + " s" : "–";
+}
 
 }  // namespace
 
 int FaultCaseSummary::passed() const {
-  return static_cast<int>(std::count_if(runs.begin(), runs.end(),
-                                        [](const FaultRunResult& r) { return r.passed; }));
+  return static_cast<int>(
+      std::count_if(runs.begin(), runs.end(), [](const FaultRunResult& r) { return r.passed; }));
 }
 std::optional<double> FaultCaseSummary::max_reaction_s() const {
   return max_of(runs, [](const FaultRunResult& r) { return r.reaction_s; });
@@ -87,13 +89,15 @@ void write_fault_matrix_markdown(std::ostream& out, const std::vector<FaultCaseS
          "fault, not network error. The operator ignores takeover requests (the case the "
          "minimal-risk stop exists for) unless the case is an operator input.\n\n"
          "The fault is injected at a seeded random instant in [5, 45] s once the car drives at "
-         ">= 5 m/s (the obstacle: when the car is 70-95 % of its required stop distance before the triangle). Times are from "
+         ">= 5 m/s (the obstacle: when the car is 70-95 % of its required stop distance before the "
+         "triangle). Times are from "
          "the injection; *reaction* is the first tick the supervisor shows the expected "
          "reaction, *safe* the first tick of the safe state, which must then hold 1 s. Bounds: "
          "reaction = detection bound + loop latency; safe = reaction bound [+ 3 s takeover "
          "countdown for soft faults] + v0/|decel| + |decel|/(2 jerk) + 0.3 s lag + 0.5 s "
          "(obstacle: v0/4 m/s^2; overrides: their length + 0.5 s), computed per run from the "
-         "speed at injection; the table pairs the slowest run with its own bound. Deceleration and jerk are the car's "
+         "speed at injection; the table pairs the slowest run with its own bound. Deceleration and "
+         "jerk are the car's "
          "achieved acceleration after injection (max over seeds); collisions over whole runs.\n\n";
   out << "| fault | injection | expected reaction | safe state | reaction: max (bound) | "
          "safe state: max (bound) | max decel | max jerk | collisions | passed |\n"
@@ -102,22 +106,21 @@ void write_fault_matrix_markdown(std::ostream& out, const std::vector<FaultCaseS
     const FaultCaseSpec& spec = fault_case(s.id);
     const std::string reaction_bound =
         spec.reaction == Reaction::kNone ? "" : " (" + fixed(spec.reaction_bound_s, 2) + " s)";
-    const std::string safe_bound =
-        spec.safe == SafeState::kContinues ? "" : " (" + fixed(s.bound_of_slowest_safe_s(), 2) + " s)";
+    const std::string safe_bound = spec.safe == SafeState::kContinues
+                                       ? ""
+                                       : " (" + fixed(s.bound_of_slowest_safe_s(), 2) + " s)";
     out << "| " << spec.name << " | " << spec.injection << " | " << spec.expected << " | "
         << safe_state_name(spec.safe) << " | " << seconds(s.max_reaction_s()) << reaction_bound
-        << " | " << seconds(s.max_safe_s()) << safe_bound << " | "
-        << fixed(s.max_decel_mps2(), 2) << " m/s² | " << fixed(s.max_jerk_mps3(), 1)
-        << " m/s³ | " << s.collisions() << " | " << s.passed() << "/" << s.runs.size()
-        << " |\n";
+        << " | " << seconds(s.max_safe_s()) << safe_bound << " | " << fixed(s.max_decel_mps2(), 2)
+        << " m/s² | " << fixed(s.max_jerk_mps3(), 1) << " m/s³ | " << s.collisions() << " | "
+        << s.passed() << "/" << s.runs.size() << " |\n";
   }
   out << "\nPer run (seed: injection time, speed at injection -> end state):\n\n";
   for (const FaultCaseSummary& s : matrix) {
     out << "- " << fault_case(s.id).name << ":";
     for (const FaultRunResult& r : s.runs) {
       out << " " << r.seed << ": " << fixed(r.t_inject_s, 2) << " s, " << fixed(r.v_inject_mps, 1)
-          << " m/s -> " << r.end_state << (r.passed ? "" : " **FAILED: " + r.failure + "**")
-          << ";";
+          << " m/s -> " << r.end_state << (r.passed ? "" : " **FAILED: " + r.failure + "**") << ";";
     }
     out << "\n";
   }

@@ -22,14 +22,13 @@ struct FaultCaseSummary {
   [[nodiscard]] std::optional<double> max_safe_s() const;
   /// The safe-state bound of the run that reached its safe state last (the table's pair).
   [[nodiscard]] double bound_of_slowest_safe_s() const;
-  [[nodiscard]] double max_decel_mps2() const;    ///< most negative
+  [[nodiscard]] double max_decel_mps2() const;  ///< most negative
   [[nodiscard]] double max_jerk_mps3() const;
   [[nodiscard]] int collisions() const;
 };
 
 /// Seeds 1..n_seeds for every case.
-[[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track,
-                                                             int n_seeds,
+[[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track, int n_seeds,
                                                              const FaultRunOptions& options = {});
 
 /// The markdown page: how the matrix runs, then one row per case.

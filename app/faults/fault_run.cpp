@@ -16,12 +16,18 @@ constexpr double kRollingSpeed_mps = 0.5;
 bool reacted(const FaultCaseSpec& spec, const sup::SupervisorDecision& d,
              std::uint32_t emergency_brakes_before, const sup::Supervisor& s) {
   switch (spec.reaction) {
-    case Reaction::kFaultFlag: return d.faults.test(*spec.fault);
-    case Reaction::kEmergencyBrake: return s.counters().emergency_brakes > emergency_brakes_before;
-    case Reaction::kDisengaged: return d.state == sup::State::kDisengaged;
-    case Reaction::kLongitudinalReleased: return !d.longitudinal_active;
-    case Reaction::kLateralReleased: return !d.lateral_active;
-    case Reaction::kNone: return false;
+    case Reaction::kFaultFlag:
+      return d.faults.test(*spec.fault);
+    case Reaction::kEmergencyBrake:
+      return s.counters().emergency_brakes > emergency_brakes_before;
+    case Reaction::kDisengaged:
+      return d.state == sup::State::kDisengaged;
+    case Reaction::kLongitudinalReleased:
+      return !d.longitudinal_active;
+    case Reaction::kLateralReleased:
+      return !d.lateral_active;
+    case Reaction::kNone:
+      return false;
   }
   return false;
 }
@@ -42,9 +48,12 @@ double safe_bound(const FaultCaseSpec& spec, double v0_mps, const LoopConfig& c,
     }
     case SafeState::kStoppedBeforeObstacle:
       return spec.reaction_bound_s + v0_mps / c.limits.stop.a_brake_mps2 + kLag_s + kSlack_s;
-    case SafeState::kOperatorInControl: return spec.reaction_bound_s;
-    case SafeState::kResumed: return override_end_after_s + kSlack_s;
-    case SafeState::kContinues: return 0.0;
+    case SafeState::kOperatorInControl:
+      return spec.reaction_bound_s;
+    case SafeState::kResumed:
+      return override_end_after_s + kSlack_s;
+    case SafeState::kContinues:
+      return 0.0;
   }
   return 0.0;
 }

@@ -25,12 +25,12 @@
 namespace sp::app {
 
 struct FaultRunOptions {
-  LoopConfig loop;                  ///< sim.seed is replaced by the run's seed
+  LoopConfig loop;  ///< sim.seed is replaced by the run's seed
   double earliest_injection_s = 5.0;
-  double latest_injection_s = 45.0; ///< the instant is uniform in [earliest, latest] ...
-  double min_speed_mps = 5.0;       ///< ... then the first tick at or above this speed
-  double hold_s = 1.0;              ///< the safe state must last this long
-  double continue_window_s = 5.0;   ///< observation window of tolerated faults
+  double latest_injection_s = 45.0;  ///< the instant is uniform in [earliest, latest] ...
+  double min_speed_mps = 5.0;        ///< ... then the first tick at or above this speed
+  double hold_s = 1.0;               ///< the safe state must last this long
+  double continue_window_s = 5.0;    ///< observation window of tolerated faults
 };
 
 struct FaultRunResult {
@@ -43,9 +43,9 @@ struct FaultRunResult {
   std::optional<double> safe_s;
   double safe_bound_s = 0.0;
   bool safe_held = false;
-  double max_decel_mps2 = 0.0;  ///< most negative achieved acceleration after t0 (<= 0)
-  double max_jerk_mps3 = 0.0;   ///< largest |da/dt| of the achieved acceleration after t0
-  int collisions = 0;           ///< over the whole run
+  double max_decel_mps2 = 0.0;    ///< most negative achieved acceleration after t0 (<= 0)
+  double max_jerk_mps3 = 0.0;     ///< largest |da/dt| of the achieved acceleration after t0
+  int collisions = 0;             ///< over the whole run
   bool unexpected_fault = false;  ///< kContinues cases: a fault or a state change appeared
   std::string end_state;
   bool passed = false;

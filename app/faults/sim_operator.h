@@ -31,16 +31,16 @@ struct ScriptedOverride {
 struct OperatorConfig {
   double engage_at_s = 1.0;
   double engage_press_s = 0.1;
-  double brake_mps2 = -3.0;          ///< firm operator brake of the brake override
-  double gas_min_mps2 = 0.4;         ///< the gas override presses at least this much
-  double steer_torque_nm = 3.0;      ///< torque held by the steer override (> 1.5 Nm threshold)
-  double drive_speed_mps = 0.5;      ///< rolling with nobody in control above this: drive
+  double brake_mps2 = -3.0;      ///< firm operator brake of the brake override
+  double gas_min_mps2 = 0.4;     ///< the gas override presses at least this much
+  double steer_torque_nm = 3.0;  ///< torque held by the steer override (> 1.5 Nm threshold)
+  double drive_speed_mps = 0.5;  ///< rolling with nobody in control above this: drive
 };
 
 struct OperatorOutput {
-  can::DriverInput input;   ///< pedals, buttons and torque as the car's sensors report them
-  ActuatorCommand manual;   ///< what the operator's pedals and wheel ask of the car
-  bool driving = false;     ///< the operator has taken the car over for good
+  can::DriverInput input;  ///< pedals, buttons and torque as the car's sensors report them
+  ActuatorCommand manual;  ///< what the operator's pedals and wheel ask of the car
+  bool driving = false;    ///< the operator has taken the car over for good
 };
 
 class SimOperator {

@@ -5,10 +5,10 @@
 // limiter are the real ones. Engaged by the driver-input engage button at t = 1 s.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
 
 #include "app/can/candump_log.h"
 #include "app/faults/can_loop.h"

@@ -12,7 +12,9 @@
 
 namespace sp::app {
 
-void PrintTo(FaultCaseId id, std::ostream* os) { *os << fault_case(id).name; }
+void PrintTo(FaultCaseId id, std::ostream* os) {
+  *os << fault_case(id).name;
+}
 
 namespace {
 
@@ -48,37 +50,42 @@ TEST_P(FaultMatrix, EndsInItsSafeStateWithinBoundWithoutCollision) {
       case SafeState::kMinimalRiskStop:
         // Standstill confirmed -> disengaged; with the speed message lost it cannot be, and
         // the minimal-risk stop keeps braking.
-        EXPECT_EQ(r.end_state, spec.id == FaultCaseId::kMessageLoss ? "minimal_risk_stop"
-                                                                      : "disengaged");
+        EXPECT_EQ(r.end_state,
+                  spec.id == FaultCaseId::kMessageLoss ? "minimal_risk_stop" : "disengaged");
         EXPECT_GE(r.max_decel_mps2, -4.0) << "minimal-risk stops stay inside ISO 15622";
         break;
       case SafeState::kStoppedBeforeObstacle:
         EXPECT_EQ(r.end_state, "engaged");  // brake hold, still engaged
         EXPECT_LT(r.max_decel_mps2, -4.0) << "the emergency brake, not a comfort stop";
         break;
-      case SafeState::kOperatorInControl: EXPECT_EQ(r.end_state, "disengaged"); break;
+      case SafeState::kOperatorInControl:
+        EXPECT_EQ(r.end_state, "disengaged");
+        break;
       case SafeState::kResumed:
-      case SafeState::kContinues: EXPECT_EQ(r.end_state, "engaged"); break;
+      case SafeState::kContinues:
+        EXPECT_EQ(r.end_state, "engaged");
+        break;
     }
     EXPECT_TRUE(r.passed) << r.failure;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllCases, FaultMatrix,
-    ::testing::Values(FaultCaseId::kCameraFreeze, FaultCaseId::kCameraStall,
-                      FaultCaseId::kFrameDrop, FaultCaseId::kHalfFrameRate,
-                      FaultCaseId::kNanBurst, FaultCaseId::kLatencySpike,
-                      FaultCaseId::kMessageLoss, FaultCaseId::kBadCounters,
-                      FaultCaseId::kHeartbeatLoss, FaultCaseId::kSpeedDisagreement,
-                      FaultCaseId::kObstacleInStopDistance, FaultCaseId::kOperatorBrake,
-                      FaultCaseId::kOperatorGas, FaultCaseId::kOperatorSteer),
-    [](const ::testing::TestParamInfo<FaultCaseId>& param) {
-      std::string name;
-      for (char c : fault_case(param.param).name)
-        if (std::isalnum(static_cast<unsigned char>(c))) name += c;
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(AllCases, FaultMatrix,
+                         ::testing::Values(FaultCaseId::kCameraFreeze, FaultCaseId::kCameraStall,
+                                           FaultCaseId::kFrameDrop, FaultCaseId::kHalfFrameRate,
+                                           FaultCaseId::kNanBurst, FaultCaseId::kLatencySpike,
+                                           FaultCaseId::kMessageLoss, FaultCaseId::kBadCounters,
+                                           FaultCaseId::kHeartbeatLoss,
+                                           FaultCaseId::kSpeedDisagreement,
+                                           FaultCaseId::kObstacleInStopDistance,
+                                           FaultCaseId::kOperatorBrake, FaultCaseId::kOperatorGas,
+                                           FaultCaseId::kOperatorSteer),
+                         [](const ::testing::TestParamInfo<FaultCaseId>& param) {
+                           std::string name;
+                           for (char c : fault_case(param.param).name)
+                             if (std::isalnum(static_cast<unsigned char>(c))) name += c;
+                           return name;
+                         });
 
 TEST(FaultMatrixTable, ListsEveryCaseOnce) {
   static_assert(kFaultCases.size() == kFaultCaseCount);

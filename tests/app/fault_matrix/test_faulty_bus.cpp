@@ -67,7 +67,7 @@ TEST_F(FaultyBusTest, CounterSkipCountsCounterErrorsOnEveryFrameAndNoChecksumErr
   t = exchange(20, t, counter);
   EXPECT_EQ(speed(t).checksum_errors, 0u);
   EXPECT_GE(speed(t).counter_errors, 15u);  // most of the 20 frames (the checker re-syncs)
-  EXPECT_EQ(rx.corrupted(), 10u);  // every other frame
+  EXPECT_EQ(rx.corrupted(), 10u);           // every other frame
 }
 
 TEST_F(FaultyBusTest, OtherIdsUntouched) {
