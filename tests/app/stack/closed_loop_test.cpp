@@ -16,6 +16,7 @@ struct LoopRun {
 LoopRun drive_laps(const sim::Track& track, int laps, std::uint64_t seed) {
   StackOptions opt;
   opt.seed = seed;
+  opt.camera = "chase";  // the oracle needs no pixels; keeps the suite fast
   opt.op.expert_longitudinal = true;
   opt.op.auto_engage_after_s = 1.0;
   sim::SimConfig sc;

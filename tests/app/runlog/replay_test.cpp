@@ -1,0 +1,81 @@
+// Record a short closed-loop run (engage, drive, brake), replay it: identical. Perturb one
+// logged output: replay reports that tick and field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "app/runlog/replay.h"
+#include "app/stack/operator_script.h"
+#include "app/stack/stack_builder.h"
+
+namespace sp::runlog {
+namespace {
+
+std::string record_log() {
+  const std::string path = ::testing::TempDir() + "/replay_test.jsonl";
+  const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
+  app::StackOptions opt;
+  opt.camera = "chase";
+  app::DrivingStack stack(track, sim::SimConfig{}, app::StackConfig{}, app::make_parts(track, opt));
+  RunLogWriter writer(path);
+  stack.set_observer([&](const app::TickRecord& r) { writer.write(r); });
+  app::OperatorScript script = app::OperatorScript::parse("1.0 e\n9.0 b\n", "test");
+  while (stack.session().clock().now_s() < 10.0) {
+    for (const auto& e : script.due(stack.session().clock().now_s())) stack.op().key(e.key, e.edge);
+    stack.tick();
+  }
+  return path;
+}
+
+TEST(Replay, AClosedLoopRunReplaysIdentically) {
+  const RunLog log = read_run_log(record_log());
+  ASSERT_EQ(log.ticks.size(), 1000u);
+  const ReplayReport r = replay(log, app::StackConfig{});
+  EXPECT_EQ(r.ticks, 1000u);
+  EXPECT_EQ(r.differing_ticks, 0u) << (r.first.empty() ? "" : r.first[0].field);
+}
+
+TEST(Replay, APerturbedOutputIsReportedWithItsTickAndField) {
+  const std::string path = record_log();
+  std::ifstream in(path);
+  std::stringstream out;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (++n == 502) {  // tick 500: change the logged gated acceleration
+      const auto at = line.find("\"gated\":[");
+      ASSERT_NE(at, std::string::npos);
+      const auto end = line.find(',', at + 9);
+      line.replace(at + 9, end - (at + 9), "0.123");
+    }
+    out << line << "\n";
+  }
+  const std::string bad = ::testing::TempDir() + "/replay_test_bad.jsonl";
+  std::ofstream(bad) << out.str();
+  const ReplayReport r = replay(read_run_log(bad), app::StackConfig{});
+  ASSERT_EQ(r.differing_ticks, 1u);
+  EXPECT_EQ(r.first[0].tick, 500u);
+  EXPECT_EQ(r.first[0].field, "gated.accel_mps2");
+  EXPECT_EQ(r.first[0].logged, "0.123");
+}
+
+TEST(RunLog, NonFiniteValuesRoundTripAndBadLinesNameTheirLine) {
+  app::TickInputs in;
+  in.supervisor.obstacle_distance_m = std::numeric_limits<double>::infinity();
+  in.supervisor.nets.target_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  const LoggedTick t = tick_from_line(tick_to_line(in, app::TickOutputs{}), "x", 2);
+  EXPECT_TRUE(std::isinf(t.inputs.supervisor.obstacle_distance_m));
+  EXPECT_TRUE(std::isnan(t.inputs.supervisor.nets.target_speed_mps));
+  try {
+    tick_from_line("{\"tick\": 1}", "log.jsonl", 7);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("log.jsonl:7: ", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace sp::runlog
