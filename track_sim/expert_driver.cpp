@@ -11,7 +11,6 @@ namespace {
 constexpr double kSpeedGain_1ps = 1.2;      ///< speed error -> acceleration
 constexpr double kLagPreview_s = 0.45;      ///< look ahead by ~ actuator lag + margin
 constexpr double kStandstillHold_mps2 = -1.5;
-constexpr double kHalfLength_m = 2.15;      ///< centre to front bumper (VehicleParams default)
 
 }  // namespace
 
@@ -32,8 +31,8 @@ const DriverStyle& driver_style(const std::string& name) {
   throw std::invalid_argument("unknown driver style '" + name + "' (known: " + known + ")");
 }
 
-ExpertDriver::ExpertDriver(const Track& track, DriverStyle style)
-    : track_(track), style_(std::move(style)) {
+ExpertDriver::ExpertDriver(const Track& track, DriverStyle style, const VehicleParams& vehicle)
+    : track_(track), style_(std::move(style)), half_length_m_(vehicle.length_m / 2) {
   const Path& c = track_.centreline();
   const std::size_t n = c.size();
   const double ds = c.ds_m();
@@ -64,7 +63,7 @@ double ExpertDriver::profile_speed_mps(double s_m) const {
 
 double ExpertDriver::hazard_speed_limit(const GroundTruth& truth, const std::vector<Hazard>& seen) {
   const Path& c = track_.centreline();
-  const double front_s = truth.ego_s_m + kHalfLength_m;
+  const double front_s = truth.ego_s_m + half_length_m_;
   double limit = std::numeric_limits<double>::infinity();
   stop_cause_.clear();
   stop_distance_m_ = std::numeric_limits<double>::infinity();

@@ -35,7 +35,8 @@ const DriverStyle& driver_style(const std::string& name);
 
 class ExpertDriver {
  public:
-  ExpertDriver(const Track& track, DriverStyle style);
+  /// `vehicle` gives the car's length: stop points are measured from its front bumper.
+  ExpertDriver(const Track& track, DriverStyle style, const VehicleParams& vehicle = {});
 
   ActuatorCommand drive(const GroundTruth& truth, double dt_s);
 
@@ -54,6 +55,7 @@ class ExpertDriver {
 
   const Track& track_;
   DriverStyle style_;
+  double half_length_m_;  ///< centre to front bumper
   std::vector<double> profile_;  ///< on the centreline grid
   std::deque<std::pair<double, std::vector<Hazard>>> seen_;  ///< (t, hazards) for the delay
   double last_accel_mps2_ = 0.0;

@@ -4,7 +4,7 @@ namespace sp::sim {
 
 RunSummary run_expert_laps(const Track& track, const ExpertRunOptions& options) {
   SimSession session(track, options.sim);
-  ExpertDriver expert(track, driver_style(options.style));
+  ExpertDriver expert(track, driver_style(options.style), options.sim.vehicle);
   RunSummary run;
   const double dt = options.sim.physics_dt_s;
   const auto decimate = static_cast<std::uint64_t>(std::max(1.0, 0.1 / dt + 0.5));
