@@ -45,7 +45,7 @@ std::string RecordOptions::validate() const {
   for (const auto& s : styles) sim::driver_style(s);  // throws with the known names
   if (!(lateral_aug_per_s >= 0.0 && lateral_aug_per_s <= camera_rate_hz)) return "lateral_aug_per_s must be in [0, camera rate]";
   if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 100.0)) return "camera_rate_hz must be in (0, 100]";
-  if (!(label_horizon_s >= 0.0)) return "label_horizon_s must be >= 0";
+  if (!(label_horizon_s * camera_rate_hz >= 1.0)) return "label_horizon_s must be at least one camera frame";
   return {};
 }
 
@@ -177,7 +177,7 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
       case StopSegmenter::Event::None: break;
     }
     // Frames 0.5 s old now know their label.
-    while (pending.size() > horizon) write_front(v);
+    while (!pending.empty() && pending.size() >= horizon) write_front(v);
     Pending p;
     p.img = camera.render(session.world(), frame_no++);
     data::FrameLabel& l = p.label;

@@ -10,7 +10,8 @@ namespace sp::data {
 struct ZoomStopConfig {
   bool enabled = true;
   int frames = 20;              ///< K: copies of the last frame appended
-  double max_zoom = 1.6;        ///< centre zoom of the last appended frame (the first is 1.0)
+  double max_zoom = 1.6;        ///< centre zoom of the last appended frame
+  double stopped_mps = 0.1;     ///< the zoomed frame: the last one at rest with the cause binding
 };
 
 struct ZeroCapConfig {

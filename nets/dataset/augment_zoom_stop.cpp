@@ -26,10 +26,24 @@ std::optional<Sequence> make_zoom_stop(const Sequence& seq, const ZoomStopConfig
   if (!cfg.enabled || !qualifies_for_zoom_stop(seq.info) || seq.labels.empty() ||
       seq.frames.size() != seq.labels.size())
     return std::nullopt;
-  Sequence out = seq;
+  // The last frame at rest with the obstacle still binding: a stop sequence also holds the
+  // moments after the barrier started opening or the triangle was removed, which must not be
+  // zoomed; a barrier must still be fully closed.
+  std::size_t last_i = seq.labels.size();
+  for (std::size_t k = seq.labels.size(); k-- > 0;)
+    if (seq.labels[k].stop_cause == seq.info.stop_cause && seq.labels[k].speed_mps < cfg.stopped_mps &&
+        (seq.info.stop_cause != "barrier" || seq.labels[k].barrier_state == "closed")) {
+      last_i = k;
+      break;
+    }
+  if (last_i == seq.labels.size()) return std::nullopt;
+  Sequence out;
+  out.info = seq.info;
   out.info.kind = "zoom_stop";
-  const cv::Mat& last = seq.frames.back();
-  const FrameLabel base = seq.labels.back();
+  out.frames.assign(seq.frames.begin(), seq.frames.begin() + static_cast<std::ptrdiff_t>(last_i + 1));
+  out.labels.assign(seq.labels.begin(), seq.labels.begin() + static_cast<std::ptrdiff_t>(last_i + 1));
+  const cv::Mat& last = seq.frames[last_i];
+  const FrameLabel base = seq.labels[last_i];
   for (int k = 1; k <= cfg.frames; ++k) {
     const double zoom = 1.0 + (cfg.max_zoom - 1.0) * k / cfg.frames;
     out.frames.push_back(centre_zoom(last, zoom));

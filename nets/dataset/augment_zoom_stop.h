@@ -19,7 +19,9 @@ cv::Mat centre_zoom(const cv::Mat& img, double factor);
 bool qualifies_for_zoom_stop(const SequenceInfo& info);
 
 /// The copy with K zoomed frames appended (kind "zoom_stop"), or nullopt when `seq` does not
-/// qualify or the augmentation is disabled. Appended frame k (1..K) has zoom
+/// qualify or the augmentation is disabled. The copy ends at the last frame at rest whose
+/// label still names the stop cause (for a barrier: still "closed"), and that frame is the one
+/// zoomed. Appended frame k (1..K) has zoom
 /// 1 + (max_zoom - 1) * k / K and t_s advancing at `frame_dt_s`.
 std::optional<Sequence> make_zoom_stop(const Sequence& seq, const ZoomStopConfig& cfg, double frame_dt_s = 0.05);
 

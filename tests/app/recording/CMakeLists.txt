@@ -1,0 +1,3 @@
+if(TARGET sp::recording)
+  sp_add_test(recording_tests SOURCES recorder_test.cpp video_import_test.cpp LIBS sp::recording)
+endif()
