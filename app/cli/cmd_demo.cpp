@@ -40,6 +40,7 @@ int run_demo_cmd(const DemoArgs& a) {
   o.stack.policy = a.policy;
   o.stack.seed = a.seed;
   o.stack.models_dir = asset_path("assets/models");
+  o.stack.explain = !o.headless || !a.video.empty() || !a.screenshot.empty();
   o.config.tree_file = asset_path(o.config.tree_file);
   o.config.speed_controller_file = asset_path(o.config.speed_controller_file);
   std::printf("demo: track %s, seed %llu, policy %s, %d lap(s)%s\n", track.name().c_str(), a.seed, a.policy.c_str(),

@@ -5,6 +5,7 @@
 #include <opencv2/videoio.hpp>
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <thread>

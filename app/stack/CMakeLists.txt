@@ -21,3 +21,9 @@ target_link_libraries(speedpilot_stack
   PRIVATE nlohmann_json::nlohmann_json speedpilot_warnings)
 target_include_directories(speedpilot_stack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 add_library(sp::stack ALIAS speedpilot_stack)
+# The network policies, when nets/ is built (torch stays behind nets/predictor.h).
+if(TARGET speedpilot_nets)
+  target_sources(speedpilot_stack PRIVATE net_policy.cpp)
+  target_link_libraries(speedpilot_stack PRIVATE sp::nets)
+  target_compile_definitions(speedpilot_stack PUBLIC SPEEDPILOT_STACK_HAS_NETS=1)
+endif()

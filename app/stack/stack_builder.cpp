@@ -4,11 +4,18 @@
 
 #include "app/stack/forward_camera.h"
 #include "app/stack/oracle_policy.h"
+#ifdef SPEEDPILOT_STACK_HAS_NETS
+#include "app/stack/net_policy.h"
+#endif
 #include "track_sim/rng.h"
 
 namespace sp::app {
 
+#ifdef SPEEDPILOT_STACK_HAS_NETS
+bool net_policy_built() { return true; }
+#else
 bool net_policy_built() { return false; }
+#endif
 
 StackParts make_parts(const sim::Track& track, const StackOptions& options) {
   StackParts parts;
@@ -28,8 +35,14 @@ StackParts make_parts(const sim::Track& track, const StackOptions& options) {
     parts.speed = std::make_unique<OracleSpeedPolicy>(track, style);
     parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
   } else if (options.policy == "net") {
+#ifdef SPEEDPILOT_STACK_HAS_NETS
+    parts.speed = std::make_unique<NetSpeedPolicy>(options.models_dir + "/" + options.speed_model, options.explain);
+    if (options.lateral_net) parts.lateral = std::make_unique<NetLateralPolicy>(options.models_dir + "/" + options.lateral_model);
+    else parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
+#else
     throw std::runtime_error("--policy net: this build has no networks (configure with "
-                             "-DSPEEDPILOT_BUILD_NETS=ON once nets/ ships its predictor and models)");
+                             "-DSPEEDPILOT_BUILD_NETS=ON)");
+#endif
   } else {
     throw std::invalid_argument("unknown policy '" + options.policy + "' (net or oracle)");
   }

@@ -1,0 +1,45 @@
+#include "app/stack/net_policy.h"
+
+#include <limits>
+
+#include "nets/predictor.h"
+
+namespace sp::app {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+NetSpeedPolicy::NetSpeedPolicy(const std::string& model, bool explain)
+    : net_(std::make_unique<nets::Predictor>(nets::Predictor::load(model, 1))), explain_(explain) {}
+
+NetSpeedPolicy::~NetSpeedPolicy() = default;
+
+double NetSpeedPolicy::target_speed_mps(const cv::Mat& frame, const PolicyContext& /*ctx*/) {
+  try {
+    const double v = net_->predict(frame);
+    if (explain_) mask_ = net_->explain(frame);
+    return v;
+  } catch (const std::exception&) {
+    return kNaN;
+  }
+}
+
+void NetSpeedPolicy::reset() { net_->reset(); }
+
+NetLateralPolicy::NetLateralPolicy(const std::string& model)
+    : net_(std::make_unique<nets::Predictor>(nets::Predictor::load(model, 1))) {}
+
+NetLateralPolicy::~NetLateralPolicy() = default;
+
+double NetLateralPolicy::curvature_1pm(const cv::Mat& frame, const PolicyContext& /*ctx*/) {
+  try {
+    return net_->predict(frame);
+  } catch (const std::exception&) {
+    return kNaN;
+  }
+}
+
+void NetLateralPolicy::reset() { net_->reset(); }
+
+}  // namespace sp::app

@@ -1,0 +1,49 @@
+// The network policies: SpeedNet (target speed, streaming LSTM state) and LateralNet
+// (curvature) through nets/'s torch-free Predictor. They see the camera frame only (never the
+// ground truth in PolicyContext).
+//
+// Contract: the constructors throw (nets::ModelError) when a model cannot be loaded; the
+// predict calls never throw: a frame the model rejects, or any error inside it, yields NaN,
+// which the supervisor's network watchdog turns into a fault. With explain enabled the speed
+// policy computes the VisualBackProp mask of every frame it sees (for the HUD).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/stack/policy.h"
+
+namespace sp::nets {
+class Predictor;
+}
+
+namespace sp::app {
+
+class NetSpeedPolicy final : public SpeedPolicy {
+ public:
+  NetSpeedPolicy(const std::string& model, bool explain);
+  ~NetSpeedPolicy() override;
+  double target_speed_mps(const cv::Mat& frame, const PolicyContext& ctx) override;
+  void reset() override;
+  [[nodiscard]] cv::Mat explain_mask() const override { return mask_; }
+  [[nodiscard]] const char* name() const override { return "SpeedNet"; }
+
+ private:
+  std::unique_ptr<nets::Predictor> net_;
+  bool explain_;
+  cv::Mat mask_;
+};
+
+class NetLateralPolicy final : public LateralPolicy {
+ public:
+  explicit NetLateralPolicy(const std::string& model);
+  ~NetLateralPolicy() override;
+  double curvature_1pm(const cv::Mat& frame, const PolicyContext& ctx) override;
+  void reset() override;
+  [[nodiscard]] const char* name() const override { return "LateralNet"; }
+
+ private:
+  std::unique_ptr<nets::Predictor> net_;
+};
+
+}  // namespace sp::app
