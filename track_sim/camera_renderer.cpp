@@ -12,6 +12,8 @@ namespace sp::sim {
 namespace {
 
 constexpr int kSkylineBins = 1440;  // 0.25 deg
+constexpr int kNoiseBankSize = 8;
+constexpr int kNoiseMargin_px = 32;  ///< room for the per-frame offset into a bank image
 
 double fog_factor(double distance_m, double density_1pm) { return 1.0 - std::exp(-distance_m * density_1pm); }
 
@@ -65,6 +67,15 @@ void CameraRenderer::set_appearance(const Appearance& a) {
   const double grey = a.weather == Weather::Clear ? 0.0 : a.weather == Weather::Wet ? 0.5 : 0.8;
   zenith_bgr_ = mix(mix({215, 150, 85}, {170, 130, 110}, low), {170, 168, 165}, grey);
   haze_bgr_ = mix(mix({230, 215, 200}, {170, 190, 225}, low), {195, 195, 192}, grey);
+  noise_bank_.clear();
+  if (a.noise_sigma > 0.0) {
+    cv::RNG rng(mix_seed(a.seed, 0x401Eull));
+    for (int i = 0; i < kNoiseBankSize; ++i) {
+      cv::Mat n(config_.height_px + kNoiseMargin_px, config_.width_px + kNoiseMargin_px, CV_16SC3);
+      rng.fill(n, cv::RNG::NORMAL, 0.0, a.noise_sigma);
+      noise_bank_.push_back(std::move(n));
+    }
+  }
 }
 
 void CameraRenderer::draw_sky(cv::Mat& img, const CameraModel& cam) const {
@@ -233,12 +244,12 @@ void CameraRenderer::apply_sensor(cv::Mat& img, std::uint64_t frame) const {
   img.convertTo(img, -1, a.exposure * a.sun_tint_bgr[1], 0.0);  // exposure (green channel reference)
   if (a.sun_tint_bgr[0] != a.sun_tint_bgr[1] || a.sun_tint_bgr[2] != a.sun_tint_bgr[1])
     cv::multiply(img, cv::Scalar(a.sun_tint_bgr[0] / a.sun_tint_bgr[1], 1.0, a.sun_tint_bgr[2] / a.sun_tint_bgr[1]), img);
-  if (a.noise_sigma > 0.0) {
-    cv::Mat noise(img.size(), CV_16SC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, a.noise_sigma);
+  if (!noise_bank_.empty()) {
+    const cv::Mat& bank = noise_bank_[static_cast<std::size_t>(rng.uniform(0, kNoiseBankSize))];
+    const cv::Rect roi(rng.uniform(0, kNoiseMargin_px), rng.uniform(0, kNoiseMargin_px), img.cols, img.rows);
     cv::Mat wide;
     img.convertTo(wide, CV_16SC3);
-    wide += noise;
+    wide += bank(roi);
     wide.convertTo(img, CV_8UC3);
   }
 }

@@ -46,6 +46,10 @@ class CameraRenderer {
   std::vector<double> skyline_deg_;  ///< background band height per 0.25 deg of azimuth
   std::vector<std::uint8_t> skyline_kind_;  ///< 0 trees, 1 building
   Appearance appearance_;
+  /// Sensor noise drawn once per appearance (drawing 230k normals per frame was half of the
+  /// render time); each frame adds a bank image at a seeded offset, so frames stay
+  /// deterministic and the noise pattern does not repeat in place.
+  std::vector<cv::Mat> noise_bank_;
   std::array<double, 3> haze_bgr_{200, 200, 200};
   std::array<double, 3> zenith_bgr_{200, 150, 90};
   Eigen::Vector3d sun_dir_ = Eigen::Vector3d::UnitZ();
