@@ -161,6 +161,8 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
                    {"dropped_sequences", set.dropped_sequences}, {"dropped_frames", set.dropped_frames}};
 
   Net net(default_spec(arch), speed ? static_cast<float>(mean / card.label_scale) : 0.0F);
+  card.net = net.spec();  // validation reads the arch from the card
+  card.parameter_count = net.parameter_count();
   torch::optim::Adam opt(net.module()->parameters(), torch::optim::AdamOptions(cfg.lr));
   std::mt19937_64 rng(cfg.seed);
   progress << "train " << cfg.arch << ": " << set.train.size() << " sequences (" << set.train_frames()

@@ -13,6 +13,9 @@ void register_can(CLI::App& app);
 void register_record(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
 void register_import(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
 void register_dataset(CLI::App& app);  // needs SPEEDPILOT_HAS_RECORDING
+void register_train(CLI::App& app);    // needs SPEEDPILOT_HAS_NETS
+void register_eval(CLI::App& app);     // needs SPEEDPILOT_HAS_NETS
+void register_explain(CLI::App& app);  // needs SPEEDPILOT_HAS_NETS
 void register_demo(CLI::App& app);
 void register_endurance(CLI::App& app);
 void register_replay(CLI::App& app);

@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   sp::app::register_import(app);
   sp::app::register_dataset(app);
 #endif
+#ifdef SPEEDPILOT_HAS_NETS
+  sp::app::register_train(app);
+  sp::app::register_eval(app);
+  sp::app::register_explain(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,111 @@
+// `speedpilot eval`: offline scores of one or more models on datasets — per dataset and per
+// situation — as JSON, the paper's Table 1 (markdown, CSV, PNG) and a speed-trace plot.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "app/report/figure.h"
+#include "nets/evaluator.h"
+#include "nets/metrics.h"
+#include "track_sim/track.h"
+
+namespace sp::app {
+namespace {
+
+struct EvalCliOptions {
+  std::vector<std::string> models, data;
+  std::string json, out, track;
+  int threads = 2;
+};
+
+nlohmann::json stats_json(const nets::ErrorStats& s, bool speed) {
+  if (!speed) return {{"frames", s.frames}, {"curvature_mae_1pm", s.mae}};
+  return {{"frames", s.frames}, {"speed_mae_kph", s.mae}, {"accel_mae_mps2", s.accel_mae_mps2},
+          {"accel_f2f_mae_mps2", s.accel_f2f_mae_mps2}};
+}
+
+void run_eval(EvalCliOptions o) {
+  if (o.models.empty()) o.models.push_back(asset_path("assets/models/speednet"));
+  nets::EvalOptions opt;
+  opt.threads = o.threads;
+  const sim::Track track = sim::Track::load(o.track);
+  for (const auto& c : track.spec().chicanes) opt.chicane_s_m.emplace_back(c.s_m, c.s_m + c.length_m);
+  opt.track_curvature_1pm = [&track](double s) { return track.lane_curvature_1pm(s); };
+  // Keep the first sequence that contains a stop, for the speed-trace plot.
+  std::string trace_seq;
+  std::vector<std::vector<double>> trace_pred(o.models.size());
+  std::vector<double> trace_label;
+  opt.on_sequence = [&](std::size_t mi, const std::string& id, const std::string& name, const std::vector<double>& label,
+                        const std::vector<double>& pred) {
+    const std::string key = id + "/" + name;
+    const bool has_stop = !label.empty() && *std::min_element(label.begin(), label.end()) < 0.1;
+    if (trace_seq.empty() && has_stop) trace_seq = key, trace_label = label;
+    if (key == trace_seq) trace_pred[mi] = pred;
+  };
+  const auto evals = nets::evaluate(o.models, o.data, opt, std::cerr);
+
+  nlohmann::json j = {{"models", nlohmann::json::array()}, {"data", o.data}};
+  for (const auto& e : evals) {
+    nlohmann::json m = stats_json(e.overall.at("all"), e.speed);
+    m["model"] = e.model;
+    m["arch"] = e.arch;
+    for (const auto& [sit, s] : e.overall) m["situations"][sit] = stats_json(s, e.speed);
+    for (const auto& [id, sits] : e.by_dataset)
+      for (const auto& [sit, s] : sits) m["datasets"][id][sit] = stats_json(s, e.speed);
+    j["models"].push_back(m);
+    const auto& a = e.overall.at("all");
+    if (e.speed)
+      std::printf("%-40s %-8s speed MAE %.2f kph  accel MAE %.3f m/s^2 (frame-to-frame %.3f)  %zu frames\n",
+                  e.model.c_str(), e.arch.c_str(), a.mae, a.accel_mae_mps2, a.accel_f2f_mae_mps2, a.frames);
+    else
+      std::printf("%-40s %-8s curvature MAE %.4f 1/m  %zu frames\n", e.model.c_str(), e.arch.c_str(), a.mae, a.frames);
+  }
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    if (!(f << j.dump(2) << "\n")) throw std::runtime_error(o.json + ": cannot write");
+  }
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    std::printf("%s", nets::write_table(evals, o.out + "/table1").c_str());
+    if (!trace_seq.empty()) {
+      report::Figure fig(2, 1, 1200, 800);
+      fig.title("held-out speed trace: " + trace_seq);
+      std::vector<double> t, lab;
+      for (std::size_t k = 0; k < trace_label.size(); ++k) t.push_back(0.05 * double(k)), lab.push_back(3.6 * trace_label[k]);
+      auto& p0 = fig.panel(0, 0).title("speed").xlabel("t [s]").ylabel("v [kph]");
+      auto& p1 = fig.panel(1, 0).title("acceleration (1 s central difference)").xlabel("t [s]").ylabel("a [m/s^2]");
+      p0.line(t, lab, "label", report::kBlack);
+      p1.line(t, nets::central_accel(trace_label, 0.05), "label", report::kBlack);
+      for (std::size_t mi = 0; mi < evals.size(); ++mi) {
+        if (!evals[mi].speed || trace_pred[mi].size() != trace_label.size()) continue;
+        std::vector<double> v;
+        for (double x : trace_pred[mi]) v.push_back(3.6 * x);
+        p0.line(t, v, evals[mi].arch);
+        p1.line(t, nets::central_accel(trace_pred[mi], 0.05), evals[mi].arch);
+      }
+      fig.save(o.out + "/speed_trace.png");
+    }
+  }
+}
+
+}  // namespace
+
+void register_eval(CLI::App& app) {
+  auto o = std::make_shared<EvalCliOptions>();
+  o->track = asset_path("assets/tracks/test_track.yaml");
+  CLI::App* cmd = app.add_subcommand("eval", "Offline speed / acceleration / curvature errors of models on datasets");
+  cmd->add_option("--model", o->models, "Models (default: the shipped SpeedNet)")->expected(1, -1);
+  cmd->add_option("--data", o->data, "Dataset directories")->required()->expected(1, -1);
+  cmd->add_option("--json", o->json, "Write the scores as JSON");
+  cmd->add_option("--out", o->out, "Directory for Table 1 (md, csv, png) and the speed-trace plot");
+  cmd->add_option("--track", o->track, "Track file (turn and chicane situations)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Torch threads")->capture_default_str();
+  cmd->callback([o] { run_eval(*o); });
+}
+
+}  // namespace sp::app

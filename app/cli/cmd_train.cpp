@@ -1,0 +1,54 @@
+// `speedpilot train`: train SpeedNet (vanilla / lstm / lstm_lp) or LateralNet on recorded
+// datasets and write MODEL.pt + MODEL.json (+ MODEL.log.csv, MODEL.train.png, MODEL.last.*).
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "nets/trainer.h"
+
+namespace sp::app {
+
+void register_train(CLI::App& app) {
+  auto cfg = std::make_shared<nets::TrainConfig>();
+  auto no_augment = std::make_shared<bool>(false);
+  auto no_zoom = std::make_shared<bool>(false), no_cap = std::make_shared<bool>(false),
+       no_crop = std::make_shared<bool>(false), no_filter = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("train", "Train SpeedNet or LateralNet on recorded datasets");
+  cmd->add_option("--data", cfg->data_dirs, "Dataset directories")->required()->expected(1, -1);
+  cmd->add_option("--arch", cfg->arch, "vanilla | lstm | lstm_lp | lateral")
+      ->check(CLI::IsMember({"vanilla", "lstm", "lstm_lp", "lateral"}))->capture_default_str();
+  cmd->add_option("--out", cfg->out, "Model path stem: writes OUT.pt and OUT.json")->required();
+  cmd->add_option("--epochs", cfg->epochs, "Epochs")->capture_default_str();
+  cmd->add_option("--window", cfg->window, "Frames per truncated-BPTT window")->capture_default_str();
+  cmd->add_option("--batch", cfg->batch, "Sequences per batch (lanes)")->capture_default_str();
+  cmd->add_option("--lr", cfg->lr, "Adam learning rate")->capture_default_str();
+  cmd->add_option("--schedule", cfg->schedule, "cosine | step")->capture_default_str();
+  cmd->add_option("--seed", cfg->seed, "Seed (weights, order, sub-crop, split)")->capture_default_str();
+  cmd->add_option("--threads", cfg->threads, "Torch intra-op threads")->capture_default_str();
+  cmd->add_option("--lambda-p", cfg->lambda_p, "Temporal-difference weight (< 0: 5 for lstm_lp, else 0)")
+      ->capture_default_str();
+  cmd->add_option("--lambda-reg", cfg->lambda_reg, "Weight decay on weights")->capture_default_str();
+  cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
+      ->capture_default_str();
+  cmd->add_option("--patience", cfg->patience, "Early stop after N epochs without improvement")->capture_default_str();
+  cmd->add_option("--max-steps", cfg->max_steps_per_epoch, "Cap on steps per epoch (0: all windows)")
+      ->capture_default_str();
+  cmd->add_option("--val-frames", cfg->val_max_frames, "Validation frames per epoch (0: all)")->capture_default_str();
+  cmd->add_flag("--no-augment", *no_augment, "Turn every augmentation off (ablation)");
+  cmd->add_flag("--no-zoom-stop", *no_zoom, "Turn the zoom-stop augmentation off");
+  cmd->add_flag("--no-zero-cap", *no_cap, "Turn the zero-speed cap off");
+  cmd->add_flag("--no-sub-crop", *no_crop, "Use the centre crop only");
+  cmd->add_flag("--no-filtering", *no_filter, "Keep hidden-cause restarts and uninferable frames");
+  cmd->callback([=] {
+    cfg->zoom_stop = !(*no_augment || *no_zoom);
+    cfg->zero_cap = !(*no_augment || *no_cap);
+    cfg->sub_crop = !(*no_augment || *no_crop);
+    cfg->filtering = !(*no_augment || *no_filter);
+    const nets::TrainReport r = nets::train(*cfg, std::cerr);
+    std::printf("%s: best epoch %d of %zu, validation MAE %.4f %s%s\n", cfg->out.c_str(), r.best_epoch,
+                r.epochs.size(), r.best_val_mae, cfg->arch == "lateral" ? "1/m" : "kph",
+                r.early_stopped ? " (early stop)" : "");
+  });
+}
+
+}  // namespace sp::app

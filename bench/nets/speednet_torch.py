@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""The same SpeedNet (lstm_lp) and LateralNet as nets/net_spec.h default_spec(), in PyTorch,
+timed the same way as nets_bench: batch-1 streaming inference p50/p99 and one training step
+(Adam, MSE + lambda_p * Lp + lambda_reg * L2) on a [batch, window] window. Used by compare.sh.
+"""
+import argparse
+import json
+import time
+
+import torch
+import torch.nn as nn
+
+SPEED_CONVS = [(16, 7, 3), (24, 5, 2), (32, 5, 2), (48, 3, 2), (48, 3, 1), (48, 3, 1), (48, 3, 1)]
+LATERAL_CONVS = [(12, 7, 3), (16, 5, 2), (24, 5, 2), (32, 3, 2), (32, 3, 1)]
+
+
+def trunk(convs):
+    layers, c = [], 3
+    for out, k, s in convs:
+        layers += [nn.Conv2d(c, out, kernel_size=k, stride=s), nn.ReLU()]
+        c = out
+    return nn.Sequential(*layers)
+
+
+def flat_size(t):
+    with torch.no_grad():
+        return t(torch.zeros(1, 3, 240, 300)).numel()
+
+
+class SpeedNet(nn.Module):
+    def __init__(self):
+        super().__init__()
+        self.trunk = trunk(SPEED_CONVS)
+        self.fc1 = nn.Linear(flat_size(self.trunk), 100)
+        self.fc2 = nn.Linear(100, 50)
+        self.lstm = nn.LSTM(50, 32, batch_first=True)
+        self.out = nn.Linear(32, 1)
+
+    def forward(self, x, state=None):
+        b, t = x.shape[:2]
+        f = self.trunk(x.flatten(0, 1)).flatten(1)
+        f = torch.relu(self.fc2(torch.relu(self.fc1(f))))
+        f, state = self.lstm(f.view(b, t, -1), state)
+        return torch.relu(self.out(f)).view(b, t), state
+
+
+class LateralNet(nn.Module):
+    def __init__(self):
+        super().__init__()
+        self.trunk = trunk(LATERAL_CONVS)
+        self.head = nn.Sequential(nn.Linear(flat_size(self.trunk), 64), nn.ReLU(), nn.Linear(64, 1))
+
+    def forward(self, x):
+        return self.head(self.trunk(x).flatten(1)).squeeze(1)
+
+
+def pct(v, p):
+    v = sorted(v)
+    return v[int(p * (len(v) - 1))]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--iters", type=int, default=300)
+    ap.add_argument("--steps", type=int, default=6)
+    ap.add_argument("--batch", type=int, default=8)
+    ap.add_argument("--window", type=int, default=16)
+    a = ap.parse_args()
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(0)
+    speed, lateral = SpeedNet().eval(), LateralNet().eval()
+    frame = torch.randn(1, 1, 3, 240, 300)
+    ts, tl = [], []
+    with torch.no_grad():
+        state = None
+        for i in range(a.iters + 20):
+            t0 = time.perf_counter()
+            y, state = speed(frame, state)
+            y.item()
+            t1 = time.perf_counter()
+            lateral(frame[0]).item()
+            t2 = time.perf_counter()
+            if i >= 20:
+                ts.append(1e3 * (t1 - t0))
+                tl.append(1e3 * (t2 - t1))
+    both = [x + y for x, y in zip(ts, tl)]
+    print(f"threads {a.threads}, batch-1 inference over {a.iters} frames (ms):")
+    for name, v in (("SpeedNet", ts), ("LateralNet", tl), ("both", both)):
+        print(f"  {name:<18} p50 {pct(v, .5):6.2f}  p99 {pct(v, .99):6.2f}")
+
+    speed.train()
+    opt = torch.optim.Adam(speed.parameters(), lr=1e-3)
+    x = torch.randn(a.batch, a.window, 3, 240, 300)
+    lab = torch.rand(a.batch, a.window)
+    state = None
+
+    def step(state):
+        opt.zero_grad()
+        pred, nxt = speed(x, state)
+        d = (lab[:, 1:] - lab[:, :-1]) - (pred[:, 1:] - pred[:, :-1])
+        l2 = sum((p ** 2).sum() for n, p in speed.named_parameters() if n.rsplit(".", 1)[-1].startswith("weight"))
+        loss = nn.functional.mse_loss(pred, lab) + 5.0 * (d ** 2).mean() + 1e-6 * l2
+        loss.backward()
+        opt.step()
+        return tuple(s.detach() for s in nxt)
+
+    state = step(state)
+    t0 = time.perf_counter()
+    for _ in range(a.steps):
+        state = step(state)
+    s = time.perf_counter() - t0
+    fps = a.steps * a.batch * a.window / s
+    print(f"training (lstm_lp, batch {a.batch} x window {a.window}, {a.steps} steps): {fps:.0f} frames/s "
+          f"({1e3 * s / a.steps:.1f} ms/step)")
+    print(json.dumps({"speednet_p50_ms": round(pct(ts, .5), 3), "speednet_p99_ms": round(pct(ts, .99), 3),
+                      "both_p50_ms": round(pct(both, .5), 3), "both_p99_ms": round(pct(both, .99), 3),
+                      "train_frames_per_s": round(fps, 1)}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,47 @@
+#include "nets/loss.h"
+
+#include <gtest/gtest.h>
+
+namespace sp::nets {
+
+TEST(Loss, TemporalDifferencePenaltyOnHandComputedSequences) {
+  // label  0 1 3 6 : differences 1 2 3
+  // pred   0 2 2 5 : differences 2 0 3   -> errors -1 2 0 -> squares 1 4 0 -> mean 5/3
+  auto label = torch::tensor({0.0F, 1.0F, 3.0F, 6.0F}).view({1, 4});
+  auto pred = torch::tensor({0.0F, 2.0F, 2.0F, 5.0F}).view({1, 4});
+  EXPECT_NEAR(temporal_difference_penalty(pred, label).item<float>(), 5.0F / 3.0F, 1e-6F);
+  // A constant offset does not change the differences: Lp = 0 while MSE is not.
+  EXPECT_NEAR(temporal_difference_penalty(label + 7.0F, label).item<float>(), 0.0F, 1e-6F);
+  // Batch rows are averaged together: second row differences match exactly.
+  auto label2 = torch::stack({label.squeeze(0), label.squeeze(0)});
+  auto pred2 = torch::stack({pred.squeeze(0), label.squeeze(0)});
+  EXPECT_NEAR(temporal_difference_penalty(pred2, label2).item<float>(), 5.0F / 6.0F, 1e-6F);
+  // One frame has no difference.
+  EXPECT_EQ(temporal_difference_penalty(pred.narrow(1, 0, 1), label.narrow(1, 0, 1)).item<float>(), 0.0F);
+}
+
+TEST(Loss, WeightDecayCoversWeightsNotBiases) {
+  torch::nn::Linear lin(2, 1);
+  torch::NoGradGuard no_grad;
+  lin->weight.copy_(torch::tensor({{3.0F, 4.0F}}));
+  lin->bias.fill_(100.0F);
+  EXPECT_NEAR(weight_l2(*lin).item<float>(), 25.0F, 1e-5F);
+}
+
+TEST(Loss, TotalIsMsePlusWeightedTerms) {
+  torch::nn::Linear lin(2, 1);
+  {
+    torch::NoGradGuard no_grad;
+    lin->weight.copy_(torch::tensor({{1.0F, 2.0F}}));
+  }
+  auto label = torch::tensor({0.0F, 1.0F, 3.0F, 6.0F}).view({1, 4});
+  auto pred = torch::tensor({0.0F, 2.0F, 2.0F, 5.0F}).view({1, 4});
+  // MSE = (0 + 1 + 1 + 1) / 4 = 0.75; Lp = 5/3; L2 = 5
+  LossTerms t = speed_loss(pred, label, *lin, {/*lambda_p=*/0.3, /*lambda_reg=*/0.01});
+  EXPECT_NEAR(t.mse.item<float>(), 0.75F, 1e-6F);
+  EXPECT_NEAR(t.total.item<float>(), 0.75F + 0.3F * 5.0F / 3.0F + 0.01F * 5.0F, 1e-5F);
+  LossTerms plain = speed_loss(pred, label, *lin, {});
+  EXPECT_NEAR(plain.total.item<float>(), 0.75F, 1e-6F);
+}
+
+}  // namespace sp::nets

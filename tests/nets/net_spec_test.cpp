@@ -1,0 +1,36 @@
+#include "nets/net_spec.h"
+
+#include <gtest/gtest.h>
+
+namespace sp::nets {
+
+TEST(NetSpec, DefaultSpecsValidateAndFollowThePaperLayout) {
+  for (Arch a : {Arch::kVanilla, Arch::kLstm, Arch::kLstmLp, Arch::kLateral}) EXPECT_NO_THROW(default_spec(a).validate());
+  const NetSpec s = default_spec(Arch::kLstmLp);
+  ASSERT_EQ(s.convs.size(), 7U);
+  for (std::size_t i = 1; i < s.convs.size(); ++i) EXPECT_LE(s.convs[i].kernel, s.convs[i - 1].kernel);
+  EXPECT_EQ(s.fc.size(), 2U);  // + the output FC = 3 FC layers
+  EXPECT_EQ(s.input_h, 240);
+  EXPECT_EQ(s.input_w, 300);
+}
+
+TEST(NetSpec, ArchNamesRoundTripAndUnknownIsRefused) {
+  for (Arch a : {Arch::kVanilla, Arch::kLstm, Arch::kLstmLp, Arch::kLateral}) EXPECT_EQ(arch_from_string(to_string(a)), a);
+  EXPECT_THROW(arch_from_string("gru"), std::invalid_argument);
+}
+
+TEST(NetSpec, ValidateNamesTheBadField) {
+  NetSpec s = default_spec(Arch::kLstm);
+  s.convs[2].stride = 0;
+  try {
+    s.validate();
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("convs[2].stride"), std::string::npos) << e.what();
+  }
+  s = default_spec(Arch::kLstm);
+  s.convs.push_back({8, 9, 1});  // 7 convs leave 2x4: a 9x9 kernel does not fit
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+}
+
+}  // namespace sp::nets
