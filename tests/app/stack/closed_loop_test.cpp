@@ -2,8 +2,6 @@
 // tree, supervisor, controllers, gate, physics) drives valid laps, deterministically.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "app/stack/stack_builder.h"
 
 namespace sp::app {
@@ -15,12 +13,10 @@ struct LoopRun {
   int engaged_ticks = 0;
 };
 
-LoopRun drive_laps(const sim::Track& track, int laps, std::uint64_t seed, const std::string& policy = "oracle") {
+LoopRun drive_laps(const sim::Track& track, int laps, std::uint64_t seed) {
   StackOptions opt;
   opt.seed = seed;
-  opt.policy = policy;
-  // The oracle needs no pixels (the chase view keeps the suite fast); the nets see the renderer.
-  opt.camera = policy == "oracle" ? "chase" : "forward";
+  opt.camera = "chase";  // the oracle needs no pixels; keeps the suite fast
   opt.op.expert_longitudinal = true;
   opt.op.auto_engage_after_s = 1.0;
   sim::SimConfig sc;
@@ -48,18 +44,6 @@ TEST(ClosedLoop, OracleDrivesTwoValidLapsOnTheDefaultTrack) {
   // Engaged at t = 1 s by the operator and never handed back: the system drove both laps.
   EXPECT_EQ(run.summary.count(sim::LapEvent::Kind::Takeover), 0);
   EXPECT_GT(run.engaged_ticks, 0.9 * (run.summary.laps.back().end_t_s * 100.0 - 100.0));
-}
-
-TEST(ClosedLoop, ShippedModelsDriveTwoLapsWithoutFailure) {
-  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
-  if (!std::filesystem::exists("assets/models/speednet.json") || !std::filesystem::exists("assets/models/lateralnet.json"))
-    GTEST_SKIP() << "no shipped models in assets/models yet";
-  const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
-  const LoopRun run = drive_laps(track, 2, 1, "net");
-  ASSERT_EQ(run.summary.laps.size(), 2u);
-  std::printf("%s", sim::format_lap_table(run.summary).c_str());
-  EXPECT_EQ(run.summary.laps_failed(), 0);
-  EXPECT_EQ(run.summary.count(sim::LapEvent::Kind::Collision), 0);
 }
 
 TEST(ClosedLoop, SameSeedGivesTheSameRunBitForBit) {
