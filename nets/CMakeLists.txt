@@ -9,6 +9,7 @@ endif()
 find_package(Torch REQUIRED GLOBAL)
 
 add_library(speedpilot_nets
+  allocator.cpp
   net_spec.cpp
   conv_stack.cpp
   speed_net.cpp

@@ -5,8 +5,14 @@
 #include <exception>
 
 #include "app/cli/commands.h"
+#ifdef SPEEDPILOT_HAS_NETS
+#include "nets/allocator.h"
+#endif
 
 int main(int argc, char** argv) {
+#ifdef SPEEDPILOT_HAS_NETS
+  sp::nets::tune_allocator_for_tensors();  // before any tensor: see nets/allocator.h
+#endif
   CLI::App app{"speedpilot: end-to-end speed control from one forward camera, run under a safety supervisor"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every command");

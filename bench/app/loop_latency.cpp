@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/stack/stack_builder.h"
+#include "nets/allocator.h"
 
 namespace {
 
@@ -26,6 +27,7 @@ double pct(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sp::nets::tune_allocator_for_tensors();  // see nets/allocator.h
   CLI::App cli{"Closed-loop stack latency per camera tick"};
   std::string policy = "net", camera = "forward";
   double seconds = 60.0;

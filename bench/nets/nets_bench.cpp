@@ -11,6 +11,7 @@
 
 #include "nets/net_factory.h"
 #include "nets/train_step.h"
+#include "nets/allocator.h"
 
 namespace {
 
@@ -26,6 +27,7 @@ double pct(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sp::nets::tune_allocator_for_tensors();  // see nets/allocator.h
   CLI::App app{"SpeedNet / LateralNet inference latency and training throughput"};
   int threads = 2, iters = 300, steps = 6, batch = 8, window = 16;
   app.add_option("--threads", threads)->capture_default_str();
