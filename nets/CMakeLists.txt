@@ -10,6 +10,7 @@ find_package(Torch REQUIRED GLOBAL)
 
 add_library(speedpilot_nets
   allocator.cpp
+  init.cpp
   net_spec.cpp
   conv_stack.cpp
   speed_net.cpp

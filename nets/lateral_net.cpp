@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "nets/init.h"
+
 namespace sp::nets {
 
 LateralNetImpl::LateralNetImpl(NetSpec spec) : spec_(std::move(spec)) {
@@ -15,8 +17,11 @@ LateralNetImpl::LateralNetImpl(NetSpec spec) : spec_(std::move(spec)) {
     head->push_back(torch::nn::ReLU());
     width = hidden;
   }
-  head->push_back(torch::nn::Linear(width, 1));
+  torch::nn::Linear out(width, 1);
+  head->push_back(out);
   head_ = register_module("head", head);
+  relu_init(*this);
+  head_init(out, /*weight_std=*/0.01, /*bias=*/0.0);
 }
 
 torch::Tensor LateralNetImpl::forward(const torch::Tensor& x) {

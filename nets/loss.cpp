@@ -2,12 +2,18 @@
 
 namespace sp::nets {
 
-torch::Tensor temporal_difference_penalty(const torch::Tensor& pred, const torch::Tensor& label) {
+torch::Tensor temporal_difference_penalty(const torch::Tensor& pred, const torch::Tensor& label,
+                                          const torch::Tensor& mask) {
   TORCH_CHECK(pred.sizes() == label.sizes() && pred.dim() == 2, "Lp expects pred and label [B,T]");
   if (pred.size(1) < 2) return torch::zeros({}, pred.options());
-  auto d_label = label.narrow(1, 1, label.size(1) - 1) - label.narrow(1, 0, label.size(1) - 1);
-  auto d_pred = pred.narrow(1, 1, pred.size(1) - 1) - pred.narrow(1, 0, pred.size(1) - 1);
-  return (d_label - d_pred).pow(2).mean();
+  const int64_t n = pred.size(1) - 1;
+  auto d_label = label.narrow(1, 1, n) - label.narrow(1, 0, n);
+  auto d_pred = pred.narrow(1, 1, n) - pred.narrow(1, 0, n);
+  auto sq = (d_label - d_pred).pow(2);
+  if (!mask.defined()) return sq.mean();
+  TORCH_CHECK(mask.sizes() == pred.sizes(), "Lp: mask ", mask.sizes(), " vs pred ", pred.sizes());
+  auto pairs = mask.narrow(1, 1, n) * mask.narrow(1, 0, n);
+  return (sq * pairs).sum() / pairs.sum().clamp_min(1.0);
 }
 
 torch::Tensor weight_l2(torch::nn::Module& module) {
@@ -22,11 +28,16 @@ torch::Tensor weight_l2(torch::nn::Module& module) {
 }
 
 LossTerms speed_loss(const torch::Tensor& pred, const torch::Tensor& label, torch::nn::Module& module,
-                     const LossWeights& w) {
+                     const LossWeights& w, const torch::Tensor& mask) {
   TORCH_CHECK(pred.sizes() == label.sizes(), "loss: pred ", pred.sizes(), " vs label ", label.sizes());
   LossTerms t;
-  t.mse = torch::mse_loss(pred, label);
-  t.lp = pred.dim() == 2 ? temporal_difference_penalty(pred, label) : torch::zeros({});
+  if (mask.defined()) {
+    TORCH_CHECK(mask.sizes() == pred.sizes(), "loss: mask ", mask.sizes(), " vs pred ", pred.sizes());
+    t.mse = ((pred - label).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
+  } else {
+    t.mse = torch::mse_loss(pred, label);
+  }
+  t.lp = pred.dim() == 2 ? temporal_difference_penalty(pred, label, mask) : torch::zeros({});
   t.l2 = w.lambda_reg > 0.0 ? weight_l2(module) : torch::zeros({});
   t.total = t.mse + w.lambda_p * t.lp + w.lambda_reg * t.l2;
   return t;

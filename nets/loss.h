@@ -8,6 +8,9 @@
 // signed differences telescope to (Y(T)-Y(0)) - (Yhat(T)-Yhat(0)), which is unbounded below
 // and does not penalize jitter. We square (see docs/nets.md). All terms are on normalized labels.
 //
+// A mask [B,T] (1 = the frame counts, 0 = burn-in) restricts MSE to the masked frames and Lp to
+// pairs whose both frames are masked; an undefined mask counts every frame.
+//
 // Contract: pred and label are [B,T] of equal shape; T < 2 gives Lp = 0; the result holds each
 // term (for logging) and their weighted total.
 #pragma once
@@ -25,9 +28,10 @@ struct LossTerms {
   torch::Tensor total, mse, lp, l2;
 };
 
-torch::Tensor temporal_difference_penalty(const torch::Tensor& pred, const torch::Tensor& label);
+torch::Tensor temporal_difference_penalty(const torch::Tensor& pred, const torch::Tensor& label,
+                                          const torch::Tensor& mask = {});
 torch::Tensor weight_l2(torch::nn::Module& module);
 LossTerms speed_loss(const torch::Tensor& pred, const torch::Tensor& label, torch::nn::Module& module,
-                     const LossWeights& w);
+                     const LossWeights& w, const torch::Tensor& mask = {});
 
 }  // namespace sp::nets

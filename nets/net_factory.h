@@ -25,6 +25,8 @@ class Net {
   [[nodiscard]] const NetSpec& spec() const { return spec_; }
   std::shared_ptr<torch::nn::Module> module();
   ConvStack& trunk();
+  /// The SpeedNet inside (null for LateralNet).
+  SpeedNet& speed() { return speed_; }
   [[nodiscard]] int64_t parameter_count();
 
  private:

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "nets/init.h"
+
 namespace sp::nets {
 
 LstmState LstmState::detach() const {
@@ -22,31 +24,61 @@ SpeedNetImpl::SpeedNetImpl(NetSpec spec, float output_bias) : spec_(std::move(sp
     fc_temporal_ = register_module("fc_temporal", torch::nn::Linear(spec_.fc[1], spec_.temporal));
   }
   out_ = register_module("out", torch::nn::Linear(spec_.temporal, 1));
-  torch::NoGradGuard no_grad;
-  out_->bias.fill_(output_bias);
+  relu_init(*trunk_);
+  relu_init(*fc1_);
+  relu_init(*fc2_);
+  if (fc_temporal_) relu_init(*fc_temporal_);
+  head_init(out_, /*weight_std=*/0.01, output_bias);
 }
 
 std::pair<torch::Tensor, LstmState> SpeedNetImpl::forward(const torch::Tensor& x, const LstmState& state) {
   TORCH_CHECK(x.dim() == 5, "SpeedNet expects [B,T,C,H,W], got ", x.sizes());
   const int64_t b = x.size(0), t = x.size(1);
-  torch::Tensor f = trunk_->forward(x.flatten(0, 1)).flatten(1);  // [B*T, flat]
+  return head(features(x.flatten(0, 1)).view({b, t, -1}), state);
+}
+
+torch::Tensor SpeedNetImpl::features(const torch::Tensor& x) {
+  TORCH_CHECK(x.dim() == 4, "SpeedNet::features expects [N,C,H,W], got ", x.sizes());
+  torch::Tensor f = trunk_->forward(x).flatten(1);
   f = torch::relu(fc1_->forward(f));
-  f = torch::relu(fc2_->forward(f));
+  return torch::relu(fc2_->forward(f));
+}
+
+std::pair<torch::Tensor, LstmState> SpeedNetImpl::head(const torch::Tensor& f_in, const LstmState& state) {
+  TORCH_CHECK(f_in.dim() == 3, "SpeedNet::head expects [B,T,F], got ", f_in.sizes());
+  const int64_t b = f_in.size(0), t = f_in.size(1);
+  torch::Tensor f;
   LstmState next;
   if (is_recurrent(spec_.arch)) {
-    auto seq = f.view({b, t, -1});
     std::tuple<torch::Tensor, std::tuple<torch::Tensor, torch::Tensor>> r;
     if (state.defined())
-      r = lstm_->forward(seq, std::make_tuple(state.h, state.c));
+      r = lstm_->forward(f_in, std::make_tuple(state.h, state.c));
     else
-      r = lstm_->forward(seq);
+      r = lstm_->forward(f_in);
     f = std::get<0>(r).reshape({b * t, -1});
     next = {std::get<0>(std::get<1>(r)), std::get<1>(std::get<1>(r))};
   } else {
-    f = torch::relu(fc_temporal_->forward(f));
+    f = torch::relu(fc_temporal_->forward(f_in.reshape({b * t, -1})));
   }
-  auto y = torch::relu(out_->forward(f)).view({b, t});
+  // Training sees the linear output so a sample predicted below zero still has a gradient (a
+  // dead output ReLU froze earlier runs at the mean speed); inference clamps, which can only
+  // lower the error since every label is >= 0.
+  auto y = out_->forward(f).view({b, t});
+  if (!is_training()) y = torch::relu(y);
   return {y, next};
+}
+
+std::vector<torch::Tensor> SpeedNetImpl::frame_parameters() {
+  std::vector<torch::Tensor> p = trunk_->parameters();
+  for (auto* m : {fc1_.get(), fc2_.get()})
+    for (auto& t : m->parameters()) p.push_back(t);
+  return p;
+}
+
+std::vector<torch::Tensor> SpeedNetImpl::head_parameters() {
+  std::vector<torch::Tensor> p = is_recurrent(spec_.arch) ? lstm_->parameters() : fc_temporal_->parameters();
+  for (auto& t : out_->parameters()) p.push_back(t);
+  return p;
 }
 
 }  // namespace sp::nets

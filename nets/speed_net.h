@@ -3,9 +3,10 @@
 //   frames [B,T,3,240,300] -> ConvStack (7 convs) -> flatten -> FC -> ReLU -> FC -> ReLU
 //     -> LSTM (vanilla: FC -> ReLU, no state) -> FC -> ReLU -> speed [B,T]
 //
-// ReLU follows every layer but the LSTM (paper, section 3); the output ReLU also keeps the
-// predicted speed >= 0. The output bias starts at `output_bias` so the ReLU starts in its
-// linear range.
+// ReLU follows every layer but the LSTM (paper, section 3); the output ReLU keeps the
+// predicted speed >= 0. It is applied in eval mode only: in train mode the output is linear so
+// that no sample loses its gradient below zero (labels are >= 0, so the clamp never adds
+// error). The output bias starts at `output_bias` (the mean label).
 //
 // Contract:
 //  - forward(x [B,T,C,H,W], state) -> {speed [B,T], state'}; an undefined state means zeros
@@ -35,6 +36,13 @@ class SpeedNetImpl : public torch::nn::Module {
   explicit SpeedNetImpl(NetSpec spec, float output_bias = 0.5F);
 
   std::pair<torch::Tensor, LstmState> forward(const torch::Tensor& x, const LstmState& state = {});
+  /// The per-frame part: x [N,C,H,W] -> fc2 features [N, fc[1]] (after its ReLU).
+  torch::Tensor features(const torch::Tensor& x);
+  /// The temporal part: features [B,T,F] -> {speed [B,T], state'}; forward = head(features).
+  std::pair<torch::Tensor, LstmState> head(const torch::Tensor& f, const LstmState& state = {});
+  /// Parameters of the per-frame part (trunk, fc1, fc2) and of the temporal part.
+  std::vector<torch::Tensor> frame_parameters();
+  std::vector<torch::Tensor> head_parameters();
 
   [[nodiscard]] const NetSpec& spec() const { return spec_; }
   ConvStack& trunk() { return trunk_; }

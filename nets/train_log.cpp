@@ -44,10 +44,10 @@ void write_train_log(const std::string& model, const std::vector<EpochLog>& epoc
   const std::string csv = model_stem(model) + ".log.csv";
   std::ofstream out(csv);
   if (!out) throw std::runtime_error(csv + ": cannot write training log");
-  out << "epoch,train_loss,train_mse,train_lp," << (speed ? "val_speed_mae_kph,val_accel_mae_mps2" : "val_curvature_mae_1pm,unused")
+  out << "epoch,phase,train_loss,train_mse,train_lp," << (speed ? "val_speed_mae_kph,val_accel_mae_mps2" : "val_curvature_mae_1pm,unused")
       << ",lr,frames_per_s,seconds\n";
   for (const auto& e : epochs)
-    out << e.epoch << ',' << e.train_loss << ',' << e.train_mse << ',' << e.train_lp << ',' << e.val_mae << ','
+    out << e.epoch << ',' << e.phase << ',' << e.train_loss << ',' << e.train_mse << ',' << e.train_lp << ',' << e.val_mae << ','
         << e.val_accel_mae << ',' << e.lr << ',' << e.frames_per_s << ',' << e.seconds << '\n';
 
   report::Figure fig(/*rows=*/2, /*cols=*/1, /*width_px=*/1000, /*height_px=*/800);
@@ -65,7 +65,7 @@ void write_train_log(const std::string& model, const std::vector<EpochLog>& epoc
     ep.push_back(e.epoch);
     mae.push_back(e.val_mae);
   }
-  fig.panel(1, 0).title("validation").xlabel("epoch").ylabel(speed ? "speed MAE [kph]" : "curvature MAE [1/m]")
+  fig.panel(1, 0).title("validation").xlabel("epoch (frame phase, then head rounds)").ylabel(speed ? "speed MAE [kph]" : "curvature MAE [1/m]")
       .line(ep, mae, "val MAE", report::kOrange);
   fig.save(model_stem(model) + ".train.png");
 }

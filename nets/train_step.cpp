@@ -3,11 +3,11 @@
 namespace sp::nets {
 
 StepResult train_step(Net& net, torch::optim::Optimizer& opt, const torch::Tensor& x, const torch::Tensor& label,
-                      LstmState& state, const LossWeights& w) {
+                      LstmState& state, const LossWeights& w, const torch::Tensor& mask) {
   net.module()->train();
   opt.zero_grad();
   auto [pred, next] = net.forward(x, state);
-  LossTerms loss = speed_loss(pred, label, *net.module(), w);
+  LossTerms loss = speed_loss(pred, label, *net.module(), w, mask);
   loss.total.backward();
   opt.step();
   state = next.detach();

@@ -3,7 +3,8 @@
 // continues the sequence without back-propagating into this one.
 //
 // Contract: x [B,T,3,H,W], label [B,T] (normalized); state is read and replaced; gradients are
-// zeroed before the backward pass. Deterministic for a fixed seed and thread count.
+// zeroed before the backward pass; `mask` [B,T] selects the frames the loss counts (loss.h).
+// Deterministic for a fixed seed and thread count.
 #pragma once
 
 #include <torch/torch.h>
@@ -19,6 +20,6 @@ struct StepResult {
 };
 
 StepResult train_step(Net& net, torch::optim::Optimizer& opt, const torch::Tensor& x, const torch::Tensor& label,
-                      LstmState& state, const LossWeights& w);
+                      LstmState& state, const LossWeights& w, const torch::Tensor& mask = {});
 
 }  // namespace sp::nets

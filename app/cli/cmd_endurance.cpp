@@ -21,6 +21,7 @@ struct EnduranceArgs {
   std::string track;
   std::string policy = "net";
   bool no_lateral_net = false;
+  bool no_speed_net = false;
   std::string json;
   std::string plots;
   std::string log;
@@ -69,6 +70,7 @@ int run(const EnduranceArgs& a) {
   opt.seed = a.seed;
   opt.stack.policy = a.policy;
   opt.stack.lateral_net = !a.no_lateral_net;
+  opt.stack.speed_net = !a.no_speed_net;
   opt.stack.seed = a.seed;
   opt.stack.camera = a.camera;
   opt.stack.models_dir = asset_path("assets/models");
@@ -85,8 +87,9 @@ int run(const EnduranceArgs& a) {
     log = std::make_unique<runlog::RunLogWriter>(a.log, h);
     opt.observer = [&](const TickRecord& r) { log->write(r); };
   }
-  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s, camera %s\n", track.name().c_str(), a.laps,
-              a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "", a.camera.c_str());
+  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s%s, camera %s\n", track.name().c_str(), a.laps,
+              a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "",
+              a.no_speed_net ? " (speed: oracle)" : "", a.camera.c_str());
   opt.on_lap = [](int done, int total, const sim::LapRecord& l) {
     std::fprintf(stderr, "\r  lap %d/%d  %.1f s  %s   ", done, total, l.time_s(), l.valid() ? "ok" : "FAIL");
     if (done == total) std::fprintf(stderr, "\n");
@@ -126,6 +129,7 @@ void register_endurance(CLI::App& app) {
   cmd->add_option("--policy", a->policy, "net (shipped models) or oracle (privileged expert)")
       ->check(CLI::IsMember({"net", "oracle"}))->capture_default_str();
   cmd->add_flag("--no-lateral-net", a->no_lateral_net, "Steer with the oracle instead of LateralNet");
+  cmd->add_flag("--no-speed-net", a->no_speed_net, "Take the target speed from the oracle instead of SpeedNet");
   cmd->add_option("--camera", a->camera, "forward (renderer) or chase (top-down view)")
       ->check(CLI::IsMember({"forward", "chase"}))->capture_default_str();
   cmd->add_option("--json", a->json, "Write the summary JSON");

@@ -1,6 +1,7 @@
 // `speedpilot train`: train SpeedNet (vanilla / lstm / lstm_lp) or LateralNet on recorded
 // datasets and write MODEL.pt + MODEL.json (+ MODEL.log.csv, MODEL.train.png, MODEL.last.*).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "app/cli/commands.h"
@@ -18,10 +19,23 @@ void register_train(CLI::App& app) {
   cmd->add_option("--arch", cfg->arch, "vanilla | lstm | lstm_lp | lateral")
       ->check(CLI::IsMember({"vanilla", "lstm", "lstm_lp", "lateral"}))->capture_default_str();
   cmd->add_option("--out", cfg->out, "Model path stem: writes OUT.pt and OUT.json")->required();
-  cmd->add_option("--epochs", cfg->epochs, "Epochs")->capture_default_str();
-  cmd->add_option("--window", cfg->window, "Frames per truncated-BPTT window")->capture_default_str();
-  cmd->add_option("--batch", cfg->batch, "Sequences per batch (lanes)")->capture_default_str();
-  cmd->add_option("--lr", cfg->lr, "Adam learning rate")->capture_default_str();
+  cmd->add_option("--epochs", cfg->epochs, "Frame-phase epochs")->capture_default_str();
+  cmd->add_option("--frame-batch", cfg->frame_batch, "Frame phase: random frames per step")->capture_default_str();
+  cmd->add_option("--lr", cfg->lr, "Frame phase: Adam learning rate")->capture_default_str();
+  cmd->add_option("--init-from", cfg->init_from, "lstm/lstm_lp: take the per-frame part of this vanilla model")
+      ->check(CLI::ExistingFile | CLI::Validator([](std::string& p) {
+                return std::filesystem::exists(p + ".json") ? std::string{} : p + ": no such model";
+              }, "MODEL"));
+  cmd->add_option("--head-steps", cfg->head_steps, "Temporal head: steps")->capture_default_str();
+  cmd->add_option("--head-rounds", cfg->head_rounds, "Temporal head: validations")->capture_default_str();
+  cmd->add_option("--head-lr", cfg->head_lr, "Temporal head: Adam learning rate")->capture_default_str();
+  cmd->add_option("--window", cfg->window, "Temporal head: frames per window that count in the loss")
+      ->capture_default_str();
+  cmd->add_option("--burn-in", cfg->burn_in, "Temporal head: state warm-up frames before each window")
+      ->capture_default_str();
+  cmd->add_option("--batch", cfg->batch, "Temporal head: windows per step")->capture_default_str();
+  cmd->add_option("--crop-copies", cfg->crop_copies, "Temporal head: sub-crop feature copies per sequence")
+      ->capture_default_str();
   cmd->add_option("--schedule", cfg->schedule, "cosine | step")->capture_default_str();
   cmd->add_option("--seed", cfg->seed, "Seed (weights, order, sub-crop, split)")->capture_default_str();
   cmd->add_option("--threads", cfg->threads, "Torch intra-op threads")->capture_default_str();
@@ -34,6 +48,7 @@ void register_train(CLI::App& app) {
   cmd->add_option("--max-steps", cfg->max_steps_per_epoch, "Cap on steps per epoch (0: all windows)")
       ->capture_default_str();
   cmd->add_option("--val-frames", cfg->val_max_frames, "Validation frames per epoch (0: all)")->capture_default_str();
+  cmd->add_option("--cache-mb", cfg->cache_mb, "Decoded-frame cache budget in MiB (0: none)")->capture_default_str();
   cmd->add_flag("--no-augment", *no_augment, "Turn every augmentation off (ablation)");
   cmd->add_flag("--no-zoom-stop", *no_zoom, "Turn the zoom-stop augmentation off");
   cmd->add_flag("--no-zero-cap", *no_cap, "Turn the zero-speed cap off");

@@ -54,6 +54,7 @@ EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& o
   EnduranceResult res;
   res.policy = options.stack.policy;
   if (!options.stack.lateral_net) res.policy += " (lateral: oracle)";
+  if (!options.stack.speed_net) res.policy += " (speed: oracle)";
   ComfortMeter run_comfort(sc.physics_dt_s), lap_comfort(sc.physics_dt_s);
   Profile prof(track.length_m());
   const auto decimate = static_cast<std::uint64_t>(0.1 / sc.physics_dt_s + 0.5);

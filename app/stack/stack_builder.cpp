@@ -36,7 +36,10 @@ StackParts make_parts(const sim::Track& track, const StackOptions& options) {
     parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
   } else if (options.policy == "net") {
 #ifdef SPEEDPILOT_STACK_HAS_NETS
-    parts.speed = std::make_unique<NetSpeedPolicy>(options.models_dir + "/" + options.speed_model, options.explain);
+    if (options.speed_net)
+      parts.speed = std::make_unique<NetSpeedPolicy>(options.models_dir + "/" + options.speed_model, options.explain);
+    else
+      parts.speed = std::make_unique<OracleSpeedPolicy>(track, style);
     if (options.lateral_net) parts.lateral = std::make_unique<NetLateralPolicy>(options.models_dir + "/" + options.lateral_model);
     else parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
 #else

@@ -17,6 +17,7 @@ namespace sp::app {
 struct StackOptions {
   std::string policy = "oracle";     ///< "oracle" (privileged expert) or "net" (shipped models)
   bool lateral_net = true;           ///< false: lateral from the oracle even with --policy net
+  bool speed_net = true;             ///< false: target speed from the oracle even with --policy net
   std::string style = "normal";      ///< expert style behind the oracle
   std::uint64_t seed = 1;
   OperatorConfig op;
