@@ -32,6 +32,8 @@ const std::map<std::string, std::string> kFieldToKey = {
     {"standstill_speed_mps", "standstill.standstill_speed_mps"},
     {"stop_approach_speed_mps", "standstill.stop_approach_speed_mps"},
     {"standstill_hold_accel_mps2", "standstill.hold_accel_mps2"},
+    {"feedforward_gain", "feedforward.gain"},
+    {"feedforward_tau_s", "feedforward.tau_s"},
 };
 
 int line_of(const YAML::Node& node) {
@@ -106,6 +108,9 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::
       {"standstill_speed_mps", number(c.standstill_speed_mps)},
       {"stop_approach_speed_mps", number(c.stop_approach_speed_mps)},
       {"hold_accel_mps2", number(c.standstill_hold_accel_mps2)}};
+  const std::map<std::string, FieldSetter> feedforward = {
+      {"gain", number(c.feedforward_gain)},
+      {"tau_s", number(c.feedforward_tau_s)}};
   const std::map<std::string, FieldSetter> fuzzy = {
       {"enabled", [&](const YAML::Node& n) { c.adapt_gains = n.as<bool>(); }},
       {"rule_base", [&](const YAML::Node& n) { rule_base = n.as<std::string>(); }}};
@@ -118,6 +123,8 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::
        [&](const YAML::Node& n) { apply(n, "emergency.", emergency, source_name, lines); }},
       {"standstill",
        [&](const YAML::Node& n) { apply(n, "standstill.", standstill, source_name, lines); }},
+      {"feedforward",
+       [&](const YAML::Node& n) { apply(n, "feedforward.", feedforward, source_name, lines); }},
       {"fuzzy", [&](const YAML::Node& n) { apply(n, "fuzzy.", fuzzy, source_name, lines); }}};
   if (!root.IsNull()) apply(root, "", sections, source_name, lines);
 

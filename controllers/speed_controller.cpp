@@ -17,6 +17,8 @@ SpeedController::SpeedController(SpeedControllerConfig config,
 
 void SpeedController::reset(double accel_mps2) {
   pid_ = PidState{};
+  has_prev_target_ = false;
+  target_rate_f_ = 0.0;
   last_cmd_mps2_ = std::isfinite(accel_mps2) ? accel_mps2 : 0.0;
 }
 
@@ -55,6 +57,15 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
   double hi_t = std::min(hi, last_cmd_mps2_ + jerk * dt_s);
   if (lo_t > hi_t) lo_t = hi_t = (last_cmd_mps2_ < lo) ? hi_t : lo_t;
 
+  // ---- target-rate feed-forward (low-passed, bounded) ----
+  if (has_prev_target_) {
+    const double rate = (in.target_speed_mps - prev_target_mps_) / dt_s;
+    target_rate_f_ += (dt_s / (c.feedforward_tau_s + dt_s)) * (rate - target_rate_f_);
+  }
+  prev_target_mps_ = in.target_speed_mps;
+  has_prev_target_ = true;
+  const double ff = std::clamp(c.feedforward_gain * target_rate_f_, c.min_accel_mps2, c.max_accel_mps2);
+
   // ---- stop request at standstill: brake hold, no integral ----
   const double v = in.measured_speed_mps;
   if (in.target_speed_mps <= c.standstill_speed_mps && v <= c.stop_approach_speed_mps) {
@@ -70,9 +81,10 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
   // ---- PID with (optionally) fuzzy-scaled gains ----
   const double error = in.target_speed_mps - v;
   if (c.adapt_gains) out.scale = scheduler_->evaluate(error, -pid_.measurement_rate_f);
-  out.terms = pid_update(c.gains, out.scale, pid_, in.target_speed_mps, v, dt_s, lo_t, hi_t);
+  out.terms = pid_update(c.gains, out.scale, pid_, in.target_speed_mps, v, dt_s, lo_t - ff, hi_t - ff);
   out.limited = out.terms.saturated;
-  out.accel_mps2 = out.terms.output;
+  out.feedforward_mps2 = ff;
+  out.accel_mps2 = std::clamp(out.terms.output + ff, lo_t, hi_t);
   last_cmd_mps2_ = out.accel_mps2;
   return out;
 }

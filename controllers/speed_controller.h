@@ -12,6 +12,9 @@
 //  - dt_s == 0: returns the last command, no fault. dt_s < 0 or NaN: returns the last command,
 //    fault kBadDt. Non-finite speed/target/emergency input: returns the last command, fault
 //    kNonFiniteInput. State is left untouched in all three cases. Never throws in step().
+//  - Feed-forward (feedforward_gain > 0): ff = gain * low-passed d(target)/dt, clamped to the
+//    nominal envelope; the PID runs inside [lo - ff, hi - ff] so that anti-windup sees the
+//    sum, and the command is PID + ff. A target step gives a bounded kick, not an impulse.
 //  - Stop request (target <= standstill_speed) near standstill (speed <= stop_approach_speed):
 //    ramps to the brake-hold command and clears the integral, so the car does not creep.
 //  - Construction throws std::invalid_argument for an invalid config, or when adapt_gains is
@@ -47,6 +50,7 @@ struct SpeedOutput {
   bool limited = false;    ///< the PID output was clipped by envelope or jerk window
   bool standstill_hold = false;
   PidTerms terms{};   ///< diagnostics: this tick's P, I, D
+  double feedforward_mps2 = 0.0;  ///< diagnostics: this tick's target-rate feed-forward
   GainScale scale{};  ///< diagnostics: this tick's gain scales
 };
 
@@ -72,6 +76,9 @@ class SpeedController {
   std::optional<FuzzyGainScheduler> scheduler_;
   PidState pid_{};
   double last_cmd_mps2_ = 0.0;
+  double prev_target_mps_ = 0.0;   ///< feed-forward: last tick's target
+  double target_rate_f_ = 0.0;     ///< feed-forward: low-passed d(target)/dt
+  bool has_prev_target_ = false;
 };
 
 }  // namespace sp::ctl

@@ -22,6 +22,9 @@ std::string SpeedControllerConfig::validate() const {
   if (!finite(standstill_hold_accel_mps2) || !(standstill_hold_accel_mps2 < 0) ||
       standstill_hold_accel_mps2 < min_accel_mps2)
     return "standstill_hold_accel_mps2 must be in [min_accel_mps2, 0)";
+  if (!finite(feedforward_gain) || feedforward_gain < 0 || feedforward_gain > 2)
+    return "feedforward_gain must be in [0, 2]";
+  if (!finite(feedforward_tau_s) || !(feedforward_tau_s > 0)) return "feedforward_tau_s must be > 0";
   return {};
 }
 

@@ -29,6 +29,12 @@ struct SpeedControllerConfig {
   double stop_approach_speed_mps = 0.3;      ///< below this (stop requested) hold the brake
   double standstill_hold_accel_mps2 = -1.0;  ///< brake-hold command at standstill, < 0
 
+  /// Target-rate feed-forward: u += gain * d(target)/dt, the rate low-passed with tau and
+  /// clamped to the nominal envelope. 0 turns it off (pure feedback, the baseline). A ramping
+  /// target (a net slowing down for the barrier) is then followed without the P-only lag.
+  double feedforward_gain = 0.0;     ///< dimensionless, in [0, 2]
+  double feedforward_tau_s = 0.3;    ///< rate low-pass, > 0
+
   /// Empty when usable, else the first problem found (field name first).
   [[nodiscard]] std::string validate() const;
 };

@@ -19,6 +19,9 @@ standstill:
   standstill_speed_mps: 0.05
   stop_approach_speed_mps: 0.3
   hold_accel_mps2: -1.0
+feedforward:                       # target-rate feed-forward (docs/controllers.md)
+  gain: 1.0                        # u += gain * d(target)/dt
+  tau_s: 0.3                       # low-pass of the target rate
 fuzzy:
   enabled: true
   rule_base: speed_gain_rules.fll  # relative to this file

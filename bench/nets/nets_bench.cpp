@@ -1,12 +1,15 @@
 // Benchmarks of the networks on this machine's CPU (numbers go to docs/results.md and
 // bench/README.md, never into unit tests):
 //   inference  batch 1, streaming (LSTM state carried): SpeedNet, LateralNet and both, p50/p99
-//   training   one train_step of SpeedNet lstm_lp on a [batch, window] window: frames/s
+//   training   train_step of SpeedNet on a [batch, window] input: frames/s. Default: vanilla on
+//              [32, 1], the frame-phase step of the trainer; --train-arch lstm_lp --batch 8
+//              --window 16 gives an end-to-end window step.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "nets/net_factory.h"
@@ -29,12 +32,14 @@ double pct(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   sp::nets::tune_allocator_for_tensors();  // see nets/allocator.h
   CLI::App app{"SpeedNet / LateralNet inference latency and training throughput"};
-  int threads = 2, iters = 300, steps = 6, batch = 8, window = 16;
+  int threads = 2, iters = 300, steps = 30, batch = 32, window = 1;
+  std::string train_arch = "vanilla";
   app.add_option("--threads", threads)->capture_default_str();
   app.add_option("--iters", iters, "Inference iterations")->capture_default_str();
   app.add_option("--steps", steps, "Timed training steps")->capture_default_str();
   app.add_option("--batch", batch)->capture_default_str();
   app.add_option("--window", window)->capture_default_str();
+  app.add_option("--train-arch", train_arch, "vanilla | lstm | lstm_lp")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   using namespace sp::nets;
   torch::set_num_threads(threads);
@@ -65,16 +70,17 @@ int main(int argc, char** argv) {
   std::printf("  %-18s p50 %6.2f  p99 %6.2f\n", "LateralNet", pct(t_lat, 0.5), pct(t_lat, 0.99));
   std::printf("  %-18s p50 %6.2f  p99 %6.2f\n", "both", pct(t_both, 0.5), pct(t_both, 0.99));
 
-  torch::optim::Adam opt(speed.module()->parameters(), torch::optim::AdamOptions(1e-3));
+  Net trained(default_spec(arch_from_string(train_arch)));
+  torch::optim::Adam opt(trained.module()->parameters(), torch::optim::AdamOptions(1e-3));
   auto x = torch::randn({batch, window, 3, 240, 300});
   auto y = torch::rand({batch, window});
   LstmState state;
-  const LossWeights w{5.0, 1e-6};
-  train_step(speed, opt, x, y, state, w);  // warm-up
+  const LossWeights w{train_arch == "lstm_lp" ? 5.0 : 0.0, 1e-6};
+  train_step(trained, opt, x, y, state, w);  // warm-up
   auto t0 = Clock::now();
-  for (int i = 0; i < steps; ++i) train_step(speed, opt, x, y, state, w);
+  for (int i = 0; i < steps; ++i) train_step(trained, opt, x, y, state, w);
   const double s = ms_since(t0) / 1000.0;
-  std::printf("training (lstm_lp, batch %d x window %d, %d steps): %.0f frames/s (%.1f ms/step)\n", batch, window, steps,
+  std::printf("training (%s, batch %d x window %d, %d steps): %.0f frames/s (%.1f ms/step)\n", train_arch.c_str(), batch, window, steps,
               steps * batch * window / s, 1000.0 * s / steps);
   std::printf("{\"speednet_p50_ms\":%.3f,\"speednet_p99_ms\":%.3f,\"both_p50_ms\":%.3f,\"both_p99_ms\":%.3f,"
               "\"train_frames_per_s\":%.1f}\n",

@@ -28,20 +28,28 @@ def flat_size(t):
 
 
 class SpeedNet(nn.Module):
-    def __init__(self):
+    def __init__(self, vanilla=False):
         super().__init__()
+        self.vanilla = vanilla
         self.trunk = trunk(SPEED_CONVS)
         self.fc1 = nn.Linear(flat_size(self.trunk), 100)
         self.fc2 = nn.Linear(100, 50)
-        self.lstm = nn.LSTM(50, 32, batch_first=True)
+        if vanilla:
+            self.fc_temporal = nn.Linear(50, 32)
+        else:
+            self.lstm = nn.LSTM(50, 32, batch_first=True)
         self.out = nn.Linear(32, 1)
 
     def forward(self, x, state=None):
         b, t = x.shape[:2]
         f = self.trunk(x.flatten(0, 1)).flatten(1)
         f = torch.relu(self.fc2(torch.relu(self.fc1(f))))
-        f, state = self.lstm(f.view(b, t, -1), state)
-        return torch.relu(self.out(f)).view(b, t), state
+        if self.vanilla:
+            f, state = torch.relu(self.fc_temporal(f)), None
+        else:
+            f, state = self.lstm(f.view(b, t, -1), state)
+        y = self.out(f).view(b, t)  # linear in training, ReLU at inference (nets/speed_net.h)
+        return (y if self.training else torch.relu(y)), state
 
 
 class LateralNet(nn.Module):
@@ -63,9 +71,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--iters", type=int, default=300)
-    ap.add_argument("--steps", type=int, default=6)
-    ap.add_argument("--batch", type=int, default=8)
-    ap.add_argument("--window", type=int, default=16)
+    ap.add_argument("--steps", type=int, default=30)
+    ap.add_argument("--batch", type=int, default=32)
+    ap.add_argument("--window", type=int, default=1)
+    ap.add_argument("--train-arch", default="vanilla", choices=["vanilla", "lstm", "lstm_lp"])
     a = ap.parse_args()
     torch.set_num_threads(a.threads)
     torch.manual_seed(0)
@@ -89,7 +98,8 @@ def main():
     for name, v in (("SpeedNet", ts), ("LateralNet", tl), ("both", both)):
         print(f"  {name:<18} p50 {pct(v, .5):6.2f}  p99 {pct(v, .99):6.2f}")
 
-    speed.train()
+    speed = SpeedNet(vanilla=a.train_arch == "vanilla").train()
+    lambda_p = 5.0 if a.train_arch == "lstm_lp" else 0.0
     opt = torch.optim.Adam(speed.parameters(), lr=1e-3)
     x = torch.randn(a.batch, a.window, 3, 240, 300)
     lab = torch.rand(a.batch, a.window)
@@ -100,10 +110,12 @@ def main():
         pred, nxt = speed(x, state)
         d = (lab[:, 1:] - lab[:, :-1]) - (pred[:, 1:] - pred[:, :-1])
         l2 = sum((p ** 2).sum() for n, p in speed.named_parameters() if n.rsplit(".", 1)[-1].startswith("weight"))
-        loss = nn.functional.mse_loss(pred, lab) + 5.0 * (d ** 2).mean() + 1e-6 * l2
+        loss = nn.functional.mse_loss(pred, lab) + 1e-6 * l2
+        if lambda_p > 0:
+            loss = loss + lambda_p * (d ** 2).mean()
         loss.backward()
         opt.step()
-        return tuple(s.detach() for s in nxt)
+        return None if nxt is None else tuple(s.detach() for s in nxt)
 
     state = step(state)
     t0 = time.perf_counter()
@@ -111,7 +123,7 @@ def main():
         state = step(state)
     s = time.perf_counter() - t0
     fps = a.steps * a.batch * a.window / s
-    print(f"training (lstm_lp, batch {a.batch} x window {a.window}, {a.steps} steps): {fps:.0f} frames/s "
+    print(f"training ({a.train_arch}, batch {a.batch} x window {a.window}, {a.steps} steps): {fps:.0f} frames/s "
           f"({1e3 * s / a.steps:.1f} ms/step)")
     print(json.dumps({"speednet_p50_ms": round(pct(ts, .5), 3), "speednet_p99_ms": round(pct(ts, .99), 3),
                       "both_p50_ms": round(pct(both, .5), 3), "both_p99_ms": round(pct(both, .99), 3),

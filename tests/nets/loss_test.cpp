@@ -20,6 +20,23 @@ TEST(Loss, TemporalDifferencePenaltyOnHandComputedSequences) {
   EXPECT_EQ(temporal_difference_penalty(pred.narrow(1, 0, 1), label.narrow(1, 0, 1)).item<float>(), 0.0F);
 }
 
+TEST(Loss, MaskRestrictsMseAndLpToTheCountedFrames) {
+  // label 0 1 3 6, pred 0 2 2 5; mask 0 1 1 1 (first frame is burn-in)
+  // MSE over frames 1..3: (1 + 1 + 1) / 3 = 1; Lp over the pairs (1,2), (2,3): errors 2, 0 -> 4/2 = 2
+  auto label = torch::tensor({0.0F, 1.0F, 3.0F, 6.0F}).view({1, 4});
+  auto pred = torch::tensor({0.0F, 2.0F, 2.0F, 5.0F}).view({1, 4});
+  auto mask = torch::tensor({0.0F, 1.0F, 1.0F, 1.0F}).view({1, 4});
+  EXPECT_NEAR(temporal_difference_penalty(pred, label, mask).item<float>(), 2.0F, 1e-6F);
+  torch::nn::Linear lin(1, 1);
+  LossTerms t = speed_loss(pred, label, *lin, {/*lambda_p=*/0.5, /*lambda_reg=*/0.0}, mask);
+  EXPECT_NEAR(t.mse.item<float>(), 1.0F, 1e-6F);
+  EXPECT_NEAR(t.total.item<float>(), 1.0F + 0.5F * 2.0F, 1e-6F);
+  // An all-ones mask equals no mask.
+  auto ones = torch::ones({1, 4});
+  EXPECT_NEAR(temporal_difference_penalty(pred, label, ones).item<float>(), 5.0F / 3.0F, 1e-6F);
+  EXPECT_NEAR(speed_loss(pred, label, *lin, {}, ones).mse.item<float>(), torch::mse_loss(pred, label).item<float>(), 1e-6F);
+}
+
 TEST(Loss, WeightDecayCoversWeightsNotBiases) {
   torch::nn::Linear lin(2, 1);
   torch::NoGradGuard no_grad;
