@@ -33,6 +33,9 @@ std::string SpeedLimits::validate() const {
        "a_lat_command_mps2: must be >= a_lat_max_mps2"},
       {std::isfinite(cap_tolerance_mps) && cap_tolerance_mps >= 0.0,
        "cap_tolerance_mps: must be >= 0"},
+      {positive(curve_preview_decel_mps2), "curve_preview_decel_mps2: must be > 0"},
+      {std::isfinite(curve_preview_margin_m) && curve_preview_margin_m >= 0.0,
+       "curve_preview_margin_m: must be >= 0"},
   });
 }
 

@@ -24,6 +24,12 @@ struct SpeedLimits {
   double max_curvature_1pm = 0.3;       ///< largest curvature command (steer limit, ~3.3 m radius)
   double a_lat_command_mps2 = 5.0;      ///< curvature command clamp |k| <= this / v^2 (> a_lat_max)
   double cap_tolerance_mps = 0.05;      ///< speed above cap + this counts as "over the cap"
+  /// Curvature preview: a curve d metres ahead caps the speed now at
+  /// sqrt(v_curve^2 + 2 * curve_preview_decel * max(0, d - curve_preview_margin)), the speed
+  /// from which the car still slows to the curve speed with this decel (well inside the
+  /// -3.5 m/s^2 envelope, so a lagging controller keeps up) and this margin (actuator lag).
+  double curve_preview_decel_mps2 = 2.0;
+  double curve_preview_margin_m = 3.0;
 
   [[nodiscard]] std::string validate() const;
 };

@@ -22,17 +22,26 @@ double curvature_speed_cap_mps(double curvature_1pm, const SpeedLimits& limits) 
   return std::sqrt(limits.a_lat_max_mps2 / k);  // k = inf gives 0
 }
 
+double curvature_preview_cap_mps(double curvature_1pm, double distance_m, const SpeedLimits& limits) {
+  const double v_curve = curvature_speed_cap_mps(curvature_1pm, limits);
+  if (!std::isfinite(v_curve)) return v_curve;  // a straight: no cap
+  if (std::isnan(distance_m) || distance_m < 0.0) distance_m = 0.0;
+  const double room = std::max(0.0, distance_m - limits.curve_preview_margin_m);
+  return std::sqrt(v_curve * v_curve + 2.0 * limits.curve_preview_decel_mps2 * room);
+}
+
 double zone_speed_cap_mps(double zone_cap_mps) {
   if (std::isnan(zone_cap_mps) || zone_cap_mps < 0.0) return 0.0;
   return zone_cap_mps;
 }
 
 SpeedCaps combine_speed_caps(const SpeedLimits& limits, double zone_cap_mps,
-                             double path_curvature_1pm, double stop_cap_mps) {
+                             double path_curvature_1pm, double path_curvature_distance_m,
+                             double stop_cap_mps) {
   SpeedCaps c;
   c.global_mps = limits.global_cap_mps;
   c.zone_mps = zone_speed_cap_mps(zone_cap_mps);
-  c.curvature_mps = curvature_speed_cap_mps(path_curvature_1pm, limits);
+  c.curvature_mps = curvature_preview_cap_mps(path_curvature_1pm, path_curvature_distance_m, limits);
   c.stop_distance_mps = std::isnan(stop_cap_mps) ? 0.0 : std::max(0.0, stop_cap_mps);
 
   // Ordered so that ties name the most specific reason last-wins: global, zone, curve, stop.

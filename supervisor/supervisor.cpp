@@ -116,6 +116,7 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
 
   const bool scenario_ok = !std::isnan(in.zone_speed_cap_mps) && in.zone_speed_cap_mps >= 0.0 &&
                            std::isfinite(in.path_curvature_1pm) &&
+                           !std::isnan(in.path_curvature_distance_m) && in.path_curvature_distance_m >= 0.0 &&
                            !std::isnan(in.obstacle_distance_m) && in.obstacle_distance_m >= 0.0;
   f.set(Fault::kScenarioInputInvalid, !scenario_ok);
 
@@ -135,7 +136,7 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
 
   c.stop = check_stop_distance(c.speed_mps, in.obstacle_distance_m, limits_.stop);
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
-                              c.stop.speed_cap_mps);
+                              in.path_curvature_distance_m, c.stop.speed_cap_mps);
   c.over_cap = over_cap(c.speed_mps, c.caps.effective_mps, limits_.speed);
 
   const auto rows = no_entry_table(c, in.op);

@@ -53,7 +53,8 @@ struct SupervisorInput {
   FrameMeta frame;                             ///< newest camera frame's metadata
   double obstacle_distance_m = kNoObstacle_m;  ///< nearest obstacle in the path (+inf: none)
   double zone_speed_cap_mps = kNoZoneCap_mps;  ///< track-zone limit (+inf: none)
-  double path_curvature_1pm = 0.0;             ///< largest |curvature| over the preview ahead
+  double path_curvature_1pm = 0.0;             ///< the binding curve ahead (binding_curvature_ahead)
+  double path_curvature_distance_m = 0.0;      ///< ... and how far ahead it is (0: under the car)
   OperatorInput op;
   BusHealth bus;
 };

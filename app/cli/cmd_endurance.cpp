@@ -22,6 +22,7 @@ struct EnduranceArgs {
   std::string policy = "net";
   bool no_lateral_net = false;
   bool no_speed_net = false;
+  std::string speed_model = "speednet", lateral_model = "lateralnet";
   std::string json;
   std::string plots;
   std::string log;
@@ -74,6 +75,8 @@ int run(const EnduranceArgs& a) {
   opt.stack.seed = a.seed;
   opt.stack.camera = a.camera;
   opt.stack.models_dir = asset_path("assets/models");
+  opt.stack.speed_model = a.speed_model;
+  opt.stack.lateral_model = a.lateral_model;
   opt.stack.op.expert_longitudinal = true;  // the safety driver drives when the system does not
   opt.stack.op.auto_engage_after_s = 1.0;   // ... and re-engages after 1 s
   opt.config.tree_file = asset_path(opt.config.tree_file);
@@ -130,6 +133,10 @@ void register_endurance(CLI::App& app) {
       ->check(CLI::IsMember({"net", "oracle"}))->capture_default_str();
   cmd->add_flag("--no-lateral-net", a->no_lateral_net, "Steer with the oracle instead of LateralNet");
   cmd->add_flag("--no-speed-net", a->no_speed_net, "Take the target speed from the oracle instead of SpeedNet");
+  cmd->add_option("--speed-model", a->speed_model, "SpeedNet model: a name in assets/models or a path")
+      ->capture_default_str();
+  cmd->add_option("--lateral-model", a->lateral_model, "LateralNet model: a name in assets/models or a path")
+      ->capture_default_str();
   cmd->add_option("--camera", a->camera, "forward (renderer) or chase (top-down view)")
       ->check(CLI::IsMember({"forward", "chase"}))->capture_default_str();
   cmd->add_option("--json", a->json, "Write the summary JSON");

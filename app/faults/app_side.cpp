@@ -63,6 +63,7 @@ sup::SupervisorInput AppSide::build_input(double t_s, double dt_s, const AppInpu
   in.obstacle_distance_m = r && r->valid ? r->distance_m : kNaN;
   in.zone_speed_cap_mps = inputs.zone_speed_cap_mps;
   in.path_curvature_1pm = inputs.path_curvature_1pm;
+  in.path_curvature_distance_m = inputs.path_curvature_distance_m;
   if (const auto& d = node_.driver_input()) {
     in.op.engage = d->engage_button;
     in.op.cancel = d->cancel_button;

@@ -33,7 +33,8 @@ namespace sp::app {
 struct AppInputs {
   PerceptionSample perception;
   double zone_speed_cap_mps = sup::kNoZoneCap_mps;
-  double path_curvature_1pm = 0.0;  ///< largest |curvature| over the preview ahead
+  double path_curvature_1pm = 0.0;  ///< the binding curve ahead (sup::binding_curvature_ahead)
+  double path_curvature_distance_m = 0.0;  ///< ... and its distance
   /// Lateral fallback: the curvature a map path follower asks for at the localised pose.
   double map_follow_curvature_1pm = 0.0;
 };

@@ -59,13 +59,11 @@ void CanLoop::set_tap(std::function<void(double, const can::CanFrame&)> tap) {
       [this, tap = std::move(tap)](const can::CanFrame& f) { tap(session_.clock().now_s(), f); });
 }
 
-double CanLoop::preview_curvature_1pm(double s_m, double speed_mps) const {
+sup::CurvaturePreview CanLoop::preview_curvature(double s_m, double speed_mps) const {
   const double ahead_m =
       std::max(config_.curvature_preview_min_m, speed_mps * config_.curvature_preview_s);
-  double k = 0.0;
-  for (double d = -1.0; d <= ahead_m; d += 0.5)
-    k = std::max(k, std::abs(track_.lane_curvature_1pm(s_m + d)));
-  return k;
+  return sup::binding_curvature_ahead([&](double d) { return track_.lane_curvature_1pm(s_m + d); }, ahead_m,
+                                      /*step_m=*/0.5, config_.limits.speed);
 }
 
 void CanLoop::record_events(const sup::SupervisorDecision& d) {
@@ -87,7 +85,9 @@ const LoopTick& CanLoop::tick() {
   inputs.perception = perception_.step(t, expert_.target_speed_mps(), expert_cmd.curvature_1pm);
   // Map + localisation: the app knows where it is on the track it drives.
   inputs.zone_speed_cap_mps = track_.speed_limit_mps(truth.ego_s_m);
-  inputs.path_curvature_1pm = preview_curvature_1pm(truth.ego_s_m, truth.ego.speed_mps);
+  const sup::CurvaturePreview curve = preview_curvature(truth.ego_s_m, truth.ego.speed_mps);
+  inputs.path_curvature_1pm = curve.curvature_1pm;
+  inputs.path_curvature_distance_m = curve.distance_m;
   // The expert's path follower runs on the same localised pose: the map lateral fallback.
   inputs.map_follow_curvature_1pm = expert_cmd.curvature_1pm;
 

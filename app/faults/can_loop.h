@@ -27,6 +27,7 @@
 #include "app/faults/expert_perception.h"
 #include "app/faults/faulty_bus.h"
 #include "app/faults/sim_operator.h"
+#include "supervisor/speed_caps.h"
 #include "track_sim/expert_driver.h"
 #include "track_sim/sim_session.h"
 
@@ -41,8 +42,8 @@ struct LoopConfig {
   ctl::CurvatureLimits curvature;
   PerceptionConfig perception;
   OperatorConfig op;
-  double curvature_preview_s = 1.0;      ///< path-curvature preview: this many seconds ahead
-  double curvature_preview_min_m = 4.0;  ///< ... but at least this far
+  double curvature_preview_s = 3.0;      ///< path-curvature preview: this many seconds ahead
+  double curvature_preview_min_m = 6.0;  ///< ... but at least this far
 };
 
 struct LoopTick {
@@ -81,7 +82,7 @@ class CanLoop {
   [[nodiscard]] const LoopTick& last() const { return tick_; }
 
  private:
-  [[nodiscard]] double preview_curvature_1pm(double s_m, double speed_mps) const;
+  [[nodiscard]] sup::CurvaturePreview preview_curvature(double s_m, double speed_mps) const;
   void record_events(const sup::SupervisorDecision& d);
 
   const sim::Track& track_;

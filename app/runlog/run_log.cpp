@@ -49,6 +49,7 @@ std::string tick_to_line(const app::TickInputs& in, const app::TickOutputs& out)
   j["obst"] = num(s.obstacle_distance_m);
   j["zone"] = num(s.zone_speed_cap_mps);
   j["path_k"] = num(s.path_curvature_1pm);
+  j["path_d"] = num(s.path_curvature_distance_m);
   j["op"] = {s.op.engage, s.op.cancel, s.op.brake_pressed, s.op.gas_pressed, num(s.op.steer_torque_nm)};
   j["bus"] = {num(s.bus.vehicle_msg_age_s), num(s.bus.heartbeat_age_s), s.bus.counter_errors_total,
               s.bus.checksum_errors_total};
@@ -95,6 +96,7 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     s.obstacle_distance_m = to_num(j.at("obst"));
     s.zone_speed_cap_mps = to_num(j.at("zone"));
     s.path_curvature_1pm = to_num(j.at("path_k"));
+    s.path_curvature_distance_m = j.contains("path_d") ? to_num(j.at("path_d")) : 0.0;  // older logs: 0
     const json& op = j.at("op");
     s.op = {op.at(0).get<bool>(), op.at(1).get<bool>(), op.at(2).get<bool>(), op.at(3).get<bool>(), to_num(op.at(4))};
     const json& bus = j.at("bus");

@@ -58,12 +58,10 @@ const sim::StepResult& DrivingStack::tick() {
   return step_;
 }
 
-double DrivingStack::curvature_ahead_1pm(double s_m, double speed_mps) const {
+sup::CurvaturePreview DrivingStack::curvature_ahead(double s_m, double speed_mps) const {
   const double preview = std::max(config_.preview_min_m, speed_mps * config_.preview_time_s);
-  double k = 0.0;
-  for (double d = 0.0; d <= preview; d += config_.preview_step_m)
-    k = std::max(k, std::abs(track_.lane_curvature_1pm(s_m + d)));
-  return k;
+  return sup::binding_curvature_ahead([&](double d) { return track_.lane_curvature_1pm(s_m + d); }, preview,
+                                      config_.preview_step_m, config_.supervisor.speed);
 }
 
 void DrivingStack::sense() {
@@ -79,7 +77,9 @@ void DrivingStack::sense() {
   const auto hit = session_.world().obstacle_ahead(config_.obstacle_range_m);
   si.obstacle_distance_m = hit ? hit->distance_m : sup::kNoObstacle_m;
   si.zone_speed_cap_mps = track_.speed_limit_mps(truth.ego_s_m);
-  si.path_curvature_1pm = curvature_ahead_1pm(truth.ego_s_m, truth.ego.speed_mps);
+  const sup::CurvaturePreview curve = curvature_ahead(truth.ego_s_m, truth.ego.speed_mps);
+  si.path_curvature_1pm = curve.curvature_1pm;
+  si.path_curvature_distance_m = curve.distance_m;
   si.bus = sup::BusHealth{};  // in-process vehicle: messages are always fresh
   const OperatorAction a = operator_.act(truth, core_.supervisor().state(), si.dt_s);
   si.op = a.input;

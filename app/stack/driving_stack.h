@@ -28,6 +28,7 @@
 #include "app/stack/policy.h"
 #include "app/stack/sim_camera.h"
 #include "app/stack/stack_config.h"
+#include "supervisor/speed_caps.h"
 #include "track_sim/sim_session.h"
 
 namespace sp::app {
@@ -89,7 +90,7 @@ class DrivingStack {
   void set_observer(std::function<void(const TickRecord&)> observer) { observer_ = std::move(observer); }
 
  private:
-  [[nodiscard]] double curvature_ahead_1pm(double s_m, double speed_mps) const;
+  [[nodiscard]] sup::CurvaturePreview curvature_ahead(double s_m, double speed_mps) const;
   PolicyContext policy_context() const;
 
   const sim::Track& track_;

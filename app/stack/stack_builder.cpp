@@ -10,6 +10,12 @@
 #include "track_sim/rng.h"
 
 namespace sp::app {
+namespace {
+// A model name without a '/' lives in models_dir; anything else is a path as given.
+[[maybe_unused]] std::string model_path(const std::string& dir, const std::string& model) {
+  return model.find('/') == std::string::npos ? dir + "/" + model : model;
+}
+}  // namespace
 
 #ifdef SPEEDPILOT_STACK_HAS_NETS
 bool net_policy_built() { return true; }
@@ -37,10 +43,11 @@ StackParts make_parts(const sim::Track& track, const StackOptions& options) {
   } else if (options.policy == "net") {
 #ifdef SPEEDPILOT_STACK_HAS_NETS
     if (options.speed_net)
-      parts.speed = std::make_unique<NetSpeedPolicy>(options.models_dir + "/" + options.speed_model, options.explain);
+      parts.speed = std::make_unique<NetSpeedPolicy>(model_path(options.models_dir, options.speed_model), options.explain);
     else
       parts.speed = std::make_unique<OracleSpeedPolicy>(track, style);
-    if (options.lateral_net) parts.lateral = std::make_unique<NetLateralPolicy>(options.models_dir + "/" + options.lateral_model);
+    if (options.lateral_net)
+      parts.lateral = std::make_unique<NetLateralPolicy>(model_path(options.models_dir, options.lateral_model));
     else parts.lateral = std::make_unique<OracleLateralPolicy>(track, style);
 #else
     throw std::runtime_error("--policy net: this build has no networks (configure with "

@@ -22,7 +22,7 @@ struct StackOptions {
   std::uint64_t seed = 1;
   OperatorConfig op;
   std::string models_dir = "assets/models";
-  std::string speed_model = "speednet";      ///< under models_dir (nets::Predictor::load)
+  std::string speed_model = "speednet";      ///< under models_dir, or a path with a '/' (nets::Predictor::load)
   std::string lateral_model = "lateralnet";
   bool explain = false;                      ///< compute VisualBackProp masks (HUD)
   /// "forward": the simulator's forward camera renderer (appearance randomized per lap);

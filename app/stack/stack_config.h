@@ -16,7 +16,7 @@ struct StackConfig {
   int camera_period_steps = 5;        ///< camera + policies every N physics steps (20 Hz at 100 Hz)
   double obstacle_range_m = 45.0;     ///< World::obstacle_ahead ray-cast range
   double preview_min_m = 6.0;         ///< curvature preview ahead of the car, at least this
-  double preview_time_s = 2.0;        ///< ... and this many seconds at the current speed
+  double preview_time_s = 3.0;        ///< ... and this many seconds at the current speed
   double preview_step_m = 1.0;        ///< sampling of the preview
   std::string tree_file = "assets/trees/demo.xml";
   std::string speed_controller_file = "assets/controllers/speed_controller.yaml";

@@ -20,6 +20,34 @@ TEST(SupSpeedCaps, CurvatureCapIsSqrtOfLateralAccelOverCurvature) {
   EXPECT_EQ(curvature_speed_cap_mps(kInf, l), 0.0);
 }
 
+TEST(SupSpeedCaps, CurvatureAheadCapsBySpeedThatStillBrakesToTheCurveSpeed) {
+  const SpeedLimits l;  // a = 2.0 m/s^2, margin 3 m
+  // Hairpin 23 m ahead: sqrt(24 + 2 * 2 * (23 - 3)) = sqrt(104).
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, 23.0, l), std::sqrt(104.0), 1e-12);
+  // Inside the margin the curve speed holds; at 0 it is the plain curvature cap.
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, 2.0, l), std::sqrt(24.0), 1e-12);
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, 0.0, l), curvature_speed_cap_mps(0.125, l), 1e-12);
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, -4.0, l), std::sqrt(24.0), 1e-12) << "behind counts as here";
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, std::nan(""), l), std::sqrt(24.0), 1e-12) << "unknown: here";
+  EXPECT_EQ(curvature_preview_cap_mps(0.0, 10.0, l), kInf) << "a straight ahead caps nothing";
+  // The preview picks the binding curve: a mild curve here binds before a hairpin 40 m on ...
+  auto mild_then_hairpin = [](double d) { return d < 5.0 ? 0.05 : (d >= 40.0 ? 0.125 : 0.0); };
+  CurvaturePreview p = binding_curvature_ahead(mild_then_hairpin, 50.0, 0.5, l);
+  EXPECT_EQ(p.curvature_1pm, 0.05);  // sqrt(60) ~ 7.7 < sqrt(24 + 4 * 37) ~ 13.1
+  EXPECT_EQ(p.distance_m, 0.0);
+  // ... and a hairpin 10 m ahead binds over the mild curve at the car.
+  auto mild_then_near_hairpin = [](double d) { return d < 5.0 ? 0.05 : (d >= 10.0 ? 0.125 : 0.0); };
+  p = binding_curvature_ahead(mild_then_near_hairpin, 50.0, 0.5, l);
+  EXPECT_EQ(p.curvature_1pm, 0.125);  // sqrt(24 + 4 * 7) ~ 7.21 < sqrt(60) ~ 7.75 for the mild one
+  EXPECT_NEAR(p.distance_m, 10.0, 1e-12);
+  // A straight: no binding curve.
+  p = binding_curvature_ahead([](double) { return 0.0; }, 50.0, 0.5, l);
+  EXPECT_EQ(p.curvature_1pm, 0.0);
+  // Both feed combine_speed_caps.
+  EXPECT_NEAR(combine_speed_caps(l, kInf, 0.125, 23.0, kInf).effective_mps, std::min(l.global_cap_mps, std::sqrt(104.0)),
+              1e-12);
+}
+
 TEST(SupSpeedCaps, ZoneCapResolvesBadValuesToZero) {
   EXPECT_EQ(zone_speed_cap_mps(5.0), 5.0);
   EXPECT_EQ(zone_speed_cap_mps(kInf), kInf);
@@ -43,7 +71,7 @@ TEST(SupSpeedCaps, EffectiveCapIsTheMinimumAndNamesItsSource) {
       {kInf, 0.0, std::nan(""), 0.0, CapSource::kStopDistance},
   };
   for (const Case& c : cases) {
-    const SpeedCaps caps = combine_speed_caps(l, c.zone, c.curvature, c.stop);
+    const SpeedCaps caps = combine_speed_caps(l, c.zone, c.curvature, /*distance=*/0.0, c.stop);
     EXPECT_NEAR(caps.effective_mps, c.expected, 1e-12);
     EXPECT_EQ(caps.binding, c.source) << cap_source_name(c.source);
     EXPECT_TRUE(std::isfinite(caps.effective_mps));

@@ -123,6 +123,14 @@ TEST(SupSupervisor, CapsLimitTheTargetAndForbidPositiveAccelAboveThem) {
   EXPECT_EQ(d.caps.binding, CapSource::kCurvature);
   EXPECT_EQ(d.accel.max_mps2, 0.0);
 
+  in = healthy_input(k++, 5.0);
+  in.path_curvature_1pm = 0.125;
+  in.path_curvature_distance_m = 9.0;  // the hairpin 9 m ahead: sqrt(24 + 2 * 2 * 6) ~ 6.9 m/s
+  d = sup.step(in);
+  EXPECT_NEAR(d.caps.curvature_mps, std::sqrt(48.0), 1e-9);
+  EXPECT_EQ(d.accel.max_mps2, 2.0) << "5 m/s is under the preview cap";
+
+
   d = sup.step(healthy_input(k++, 5.0));
   EXPECT_TRUE(has_event(d, EventKind::kSpeedCapReleased));
   EXPECT_EQ(d.accel.max_mps2, 2.0);
@@ -274,6 +282,14 @@ TEST(SupSupervisor, BadTimeAndBadStateAreCriticalFaults) {
   d = sup3.step(in);
   EXPECT_TRUE(d.faults.test(Fault::kScenarioInputInvalid));
   EXPECT_TRUE(d.stop.inside) << "unknown obstacle distance is treated as blocked";
+
+  Supervisor sup4;
+  in = healthy_input(0, 5.0);
+  in.path_curvature_1pm = 0.125;
+  in.path_curvature_distance_m = -1.0;  // a curve behind the car: a bad scenario input
+  d = sup4.step(in);
+  EXPECT_TRUE(d.faults.test(Fault::kScenarioInputInvalid));
+  EXPECT_NEAR(d.caps.curvature_mps, std::sqrt(24.0), 1e-9) << "treated as under the car";
 }
 
 TEST(SupSupervisor, FaultRaisedAndClearedEvents) {

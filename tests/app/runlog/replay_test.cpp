@@ -15,7 +15,9 @@ namespace sp::runlog {
 namespace {
 
 std::string record_log() {
-  const std::string path = ::testing::TempDir() + "/replay_test.jsonl";
+  // One file per test: ctest runs the cases of this file as parallel processes.
+  const std::string path = ::testing::TempDir() + "/replay_test_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".jsonl";
   const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
   app::StackOptions opt;
   opt.camera = "chase";

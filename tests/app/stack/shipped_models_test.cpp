@@ -1,11 +1,7 @@
 // The CI drive with the shipped models: SpeedNet and LateralNet (assets/models) drive 2 laps
-// closed loop on the default track, forward camera, under the supervisor: 0 failed laps.
-// Skipped only when the build has no networks or the model files are absent.
-//
-// DISABLED while the shipped models cannot do it (issue 7 stays open until they can): the
-// SpeedNet in assets/models outputs a near-constant ~19 kph (docs/results.md), so the car hits
-// the closed barrier and times out. The assertions are the requirement and stay as written;
-// run it with --gtest_also_run_disabled_tests, and drop the DISABLED_ prefix when it passes.
+// closed loop on the default track, forward camera, under the supervisor: 0 failed laps, no
+// collision, no off-track, no emergency brake. Skipped only when the build has no networks; the
+// model files are part of the repository, so their absence is a failure.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,10 +11,10 @@
 namespace sp::app {
 namespace {
 
-TEST(ShippedModels, DISABLED_DriveTwoLapsClosedLoopWithoutAFailedLap) {
+TEST(ShippedModels, DriveTwoLapsClosedLoopWithoutAFailedLap) {
   if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
-  if (!std::filesystem::exists("assets/models/speednet.json") || !std::filesystem::exists("assets/models/lateralnet.json"))
-    GTEST_SKIP() << "no shipped models in assets/models";
+  ASSERT_TRUE(std::filesystem::exists("assets/models/speednet.json")) << "shipped SpeedNet missing";
+  ASSERT_TRUE(std::filesystem::exists("assets/models/lateralnet.json")) << "shipped LateralNet missing";
   const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
   StackOptions opt;
   opt.policy = "net";
@@ -36,6 +32,7 @@ TEST(ShippedModels, DISABLED_DriveTwoLapsClosedLoopWithoutAFailedLap) {
   EXPECT_EQ(run.laps_failed(), 0);
   EXPECT_EQ(run.count(sim::LapEvent::Kind::Collision), 0);
   EXPECT_EQ(run.count(sim::LapEvent::Kind::OffTrack), 0);
+  EXPECT_EQ(run.count(sim::LapEvent::Kind::EmergencyBrake), 0);
 }
 
 }  // namespace
