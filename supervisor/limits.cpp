@@ -36,6 +36,8 @@ std::string SpeedLimits::validate() const {
       {positive(curve_preview_decel_mps2), "curve_preview_decel_mps2: must be > 0"},
       {std::isfinite(curve_preview_margin_m) && curve_preview_margin_m >= 0.0,
        "curve_preview_margin_m: must be >= 0"},
+      {std::isfinite(curve_preview_response_s) && curve_preview_response_s >= 0.0,
+       "curve_preview_response_s: must be >= 0"},
   });
 }
 
@@ -55,6 +57,8 @@ std::string StopDistanceParams::validate() const {
       {std::isfinite(margin_m) && margin_m >= 0.0, "margin_m: must be >= 0"},
       {std::isfinite(restart_clearance_m) && restart_clearance_m >= 0.0,
        "restart_clearance_m: must be >= 0"},
+      {positive(cap_decel_mps2) && cap_decel_mps2 <= a_brake_mps2, "cap_decel_mps2: must be in (0, a_brake_mps2]"},
+      {std::isfinite(cap_react_s) && cap_react_s >= t_react_s, "cap_react_s: must be >= t_react_s"},
   });
 }
 

@@ -24,12 +24,14 @@ struct SpeedLimits {
   double max_curvature_1pm = 0.3;       ///< largest curvature command (steer limit, ~3.3 m radius)
   double a_lat_command_mps2 = 5.0;      ///< curvature command clamp |k| <= this / v^2 (> a_lat_max)
   double cap_tolerance_mps = 0.05;      ///< speed above cap + this counts as "over the cap"
-  /// Curvature preview: a curve d metres ahead caps the speed now at
-  /// sqrt(v_curve^2 + 2 * curve_preview_decel * max(0, d - curve_preview_margin)), the speed
-  /// from which the car still slows to the curve speed with this decel (well inside the
-  /// -3.5 m/s^2 envelope, so a lagging controller keeps up) and this margin (actuator lag).
+  /// Curvature preview: a curve d metres ahead caps the speed now at the largest v with
+  ///   v * curve_preview_response_s + (v^2 - v_curve^2) / (2 * curve_preview_decel) <= d - margin,
+  /// the speed from which the car still slows to the curve speed: first `response` seconds at
+  /// v (actuator lag, and the jerk-limited swing from accelerating to braking), then this
+  /// decel (well inside the -3.5 m/s^2 envelope, so a lagging controller keeps up).
   double curve_preview_decel_mps2 = 2.0;
-  double curve_preview_margin_m = 3.0;
+  double curve_preview_response_s = 1.0;
+  double curve_preview_margin_m = 2.0;
 
   [[nodiscard]] std::string validate() const;
 };
@@ -48,6 +50,13 @@ struct StopDistanceParams {
   double t_react_s = 0.5;     ///< supervisor tick + actuator lag (0.3 s) + allowance
   double a_brake_mps2 = 4.0;  ///< braking the distance assumes (> 0, <= |emergency decel|)
   double margin_m = 1.5;      ///< distance kept to the obstacle at standstill
+  /// The speed cap plans a gentler stop than the emergency check: the largest v with
+  /// v * cap_react_s + v^2 / (2 * cap_decel_mps2) + margin <= d. A car that follows the cap
+  /// (decelerating at <= cap_decel, inside the -3.5 comfort envelope, with its lag) then stays
+  /// outside required(v) instead of grazing it: riding a cap planned with a_brake = 4 m/s^2
+  /// while the controller may only brake 3.5 ended in a few-centimetre emergency brake.
+  double cap_decel_mps2 = 2.5;  ///< (0, a_brake]
+  double cap_react_s = 1.0;     ///< >= t_react
   double restart_clearance_m = 2.0;  ///< after an emergency stop, hold until the obstacle
                                      ///< is this much farther than where the car stopped
 

@@ -27,7 +27,10 @@ double curvature_preview_cap_mps(double curvature_1pm, double distance_m, const 
   if (!std::isfinite(v_curve)) return v_curve;  // a straight: no cap
   if (std::isnan(distance_m) || distance_m < 0.0) distance_m = 0.0;
   const double room = std::max(0.0, distance_m - limits.curve_preview_margin_m);
-  return std::sqrt(v_curve * v_curve + 2.0 * limits.curve_preview_decel_mps2 * room);
+  // v t + (v^2 - vc^2) / (2 a) = room  ->  v = -a t + sqrt(a^2 t^2 + vc^2 + 2 a room)
+  const double a = limits.curve_preview_decel_mps2, tr = limits.curve_preview_response_s;
+  const double v = -a * tr + std::sqrt(a * a * tr * tr + v_curve * v_curve + 2.0 * a * room);
+  return std::max(v_curve, v);
 }
 
 double zone_speed_cap_mps(double zone_cap_mps) {

@@ -20,8 +20,9 @@ enum class CapSource { kGlobal, kZone, kCurvature, kStopDistance };
 /// v such that v^2 * |kappa| = a_lat_max; +inf on a straight (|kappa| < min_curvature_1pm).
 [[nodiscard]] double curvature_speed_cap_mps(double curvature_1pm, const SpeedLimits& limits);
 
-/// The cap now for a curve `distance_m` ahead: sqrt(v_curve^2 + 2 a max(0, d - margin))
-/// (SpeedLimits::curve_preview_*); distance 0 is curvature_speed_cap_mps. A NaN or negative
+/// The cap now for a curve `distance_m` ahead: the largest v >= v_curve with
+/// v t + (v^2 - v_curve^2) / (2 a) <= max(0, d - margin) (SpeedLimits::curve_preview_*);
+/// distance 0 is curvature_speed_cap_mps. A NaN or negative
 /// distance counts as 0 (the curve is here), +inf as "no curve".
 [[nodiscard]] double curvature_preview_cap_mps(double curvature_1pm, double distance_m, const SpeedLimits& limits);
 

@@ -10,15 +10,24 @@ double required_stop_distance_m(double speed_mps, const StopDistanceParams& p) {
   return v * p.t_react_s + v * v / (2.0 * p.a_brake_mps2) + p.margin_m;
 }
 
-double max_speed_to_stop_within_mps(double distance_m, const StopDistanceParams& p) {
+namespace {
+// Largest v with v t + v^2 / (2 a) + margin <= d.
+double max_speed_within(double distance_m, double a, double t, double margin_m) {
   if (std::isnan(distance_m)) return 0.0;
   if (std::isinf(distance_m) && distance_m > 0.0) return std::numeric_limits<double>::infinity();
-  const double free_m = distance_m - p.margin_m;
+  const double free_m = distance_m - margin_m;
   if (free_m <= 0.0) return 0.0;
   // Positive root of v^2/(2a) + v*t - free = 0.
-  const double a = p.a_brake_mps2;
-  const double t = p.t_react_s;
   return a * (std::sqrt(t * t + 2.0 * free_m / a) - t);
+}
+}  // namespace
+
+double max_speed_to_stop_within_mps(double distance_m, const StopDistanceParams& p) {
+  return max_speed_within(distance_m, p.a_brake_mps2, p.t_react_s, p.margin_m);
+}
+
+double stop_cap_speed_mps(double distance_m, const StopDistanceParams& p) {
+  return max_speed_within(distance_m, p.cap_decel_mps2, p.cap_react_s, p.margin_m);
 }
 
 StopDistanceCheck check_stop_distance(double speed_mps, double obstacle_distance_m,
@@ -27,7 +36,7 @@ StopDistanceCheck check_stop_distance(double speed_mps, double obstacle_distance
   const bool unknown = std::isnan(obstacle_distance_m) || obstacle_distance_m < 0.0;
   c.distance_m = unknown ? 0.0 : obstacle_distance_m;
   c.required_m = required_stop_distance_m(speed_mps, p);
-  c.speed_cap_mps = max_speed_to_stop_within_mps(c.distance_m, p);
+  c.speed_cap_mps = stop_cap_speed_mps(c.distance_m, p);
   c.inside = c.distance_m < c.required_m;
   return c;
 }

@@ -19,10 +19,14 @@ namespace sp::sup {
 /// Largest speed that can still stop within distance_m (inverse of required_stop_distance_m).
 [[nodiscard]] double max_speed_to_stop_within_mps(double distance_m, const StopDistanceParams& p);
 
+/// The stop-distance speed cap: the same inverse with the cap's gentler cap_react_s and
+/// cap_decel_mps2, so it is always below max_speed_to_stop_within_mps.
+[[nodiscard]] double stop_cap_speed_mps(double distance_m, const StopDistanceParams& p);
+
 struct StopDistanceCheck {
   double distance_m = 0.0;          ///< obstacle distance as used (unknown -> 0)
   double required_m = 0.0;          ///< required(v) at the current speed
-  double speed_cap_mps = 0.0;       ///< cap(distance)
+  double speed_cap_mps = 0.0;       ///< stop_cap_speed_mps(distance)
   bool inside = false;              ///< distance < required(v): emergency brake
 };
 

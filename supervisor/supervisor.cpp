@@ -276,9 +276,12 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
              " required_m=" + std::to_string(c.stop.required_m));
   }
 
-  constexpr double kCapEps_mps = 1e-6;
+  // Applied as soon as the request exceeds the cap; released only once it is 0.2 m/s under it,
+  // so a network hovering at a cap does not flip the event (and the run log) every tick.
+  constexpr double kCapEps_mps = 1e-6, kCapRelease_mps = 0.2;
+  const double hysteresis = last_cap_applied_ ? -kCapRelease_mps : kCapEps_mps;
   const bool cap_applied =
-      d.longitudinal_active && last_valid_target_mps_ > c.caps.effective_mps + kCapEps_mps;
+      d.longitudinal_active && last_valid_target_mps_ > c.caps.effective_mps + hysteresis;
   if (cap_applied != last_cap_applied_) {
     if (cap_applied) ++counters_.speed_cap_applied;
     emit(d, cap_applied ? EventKind::kSpeedCapApplied : EventKind::kSpeedCapReleased,

@@ -56,8 +56,10 @@ StepResult SimSession::step(const ActuatorCommand& cmd) {
     last_collision_t_s_ = t;
   }
 
-  // Recovery: pinned against an obstacle after a crash, wanting to move.
-  const bool pinned = ego.speed_mps < 0.1 && cmd.accel_mps2 > 0.3 && t - last_collision_t_s_ < 30.0;
+  // Recovery: standing still within 30 s of a crash. Whatever the command says: a car that
+  // wants to move but is pinned, and a car whose supervisor holds it on the brakes nose-to-nose
+  // with the obstacle (it would never move again), are both towed.
+  const bool pinned = ego.speed_mps < 0.1 && t - last_collision_t_s_ < 30.0;
   if (!pinned) {
     stuck_since_t_s_ = -1.0;
   } else if (stuck_since_t_s_ < 0) {

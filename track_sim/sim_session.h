@@ -24,8 +24,8 @@ struct SimConfig {
   double physics_dt_s = 0.01;      ///< 100 Hz
   double max_lap_time_s = 240.0;   ///< a lap longer than this fails (stuck car)
   bool randomize_start = true;     ///< start offset: a little before the line, off centre
-  /// After a collision, a car that wants to move but cannot for this long is towed back onto
-  /// the lane's centre (a marshal's recovery), so one crash does not end an endurance run.
+  /// After a collision, a car that stands still for this long is towed back onto the lane's
+  /// centre (a marshal's recovery), so one crash does not end an endurance run.
   double recover_after_s = 3.0;
   VehicleParams vehicle;
 };

@@ -21,9 +21,11 @@ TEST(SupSpeedCaps, CurvatureCapIsSqrtOfLateralAccelOverCurvature) {
 }
 
 TEST(SupSpeedCaps, CurvatureAheadCapsBySpeedThatStillBrakesToTheCurveSpeed) {
-  const SpeedLimits l;  // a = 2.0 m/s^2, margin 3 m
-  // Hairpin 23 m ahead: sqrt(24 + 2 * 2 * (23 - 3)) = sqrt(104).
-  EXPECT_NEAR(curvature_preview_cap_mps(0.125, 23.0, l), std::sqrt(104.0), 1e-12);
+  const SpeedLimits l;  // a = 2.0 m/s^2, response 1 s, margin 2 m
+  // Hairpin 23 m ahead: v + (v^2 - 24) / 4 = 21  ->  v = -2 + sqrt(4 + 24 + 84) = -2 + sqrt(112).
+  const double v23 = -2.0 + std::sqrt(112.0);
+  EXPECT_NEAR(curvature_preview_cap_mps(0.125, 23.0, l), v23, 1e-12);
+  EXPECT_NEAR(v23 * 1.0 + (v23 * v23 - 24.0) / 4.0, 21.0, 1e-9) << "the cap uses all the room";
   // Inside the margin the curve speed holds; at 0 it is the plain curvature cap.
   EXPECT_NEAR(curvature_preview_cap_mps(0.125, 2.0, l), std::sqrt(24.0), 1e-12);
   EXPECT_NEAR(curvature_preview_cap_mps(0.125, 0.0, l), curvature_speed_cap_mps(0.125, l), 1e-12);
@@ -33,19 +35,18 @@ TEST(SupSpeedCaps, CurvatureAheadCapsBySpeedThatStillBrakesToTheCurveSpeed) {
   // The preview picks the binding curve: a mild curve here binds before a hairpin 40 m on ...
   auto mild_then_hairpin = [](double d) { return d < 5.0 ? 0.05 : (d >= 40.0 ? 0.125 : 0.0); };
   CurvaturePreview p = binding_curvature_ahead(mild_then_hairpin, 50.0, 0.5, l);
-  EXPECT_EQ(p.curvature_1pm, 0.05);  // sqrt(60) ~ 7.7 < sqrt(24 + 4 * 37) ~ 13.1
+  EXPECT_EQ(p.curvature_1pm, 0.05);  // sqrt(60) ~ 7.75 < -2 + sqrt(4 + 24 + 4 * 38) ~ 11.4
   EXPECT_EQ(p.distance_m, 0.0);
   // ... and a hairpin 10 m ahead binds over the mild curve at the car.
   auto mild_then_near_hairpin = [](double d) { return d < 5.0 ? 0.05 : (d >= 10.0 ? 0.125 : 0.0); };
   p = binding_curvature_ahead(mild_then_near_hairpin, 50.0, 0.5, l);
-  EXPECT_EQ(p.curvature_1pm, 0.125);  // sqrt(24 + 4 * 7) ~ 7.21 < sqrt(60) ~ 7.75 for the mild one
+  EXPECT_EQ(p.curvature_1pm, 0.125);  // -2 + sqrt(4 + 24 + 4 * 8) ~ 5.75 < sqrt(60) ~ 7.75 (mild)
   EXPECT_NEAR(p.distance_m, 10.0, 1e-12);
   // A straight: no binding curve.
   p = binding_curvature_ahead([](double) { return 0.0; }, 50.0, 0.5, l);
   EXPECT_EQ(p.curvature_1pm, 0.0);
   // Both feed combine_speed_caps.
-  EXPECT_NEAR(combine_speed_caps(l, kInf, 0.125, 23.0, kInf).effective_mps, std::min(l.global_cap_mps, std::sqrt(104.0)),
-              1e-12);
+  EXPECT_NEAR(combine_speed_caps(l, kInf, 0.125, 23.0, kInf).effective_mps, std::min(l.global_cap_mps, v23), 1e-12);
 }
 
 TEST(SupSpeedCaps, ZoneCapResolvesBadValuesToZero) {

@@ -26,6 +26,27 @@ TEST(SupStopDistance, MaxSpeedIsTheInverseOfRequiredDistance) {
             std::numeric_limits<double>::infinity());
 }
 
+TEST(SupStopDistance, TheCapPlansAGentlerStopThatStaysOutsideTheEmergencyCurve) {
+  const StopDistanceParams p;  // cap: 1.0 s, 2.5 m/s^2; emergency: 0.5 s, 4.0 m/s^2; margin 1.5 m
+  // 18 m: v + v^2 / 5 = 16.5  ->  v = 2.5 (sqrt(1 + 4 * 16.5 / 5) - 1) = 2.5 (sqrt(14.2) - 1).
+  EXPECT_NEAR(stop_cap_speed_mps(18.0, p), 2.5 * (std::sqrt(14.2) - 1.0), 1e-12);
+  EXPECT_NEAR(check_stop_distance(0.0, 18.0, p).speed_cap_mps, stop_cap_speed_mps(18.0, p), 1e-12);
+  for (double d : {2.0, 5.0, 10.0, 20.0, 40.0}) {
+    const double cap = stop_cap_speed_mps(d, p);
+    EXPECT_LT(cap, max_speed_to_stop_within_mps(d, p)) << d;
+    EXPECT_FALSE(check_stop_distance(cap, d, p).inside) << "at the cap the car is outside required(v), d = " << d;
+    // A car 0.3 s late on the cap (the actuator lag) is still outside.
+    EXPECT_FALSE(check_stop_distance(stop_cap_speed_mps(d - 0.3 * cap, p), d - 0.3 * cap, p).inside);
+  }
+  EXPECT_EQ(stop_cap_speed_mps(1.0, p), 0.0) << "inside the margin";
+  StopDistanceParams bad = p;
+  bad.cap_decel_mps2 = 5.0;  // harder than the emergency assumption
+  EXPECT_NE(bad.validate(), "");
+  bad = p;
+  bad.cap_react_s = 0.1;  // quicker than the emergency assumption
+  EXPECT_NE(bad.validate(), "");
+}
+
 TEST(SupStopDistance, InsideMeansTheCarCanNoLongerStopInTime) {
   const StopDistanceParams p;
   const double v = 10.0;

@@ -125,9 +125,9 @@ TEST(SupSupervisor, CapsLimitTheTargetAndForbidPositiveAccelAboveThem) {
 
   in = healthy_input(k++, 5.0);
   in.path_curvature_1pm = 0.125;
-  in.path_curvature_distance_m = 9.0;  // the hairpin 9 m ahead: sqrt(24 + 2 * 2 * 6) ~ 6.9 m/s
+  in.path_curvature_distance_m = 9.0;  // the hairpin 9 m ahead: -2 + sqrt(4 + 24 + 4 * 7) ~ 5.5 m/s
   d = sup.step(in);
-  EXPECT_NEAR(d.caps.curvature_mps, std::sqrt(48.0), 1e-9);
+  EXPECT_NEAR(d.caps.curvature_mps, -2.0 + std::sqrt(56.0), 1e-9);
   EXPECT_EQ(d.accel.max_mps2, 2.0) << "5 m/s is under the preview cap";
 
 
@@ -167,7 +167,8 @@ TEST(SupSupervisor, ObstacleInsideTheStopDistanceBrakesAtTheEmergencyLimit) {
   EXPECT_TRUE(has_event(d, EventKind::kStandstillHoldReleased));
   EXPECT_FALSE(d.forced_accel_mps2.has_value());
   EXPECT_EQ(d.caps.binding, CapSource::kStopDistance);
-  EXPECT_NEAR(d.caps.effective_mps, max_speed_to_stop_within_mps(18.0, sup.limits().stop), 1e-9);
+  EXPECT_NEAR(d.caps.effective_mps, stop_cap_speed_mps(18.0, sup.limits().stop), 1e-9);
+  EXPECT_LT(d.caps.effective_mps, max_speed_to_stop_within_mps(18.0, sup.limits().stop)) << "the cap plans gentler";
   EXPECT_EQ(sup.counters().emergency_brakes, 1u);
 }
 
