@@ -57,6 +57,10 @@ struct StopDistanceParams {
   /// while the controller may only brake 3.5 ended in a few-centimetre emergency brake.
   double cap_decel_mps2 = 2.5;  ///< (0, a_brake]
   double cap_react_s = 1.0;     ///< >= t_react
+  /// Closing in: while the stop cap binds and the speed is within this of it, no positive
+  /// acceleration. The cap falls as the car closes in; a car still accelerating when the cap
+  /// crosses its speed needs ~1 s (lag, jerk limit) to brake and grazes required(v).
+  double approach_band_mps = 1.0;
   double restart_clearance_m = 2.0;  ///< after an emergency stop, hold until the obstacle
                                      ///< is this much farther than where the car stopped
 

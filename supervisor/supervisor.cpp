@@ -18,6 +18,7 @@ struct Supervisor::Checks {
   StopDistanceCheck stop;
   SpeedCaps caps;
   bool over_cap = false;
+  bool closing_in = false;  ///< the stop cap binds and the speed is within approach_band of it
   bool no_entry = false;  ///< some no-entry condition holds (see no_entry_reasons)
 };
 
@@ -138,6 +139,8 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
                               in.path_curvature_distance_m, c.stop.speed_cap_mps);
   c.over_cap = over_cap(c.speed_mps, c.caps.effective_mps, limits_.speed);
+  c.closing_in = c.caps.binding == CapSource::kStopDistance &&
+                 c.speed_mps >= c.caps.effective_mps - limits_.stop.approach_band_mps;
 
   const auto rows = no_entry_table(c, in.op);
   c.no_entry = std::any_of(rows.begin(), rows.end(), [](const NoEntryRow& r) { return r.holds; });
@@ -228,7 +231,7 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
       break;
     case State::kEngaged:
     case State::kOverriding:
-      d.accel = {a.accel_min_mps2, c.over_cap ? 0.0 : a.accel_max_mps2};
+      d.accel = {a.accel_min_mps2, c.over_cap || c.closing_in ? 0.0 : a.accel_max_mps2};
       break;
     case State::kSoftDisabling:
       d.accel = {a.accel_min_mps2, 0.0};  // no positive accel while asking for a takeover

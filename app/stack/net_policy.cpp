@@ -15,7 +15,15 @@ NetSpeedPolicy::NetSpeedPolicy(const std::string& model, bool explain)
 
 NetSpeedPolicy::~NetSpeedPolicy() = default;
 
-double NetSpeedPolicy::target_speed_mps(const cv::Mat& frame, const PolicyContext& /*ctx*/) {
+double NetSpeedPolicy::target_speed_mps(const cv::Mat& frame, const PolicyContext& ctx) {
+  rest_.update(ctx.vehicle.speed_mps);
+  if (!rest_.at_rest()) {
+    rest_since_s_ = -1.0;
+  } else if (rest_since_s_ < 0.0) {
+    rest_since_s_ = ctx.t_s;
+  } else if (ctx.t_s - rest_since_s_ >= kRestResetS) {
+    net_->reset();  // at rest: answer as at the start of an episode (net_policy.h)
+  }
   try {
     const double v = net_->predict(frame);
     if (explain_) mask_ = net_->explain(frame);
@@ -25,7 +33,11 @@ double NetSpeedPolicy::target_speed_mps(const cv::Mat& frame, const PolicyContex
   }
 }
 
-void NetSpeedPolicy::reset() { net_->reset(); }
+void NetSpeedPolicy::reset() {
+  net_->reset();
+  rest_ = rec::StopSegmenter{};
+  rest_since_s_ = -1.0;
+}
 
 NetLateralPolicy::NetLateralPolicy(const std::string& model)
     : net_(std::make_unique<nets::Predictor>(nets::Predictor::load(model, 1))) {}

@@ -6,11 +6,19 @@
 // predict calls never throw: a frame the model rejects, or any error inside it, yields NaN,
 // which the supervisor's network watchdog turns into a fault. With explain enabled the speed
 // policy computes the VisualBackProp mask of every frame it sees (for the HUD).
+//
+// Episodes: the datasets cut a sequence where the car comes to rest and start the next one,
+// from a zero LSTM state, at the drive-away (app/recording/stop_segmenter.h). No training
+// window therefore holds a stop followed by a restart, and a carried state that has seen the
+// car stop keeps predicting 0 after the cause is gone (a 100-lap run stood 200 s at an open
+// barrier). So once the car has been at rest (StopSegmenter) for rest_reset_s, SpeedNet
+// answers every frame from a zero state — "would an episode start here?" — until it moves.
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include "app/recording/stop_segmenter.h"
 #include "app/stack/policy.h"
 
 namespace sp::nets {
@@ -32,6 +40,9 @@ class NetSpeedPolicy final : public SpeedPolicy {
   std::unique_ptr<nets::Predictor> net_;
   bool explain_;
   cv::Mat mask_;
+  rec::StopSegmenter rest_;
+  double rest_since_s_ = -1.0;  ///< stamp of the frame the car came to rest at (< 0: moving)
+  static constexpr double kRestResetS = 1.0;
 };
 
 class NetLateralPolicy final : public LateralPolicy {

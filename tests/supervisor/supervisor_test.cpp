@@ -168,6 +168,19 @@ TEST(SupSupervisor, ObstacleInsideTheStopDistanceBrakesAtTheEmergencyLimit) {
   EXPECT_FALSE(d.forced_accel_mps2.has_value());
   EXPECT_EQ(d.caps.binding, CapSource::kStopDistance);
   EXPECT_NEAR(d.caps.effective_mps, stop_cap_speed_mps(18.0, sup.limits().stop), 1e-9);
+  EXPECT_EQ(d.accel.max_mps2, sup.limits().accel.accel_max_mps2) << "standing, far under the cap";
+
+  // Closing in: under the stop cap but within approach_band of it -> no positive acceleration.
+  const double cap20 = stop_cap_speed_mps(20.0, sup.limits().stop);
+  in = healthy_input(k++, cap20 - 0.5 * sup.limits().stop.approach_band_mps);
+  in.obstacle_distance_m = 20.0;
+  d = sup.step(in);
+  EXPECT_EQ(d.caps.binding, CapSource::kStopDistance);
+  EXPECT_EQ(d.accel.max_mps2, 0.0) << "within the approach band of a binding stop cap";
+  in = healthy_input(k++, cap20 - 2.0 * sup.limits().stop.approach_band_mps);
+  in.obstacle_distance_m = 20.0;
+  d = sup.step(in);
+  EXPECT_EQ(d.accel.max_mps2, sup.limits().accel.accel_max_mps2) << "well under the cap";
   EXPECT_LT(d.caps.effective_mps, max_speed_to_stop_within_mps(18.0, sup.limits().stop)) << "the cap plans gentler";
   EXPECT_EQ(sup.counters().emergency_brakes, 1u);
 }
