@@ -56,7 +56,7 @@ struct StopDistanceParams {
   /// outside required(v) instead of grazing it: riding a cap planned with a_brake = 4 m/s^2
   /// while the controller may only brake 3.5 ended in a few-centimetre emergency brake.
   double cap_decel_mps2 = 2.5;  ///< (0, a_brake]
-  double cap_react_s = 1.0;     ///< >= t_react
+  double cap_react_s = 1.5;     ///< >= t_react: 0.3 s actuator lag + ~1 s jerk-limited brake build-up
   /// Closing in: while the stop cap binds and the speed is within this of it, no positive
   /// acceleration. The cap falls as the car closes in; a car still accelerating when the cap
   /// crosses its speed needs ~1 s (lag, jerk limit) to brake and grazes required(v).

@@ -27,9 +27,9 @@ TEST(SupStopDistance, MaxSpeedIsTheInverseOfRequiredDistance) {
 }
 
 TEST(SupStopDistance, TheCapPlansAGentlerStopThatStaysOutsideTheEmergencyCurve) {
-  const StopDistanceParams p;  // cap: 1.0 s, 2.5 m/s^2; emergency: 0.5 s, 4.0 m/s^2; margin 1.5 m
-  // 18 m: v + v^2 / 5 = 16.5  ->  v = 2.5 (sqrt(1 + 4 * 16.5 / 5) - 1) = 2.5 (sqrt(14.2) - 1).
-  EXPECT_NEAR(stop_cap_speed_mps(18.0, p), 2.5 * (std::sqrt(14.2) - 1.0), 1e-12);
+  const StopDistanceParams p;  // cap: 1.5 s, 2.5 m/s^2; emergency: 0.5 s, 4.0 m/s^2; margin 1.5 m
+  // 18 m: 1.5 v + v^2 / 5 = 16.5  ->  v = 2.5 (sqrt(2.25 + 4 * 16.5 / 5) - 1.5) = 2.5 (sqrt(15.45) - 1.5).
+  EXPECT_NEAR(stop_cap_speed_mps(18.0, p), 2.5 * (std::sqrt(15.45) - 1.5), 1e-12);
   EXPECT_NEAR(check_stop_distance(0.0, 18.0, p).speed_cap_mps, stop_cap_speed_mps(18.0, p), 1e-12);
   for (double d : {2.0, 5.0, 10.0, 20.0, 40.0}) {
     const double cap = stop_cap_speed_mps(d, p);
