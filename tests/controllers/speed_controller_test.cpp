@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +30,48 @@ constexpr StepBound kBounds[] = {{1.0, 8.0}, {1.0, 5.0}, {0.5, 4.0}};
 
 SpeedController make(bool adaptive) {
   return adaptive ? make_speed_controller(kConfig) : make_fixed_gain_controller(kConfig);
+}
+
+// A braking ramp like SpeedNet's before the barrier: 8 m/s held, then -1.5 m/s^2 down to 2 m/s,
+// held, with the target updated at 20 Hz (camera rate) and held between updates. Returns the
+// largest speed excess over the ramping target and the largest |command| step per tick.
+struct RampResult {
+  double max_lag_mps = 0.0, max_cmd_step = 0.0, final_error_mps = 0.0;
+};
+RampResult run_ramp(SpeedController& c) {
+  sim::LongitudinalModel car(sim::VehicleParams{}, 8.0);
+  c.reset(0.0);
+  RampResult r;
+  double target = 8.0, prev_cmd = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    const double t = k * kDt;
+    if (k % 5 == 0) target = std::clamp(8.0 - 1.5 * std::max(0.0, t - 3.0), 2.0, 8.0);
+    const SpeedOutput out = c.step({target, car.speed_mps(), std::nullopt}, kDt);
+    car.step(out.accel_mps2, kDt);
+    if (t > 3.0) r.max_lag_mps = std::max(r.max_lag_mps, car.speed_mps() - target);
+    if (k > 0) r.max_cmd_step = std::max(r.max_cmd_step, std::abs(out.accel_mps2 - prev_cmd));
+    prev_cmd = out.accel_mps2;
+    r.final_error_mps = car.speed_mps() - target;
+  }
+  return r;
+}
+
+TEST(SpeedControllerFeedForward, FollowsARampingTargetWithLessLagWithinTheLimits) {
+  SpeedControllerSetup setup = load_speed_setup(kConfig);
+  ASSERT_EQ(setup.config.feedforward_gain, 1.0) << "the shipped tuning";
+  SpeedController with_ff = make_speed_controller(kConfig);
+  setup.config.feedforward_gain = 0.0;  // the same controller, pure feedback
+  SpeedController without(setup.config, FuzzyGainScheduler::load(setup.rule_base_path));
+  const RampResult ff = run_ramp(with_ff), fb = run_ramp(without);
+  RecordProperty("max_lag_ff_mps", std::to_string(ff.max_lag_mps));
+  RecordProperty("max_lag_feedback_mps", std::to_string(fb.max_lag_mps));
+  // Pure feedback lags a -1.5 m/s^2 ramp by about a/kp ~ 1.2 m/s (plus the actuator lag).
+  EXPECT_GT(fb.max_lag_mps, 0.9);
+  EXPECT_LT(ff.max_lag_mps, 0.6 * fb.max_lag_mps) << "with " << ff.max_lag_mps << " without " << fb.max_lag_mps;
+  for (const RampResult& r : {ff, fb}) {
+    EXPECT_LE(r.max_cmd_step, 2.5 * kDt + 1e-9) << "jerk limit";
+    EXPECT_LT(std::abs(r.final_error_mps), kph_to_mps(0.5));
+  }
 }
 
 class SpeedSteps : public ::testing::TestWithParam<bool> {};
