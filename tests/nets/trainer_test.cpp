@@ -104,7 +104,9 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   ASSERT_EQ(r.epochs.size(), 2u);
   EXPECT_EQ(r.epochs.front().phase, "head");
   EXPECT_GT(r.epochs.front().train_lp, 0.0);  // lambda_p > 0 for lstm_lp and the term is logged
-  EXPECT_LT(r.epochs.back().train_mse, r.epochs.front().train_mse * 1.5);
+  // Measured here: train MSE 0.0122 -> 0.0010, validation MAE 1.53 -> 0.38 kph over the 2 rounds.
+  EXPECT_LT(r.epochs.back().train_mse, 0.5 * r.epochs.front().train_mse) << "the head learns";
+  EXPECT_LT(r.epochs.back().val_mae, r.epochs.front().val_mae) << "and generalizes to the held-out sequence";
 
   LoadedModel v = load_model((root_ / "v").string());
   LoadedModel l = load_model((root_ / "r").string());
