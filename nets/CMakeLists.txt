@@ -31,7 +31,7 @@ add_library(speedpilot_nets
   evaluator.cpp)
 target_link_libraries(speedpilot_nets
   PUBLIC sp::common sp::dataset ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
-  PRIVATE sp::report speedpilot_warnings)
+  PRIVATE sp::plot speedpilot_warnings)
 target_include_directories(speedpilot_nets SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})
 add_library(sp::nets ALIAS speedpilot_nets)
 # torch/torch.h costs ~15 s per translation unit: one precompiled header, reused by the tests.

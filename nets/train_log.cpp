@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/report/figure.h"
+#include "plot/figure.h"
 #include "nets/model_card.h"
 
 namespace sp::nets {

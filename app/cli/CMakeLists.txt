@@ -10,9 +10,9 @@ endif()
 # train / eval / explain: the networks (sp::nets; torch stays behind its torch-free headers).
 if(SPEEDPILOT_BUILD_NETS)
   target_sources(speedpilot PRIVATE cmd_train.cpp cmd_eval.cpp cmd_explain.cpp)
-  target_link_libraries(speedpilot PRIVATE sp::nets sp::report)
+  target_link_libraries(speedpilot PRIVATE sp::nets sp::plot)
   target_compile_definitions(speedpilot PRIVATE SPEEDPILOT_HAS_NETS=1)
 endif()
 # demo / endurance / replay / tree: the closed-loop stack, its HUD and run logs.
 target_sources(speedpilot PRIVATE cmd_demo.cpp cmd_endurance.cpp cmd_replay.cpp cmd_tree.cpp)
-target_link_libraries(speedpilot PRIVATE sp::stack sp::hud sp::runlog sp::report)
+target_link_libraries(speedpilot PRIVATE sp::stack sp::hud sp::runlog sp::plot)

@@ -1,11 +1,11 @@
-// `speedpilot can dump DBC` and `speedpilot can decode DBC LOG`: wiring over app/can.
+// `speedpilot can dump DBC` and `speedpilot can decode DBC LOG`: wiring over vehicle_io/can.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
-#include "app/can/dbc_load.h"
-#include "app/can/dbc_text.h"
+#include "vehicle_io/can/dbc_load.h"
+#include "vehicle_io/can/dbc_text.h"
 #include "app/cli/commands.h"
 
 namespace sp::app {

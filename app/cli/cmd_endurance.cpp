@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "app/cli/commands.h"
-#include "app/report/figure.h"
+#include "plot/figure.h"
 #include "app/runlog/run_log.h"
 #include "app/stack/endurance.h"
 #include "common/units.h"

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
-#include "app/report/figure.h"
+#include "plot/figure.h"
 #include "nets/evaluator.h"
 #include "nets/metrics.h"
 #include "track_sim/track.h"

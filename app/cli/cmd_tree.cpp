@@ -2,8 +2,8 @@
 // ports, or the load error with its XML line (exit 1).
 #include <cstdio>
 
-#include "app/bt/behavior_tree.h"
-#include "app/bt/introspection.h"
+#include "bt/behavior_tree.h"
+#include "bt/introspection.h"
 #include "app/cli/commands.h"
 #include "app/stack/stack_nodes.h"
 #include "common/clock.h"

@@ -21,7 +21,7 @@
 
 #include <functional>
 
-#include "app/can/vehicle_can_nodes.h"
+#include "vehicle_io/can/vehicle_can_nodes.h"
 #include "app/faults/expert_perception.h"
 #include "controllers/curvature_limiter.h"
 #include "controllers/speed_controller.h"

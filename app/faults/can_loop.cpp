@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/can/dbc_load.h"
+#include "vehicle_io/can/dbc_load.h"
 #include "controllers/speed_config_io.h"
 
 namespace sp::app {

@@ -20,8 +20,8 @@
 #include <optional>
 #include <string>
 
-#include "app/can/dbc_database.h"
-#include "app/can/virtual_bus.h"
+#include "vehicle_io/can/dbc_database.h"
+#include "vehicle_io/can/virtual_bus.h"
 #include "app/faults/app_side.h"
 #include "app/faults/car_side.h"
 #include "app/faults/expert_perception.h"

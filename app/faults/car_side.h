@@ -12,7 +12,7 @@
 // sends during tick k are executed on tick k + 1 (one tick of transport delay).
 #pragma once
 
-#include "app/can/vehicle_can_nodes.h"
+#include "vehicle_io/can/vehicle_can_nodes.h"
 #include "app/faults/sim_operator.h"
 #include "track_sim/sim_session.h"
 

@@ -1,7 +1,7 @@
 #include "app/faults/faulty_bus.h"
 
-#include "app/can/checksum.h"
-#include "app/can/signal_codec.h"
+#include "vehicle_io/can/checksum.h"
+#include "vehicle_io/can/signal_codec.h"
 
 namespace sp::app {
 

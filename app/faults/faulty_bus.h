@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <set>
 
-#include "app/can/can_bus.h"
-#include "app/can/dbc_database.h"
+#include "vehicle_io/can/can_bus.h"
+#include "vehicle_io/can/dbc_database.h"
 
 namespace sp::app {
 

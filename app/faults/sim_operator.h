@@ -15,7 +15,7 @@
 
 #include <optional>
 
-#include "app/can/speedpilot_messages.h"
+#include "vehicle_io/can/speedpilot_messages.h"
 #include "common/vehicle_state.h"
 
 namespace sp::app {

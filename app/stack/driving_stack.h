@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bt/behavior_tree.h"
+#include "bt/behavior_tree.h"
 #include "app/stack/control_core.h"
 #include "app/stack/operator.h"
 #include "app/stack/policy.h"

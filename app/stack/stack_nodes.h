@@ -10,7 +10,7 @@
 // supervisor sees); conditions answer SUCCESS or FAILURE.
 #pragma once
 
-#include "app/bt/factory.h"
+#include "bt/factory.h"
 
 namespace sp::app {
 

@@ -14,7 +14,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/report/figure.h"
+#include "plot/figure.h"
 #include "bench/controllers/step_scenario.h"
 #include "controllers/speed_config_io.h"
 
@@ -93,17 +93,17 @@ int main(int argc, char** argv) {
     std::ofstream(table) << md.str();
     std::cout << md.str();
 
-    sp::report::Figure fig(3, 1, 1200, 1150);
+    sp::plot::Figure fig(3, 1, 1200, 1150);
     fig.title("Speed steps: fuzzy-adapted vs fixed-gain PID");
     const auto& t = run_fuzzy.trace.t_s;
     fig.panel(0, 0)
         .title("speed")
         .xlabel("time [s]")
         .ylabel("speed [kph]")
-        .line(t, to_kph(run_fuzzy.trace.target_mps), "target", sp::report::kGray,
-              sp::report::LineStyle::kDashed)
-        .line(t, to_kph(run_fixed.trace.speed_mps), "fixed-gain", sp::report::kOrange)
-        .line(t, to_kph(run_fuzzy.trace.speed_mps), "fuzzy-adapted", sp::report::kBlue);
+        .line(t, to_kph(run_fuzzy.trace.target_mps), "target", sp::plot::kGray,
+              sp::plot::LineStyle::kDashed)
+        .line(t, to_kph(run_fixed.trace.speed_mps), "fixed-gain", sp::plot::kOrange)
+        .line(t, to_kph(run_fuzzy.trace.speed_mps), "fuzzy-adapted", sp::plot::kBlue);
     auto error_kph = [](const sp::ctl::ControlTrace& tr) {
       std::vector<double> e(tr.size());
       for (std::size_t k = 0; k < tr.size(); ++k)
@@ -115,23 +115,23 @@ int main(int argc, char** argv) {
         .xlabel("time [s]")
         .ylabel("error [kph]")
         .ylim(-1.5, 1.5)
-        .line(t, std::vector<double>(t.size(), 0.5), "±0.5 kph band", sp::report::kGray,
-              sp::report::LineStyle::kDashed, 1)
-        .line(t, std::vector<double>(t.size(), -0.5), "", sp::report::kGray,
-              sp::report::LineStyle::kDashed, 1)
-        .line(t, error_kph(run_fixed.trace), "fixed-gain", sp::report::kOrange)
-        .line(t, error_kph(run_fuzzy.trace), "fuzzy-adapted", sp::report::kBlue);
+        .line(t, std::vector<double>(t.size(), 0.5), "±0.5 kph band", sp::plot::kGray,
+              sp::plot::LineStyle::kDashed, 1)
+        .line(t, std::vector<double>(t.size(), -0.5), "", sp::plot::kGray,
+              sp::plot::LineStyle::kDashed, 1)
+        .line(t, error_kph(run_fixed.trace), "fixed-gain", sp::plot::kOrange)
+        .line(t, error_kph(run_fuzzy.trace), "fuzzy-adapted", sp::plot::kBlue);
     fig.panel(2, 0)
         .title("acceleration command")
         .xlabel("time [s]")
         .ylabel("accel [m/s^2]")
         .ylim(-4.0, 2.5)
-        .line(t, std::vector<double>(t.size(), 2.0), "ISO 15622 envelope", sp::report::kRed,
-              sp::report::LineStyle::kDashed, 1)
-        .line(t, std::vector<double>(t.size(), -3.5), "", sp::report::kRed,
-              sp::report::LineStyle::kDashed, 1)
-        .line(t, run_fixed.trace.accel_cmd_mps2, "fixed-gain", sp::report::kOrange)
-        .line(t, run_fuzzy.trace.accel_cmd_mps2, "fuzzy-adapted", sp::report::kBlue);
+        .line(t, std::vector<double>(t.size(), 2.0), "ISO 15622 envelope", sp::plot::kRed,
+              sp::plot::LineStyle::kDashed, 1)
+        .line(t, std::vector<double>(t.size(), -3.5), "", sp::plot::kRed,
+              sp::plot::LineStyle::kDashed, 1)
+        .line(t, run_fixed.trace.accel_cmd_mps2, "fixed-gain", sp::plot::kOrange)
+        .line(t, run_fuzzy.trace.accel_cmd_mps2, "fuzzy-adapted", sp::plot::kBlue);
     std::filesystem::create_directories(std::filesystem::path(plot).parent_path());
     fig.save(plot);
     std::cout << "wrote " << table << " and " << plot << "\n";

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <set>
 
-#include "app/can/candump_log.h"
+#include "vehicle_io/can/candump_log.h"
 #include "app/faults/can_loop.h"
 #include "track_sim/expert_run.h"
 

@@ -2,10 +2,10 @@
 // are (loss -> timeout, counter skip -> counter errors, never checksum errors).
 #include <gtest/gtest.h>
 
-#include "app/can/dbc_load.h"
-#include "app/can/message_checker.h"
-#include "app/can/speedpilot_messages.h"
-#include "app/can/virtual_bus.h"
+#include "vehicle_io/can/dbc_load.h"
+#include "vehicle_io/can/message_checker.h"
+#include "vehicle_io/can/speedpilot_messages.h"
+#include "vehicle_io/can/virtual_bus.h"
 #include "app/faults/faulty_bus.h"
 
 namespace sp::app {

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "app/bt/introspection.h"
-#include "app/bt/tree_nodes_model.h"
+#include "bt/introspection.h"
+#include "bt/tree_nodes_model.h"
 #include "app/stack/stack_builder.h"
 #include "app/stack/stack_nodes.h"
 

@@ -1,0 +1,35 @@
+// libFuzzer target: arbitrary bytes as DBC text. The parser, validator and builder must either
+// return a Database or throw DbcError; anything else (crash, other exception, sanitizer report)
+// is a finding. A parsed database is then dumped and every message decoded from the input's
+// first bytes, so the codec runs on whatever layouts the fuzzer invents.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "vehicle_io/can/dbc_error.h"
+#include "vehicle_io/can/dbc_load.h"
+#include "vehicle_io/can/dbc_text.h"
+#include "vehicle_io/can/signal_codec.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    const sp::can::Database db = sp::can::parse_dbc_string(text, "fuzz.dbc");
+    (void)sp::can::dump_dbc(db);
+    sp::can::CanFrame frame;
+    frame.dlc = 8;
+    for (std::size_t i = 0; i < 8 && i < size; ++i) frame.data[i] = data[i];
+    for (const auto& m : db.messages) {
+      frame.id = m.id;
+      frame.extended = m.extended;
+      const auto decoded = sp::can::decode_message(m, frame);
+      (void)sp::can::format_decoded(m, decoded);
+      std::map<std::string, double> values;
+      for (const auto& d : decoded.signals) values[d.signal->name] = d.value;
+      (void)sp::can::encode_message(m, values);
+    }
+  } catch (const sp::can::DbcError&) {
+    // refused with file, line and reason: the expected outcome for malformed input
+  }
+  return 0;
+}
