@@ -72,6 +72,7 @@ add_subdirectory(plot)
 if(SPEEDPILOT_BUILD_NETS)
   add_subdirectory(nets)
 endif()
+add_subdirectory(runtime)
 add_subdirectory(app)
 
 include(CTest)

@@ -11,7 +11,7 @@ function(sp_add_test name)
                        PROPERTIES ENVIRONMENT "SPEEDPILOT_ROOT=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-set(SPEEDPILOT_TEST_AREAS "common;supervisor;controllers;track_sim;bt;vehicle_io;plot;nets;app" CACHE STRING
+set(SPEEDPILOT_TEST_AREAS "common;supervisor;controllers;track_sim;bt;vehicle_io;plot;nets;runtime;app" CACHE STRING
     "Test folders to build (a subset speeds up work on one area)")
 foreach(sub ${SPEEDPILOT_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

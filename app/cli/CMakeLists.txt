@@ -14,5 +14,5 @@ if(SPEEDPILOT_BUILD_NETS)
   target_compile_definitions(speedpilot PRIVATE SPEEDPILOT_HAS_NETS=1)
 endif()
 # demo / endurance / replay / tree: the closed-loop stack, its HUD and run logs.
-target_sources(speedpilot PRIVATE cmd_demo.cpp cmd_endurance.cpp cmd_replay.cpp cmd_tree.cpp)
-target_link_libraries(speedpilot PRIVATE sp::stack sp::hud sp::runlog sp::plot)
+target_sources(speedpilot PRIVATE cmd_demo.cpp cmd_endurance.cpp cmd_replay.cpp cmd_tree.cpp cmd_drive.cpp)
+target_link_libraries(speedpilot PRIVATE sp::endurance sp::drive sp::hud sp::runlog sp::plot)

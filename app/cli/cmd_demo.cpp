@@ -20,31 +20,33 @@ struct DemoArgs {
   double duration_s = 600.0;
   std::string policy = "net";
   std::string log;
+  bool over_can = false;
 };
 
 int run_demo_cmd(const DemoArgs& a) {
   const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
   const sim::Track track = sim::Track::load(track_file);
   hud::DemoOptions o;
-  o.seed = a.seed;
+  o.run.seed = a.seed;
   o.laps = a.laps;
   o.max_time_s = a.duration_s;
   const char* display = std::getenv("DISPLAY");
   o.headless = a.headless || display == nullptr || *display == '\0';
   if (o.headless && !a.headless) std::printf("demo: no DISPLAY, running headless\n");
-  if (!a.script.empty()) o.script = OperatorScript::load(a.script);
+  if (!a.script.empty()) o.script = rt::OperatorScript::load(a.script);
   o.video = a.video;
   o.screenshot = a.screenshot;
   o.screenshot_t_s = a.screenshot_t_s;
   o.log = a.log;
-  o.stack.policy = a.policy;
-  o.stack.seed = a.seed;
-  o.stack.models_dir = asset_path("assets/models");
-  o.stack.explain = !o.headless || !a.video.empty() || !a.screenshot.empty();
-  o.config.tree_file = asset_path(o.config.tree_file);
-  o.config.speed_controller_file = asset_path(o.config.speed_controller_file);
-  std::printf("demo: track %s, seed %llu, policy %s, %d lap(s)%s\n", track.name().c_str(), a.seed, a.policy.c_str(),
-              a.laps, o.headless ? ", headless" : "");
+  o.run.policy = a.policy;
+  o.run.over_can = a.over_can;
+  o.run.models_dir = asset_path("assets/models");
+  o.run.explain = !o.headless || !a.video.empty() || !a.screenshot.empty();
+  o.run.dbc_file = asset_path(o.run.dbc_file);
+  o.run.loop.tree_file = asset_path(o.run.loop.tree_file);
+  o.run.loop.speed_controller_file = asset_path(o.run.loop.speed_controller_file);
+  std::printf("demo: track %s, seed %llu, policy %s%s, %d lap(s)%s\n", track.name().c_str(), a.seed,
+              a.policy.c_str(), a.over_can ? " over CAN" : "", a.laps, o.headless ? ", headless" : "");
   const hud::DemoResult r = hud::run_demo(track, o);
   std::printf("%s", sim::format_lap_table(r.run).c_str());
   std::printf("demo: ended at t = %.1f s%s\n", r.end_t_s, r.quit ? " (quit)" : "");
@@ -70,6 +72,8 @@ void register_demo(CLI::App& app) {
   cmd->add_option("--policy", a->policy, "net (shipped models) or oracle (privileged expert)")
       ->check(CLI::IsMember({"net", "oracle"}))->capture_default_str();
   cmd->add_option("--log", a->log, "Write the run log (JSON lines)");
+  cmd->add_flag("--over-can", a->over_can,
+                "Drive the simulated car behind the CAN link (assets/can/speedpilot.dbc, virtual bus)");
   cmd->callback([a] {
     const int rc = run_demo_cmd(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

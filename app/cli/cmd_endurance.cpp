@@ -9,7 +9,7 @@
 #include "app/cli/commands.h"
 #include "plot/figure.h"
 #include "app/runlog/run_log.h"
-#include "app/stack/endurance.h"
+#include "app/endurance/endurance.h"
 #include "common/units.h"
 
 namespace sp::app {
@@ -27,14 +27,16 @@ struct EnduranceArgs {
   std::string plots;
   std::string log;
   std::string camera = "forward";
+  bool over_can = false;
+  std::string candump;
 };
 
 void write_plots(const EnduranceResult& r, const std::string& dir) {
   std::filesystem::create_directories(dir);
   // Speed vs arc length: every lap (thin) against the expert's (dashed), first 6 laps.
-  report::Figure fig(1, 1, 1400, 600);
+  plot::Figure fig(1, 1, 1400, 600);
   fig.title("Speed vs arc length: stack (" + r.policy + ") vs expert");
-  report::Panel& p = fig.panel(0, 0).xlabel("s [m]").ylabel("v [kph]");
+  plot::Panel& p = fig.panel(0, 0).xlabel("s [m]").ylabel("v [kph]");
   const std::size_t shown = std::min<std::size_t>(r.laps.size(), 6);
   for (std::size_t k = 0; k < shown; ++k) {
     const LapMetrics& m = r.laps[k];
@@ -44,13 +46,13 @@ void write_plots(const EnduranceResult& r, const std::string& dir) {
       v.push_back(mps_to_kph(m.speed_by_s_mps[i]));
       ve.push_back(mps_to_kph(m.expert_by_s_mps[i]));
     }
-    const report::Color c = report::palette(k);
-    p.line(s, ve, k == 0 ? "expert" : "", c, report::LineStyle::kDashed, 1);
-    p.line(s, v, "lap " + std::to_string(m.record.index), c, report::LineStyle::kSolid, 2);
+    const plot::Color c = plot::palette(k);
+    p.line(s, ve, k == 0 ? "expert" : "", c, plot::LineStyle::kDashed, 1);
+    p.line(s, v, "lap " + std::to_string(m.record.index), c, plot::LineStyle::kSolid, 2);
   }
   fig.save(dir + "/speed_vs_s.png");
   // Lap times vs the expert's.
-  report::Figure ft(1, 1, 1000, 450);
+  plot::Figure ft(1, 1, 1000, 450);
   ft.title("Lap time");
   std::vector<double> lap, t, te;
   for (const LapMetrics& m : r.laps) {
@@ -58,7 +60,7 @@ void write_plots(const EnduranceResult& r, const std::string& dir) {
     t.push_back(m.record.time_s());
     te.push_back(m.expert_time_s);
   }
-  ft.panel(0, 0).xlabel("lap").ylabel("t [s]").line(lap, te, "expert", report::kGray, report::LineStyle::kDashed)
+  ft.panel(0, 0).xlabel("lap").ylabel("t [s]").line(lap, te, "expert", plot::kGray, plot::LineStyle::kDashed)
       .line(lap, t, r.policy);
   ft.save(dir + "/lap_times.png");
 }
@@ -68,19 +70,20 @@ int run(const EnduranceArgs& a) {
   const sim::Track track = sim::Track::load(track_file);
   EnduranceOptions opt;
   opt.laps = a.laps;
-  opt.seed = a.seed;
-  opt.stack.policy = a.policy;
-  opt.stack.lateral_net = !a.no_lateral_net;
-  opt.stack.speed_net = !a.no_speed_net;
-  opt.stack.seed = a.seed;
-  opt.stack.camera = a.camera;
-  opt.stack.models_dir = asset_path("assets/models");
-  opt.stack.speed_model = a.speed_model;
-  opt.stack.lateral_model = a.lateral_model;
-  opt.stack.op.expert_longitudinal = true;  // the safety driver drives when the system does not
-  opt.stack.op.auto_engage_after_s = 1.0;   // ... and re-engages after 1 s
-  opt.config.tree_file = asset_path(opt.config.tree_file);
-  opt.config.speed_controller_file = asset_path(opt.config.speed_controller_file);
+  rt::SimRunOptions& ro = opt.run;
+  ro.seed = a.seed;
+  ro.policy = a.policy;
+  ro.lateral_net = !a.no_lateral_net;
+  ro.speed_net = !a.no_speed_net;
+  ro.camera = a.camera;
+  ro.over_can = a.over_can;
+  ro.models_dir = asset_path("assets/models");
+  ro.speed_model = a.speed_model;
+  ro.lateral_model = a.lateral_model;
+  ro.car.op = endurance_operator();
+  ro.dbc_file = asset_path(ro.dbc_file);
+  ro.loop.tree_file = asset_path(ro.loop.tree_file);
+  ro.loop.speed_controller_file = asset_path(ro.loop.speed_controller_file);
   std::unique_ptr<runlog::RunLogWriter> log;
   if (!a.log.empty()) {
     runlog::RunLogHeader h;
@@ -88,11 +91,11 @@ int run(const EnduranceArgs& a) {
     h.seed = a.seed;
     h.policy = a.policy;
     log = std::make_unique<runlog::RunLogWriter>(a.log, h);
-    opt.observer = [&](const TickRecord& r) { log->write(r); };
+    opt.observer = [&](const rt::TickRecord& r) { log->write(r); };
   }
-  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s%s, camera %s\n", track.name().c_str(), a.laps,
-              a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "",
-              a.no_speed_net ? " (speed: oracle)" : "", a.camera.c_str());
+  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s%s%s, camera %s\n", track.name().c_str(),
+              a.laps, a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "",
+              a.no_speed_net ? " (speed: oracle)" : "", a.over_can ? " over CAN" : "", a.camera.c_str());
   opt.on_lap = [](int done, int total, const sim::LapRecord& l) {
     std::fprintf(stderr, "\r  lap %d/%d  %.1f s  %s   ", done, total, l.time_s(), l.valid() ? "ok" : "FAIL");
     if (done == total) std::fprintf(stderr, "\n");
@@ -101,10 +104,18 @@ int run(const EnduranceArgs& a) {
   std::printf("%s", endurance_table(r).c_str());
   using K = sim::LapEvent::Kind;
   std::printf("summary: %d laps completed, %d failed, collisions %d, off-track %d, barrier violations %d, "
-              "interventions %d, emergency brakes %d, takeovers %d\n",
+              "interventions %d, emergency brakes %d, takeover requests %d, takeovers %d\n",
               r.run.laps_completed(), r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack),
               r.run.count(K::BarrierViolation), r.run.count(K::Intervention), r.run.count(K::EmergencyBrake),
-              r.run.count(K::Takeover));
+              r.takeover_requests(), r.run.count(K::Takeover));
+  std::printf("engaged %.1f%% of the run; longest stand at rest while engaged %.1f s\n", 100.0 * r.engaged_fraction,
+              r.max_standing_engaged_s);
+  if (r.can) {
+    std::printf("CAN: %llu frames, counter errors %llu, checksum errors %llu, timeouts %llu\n",
+                static_cast<unsigned long long>(r.can->frames), static_cast<unsigned long long>(r.can->counter_errors),
+                static_cast<unsigned long long>(r.can->checksum_errors),
+                static_cast<unsigned long long>(r.can->timeouts));
+  }
   std::printf("comfort: accel %.2f .. %.2f m/s^2 outside emergencies, filtered jerk p99 %.2f m/s^3; "
               "lap time %.1f%% of the expert's\n",
               r.accel_min_mps2, r.accel_max_mps2, r.jerk_p99_mps3, 100.0 * r.lap_time_ratio);
@@ -139,6 +150,8 @@ void register_endurance(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--camera", a->camera, "forward (renderer) or chase (top-down view)")
       ->check(CLI::IsMember({"forward", "chase"}))->capture_default_str();
+  cmd->add_flag("--over-can", a->over_can,
+                "Drive the simulated car behind the CAN link (assets/can/speedpilot.dbc, virtual bus)");
   cmd->add_option("--json", a->json, "Write the summary JSON");
   cmd->add_option("--plots", a->plots, "Write speed-vs-s and lap-time plots into this folder");
   cmd->add_option("--log", a->log, "Write the run log (JSON lines, see docs/demo.md)");

@@ -73,14 +73,14 @@ void run_eval(EvalCliOptions o) {
     std::filesystem::create_directories(o.out);
     std::printf("%s", nets::write_table(evals, o.out + "/table1").c_str());
     if (!trace_seq.empty()) {
-      report::Figure fig(2, 1, 1200, 800);
+      plot::Figure fig(2, 1, 1200, 800);
       fig.title("held-out speed trace: " + trace_seq);
       std::vector<double> t, lab;
       for (std::size_t k = 0; k < trace_label.size(); ++k) t.push_back(0.05 * double(k)), lab.push_back(3.6 * trace_label[k]);
       auto& p0 = fig.panel(0, 0).title("speed").xlabel("t [s]").ylabel("v [kph]");
       auto& p1 = fig.panel(1, 0).title("acceleration (1 s central difference)").xlabel("t [s]").ylabel("a [m/s^2]");
-      p0.line(t, lab, "label", report::kBlack);
-      p1.line(t, nets::central_accel(trace_label, 0.05), "label", report::kBlack);
+      p0.line(t, lab, "label", plot::kBlack);
+      p1.line(t, nets::central_accel(trace_label, 0.05), "label", plot::kBlack);
       for (std::size_t mi = 0; mi < evals.size(); ++mi) {
         if (!evals[mi].speed || trace_pred[mi].size() != trace_label.size()) continue;
         std::vector<double> v;

@@ -11,7 +11,7 @@ namespace {
 int run_replay(const std::string& path, std::size_t max_reported) {
   runlog::RunLog log = runlog::read_run_log(path);
   log.header.controller_file = asset_path(log.header.controller_file);
-  const runlog::ReplayReport r = runlog::replay(log, StackConfig{}, max_reported);
+  const runlog::ReplayReport r = runlog::replay(log, rt::LoopConfig{}, max_reported);
   for (const auto& d : r.first)
     std::printf("tick %llu (line %d): %s logged %s, replayed %s\n", static_cast<unsigned long long>(d.tick), d.line,
                 d.field.c_str(), d.logged.c_str(), d.replayed.c_str());

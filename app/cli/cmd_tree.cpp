@@ -5,7 +5,7 @@
 #include "bt/behavior_tree.h"
 #include "bt/introspection.h"
 #include "app/cli/commands.h"
-#include "app/stack/stack_nodes.h"
+#include "runtime/loop_nodes.h"
 #include "common/clock.h"
 
 namespace sp::app {
@@ -14,7 +14,7 @@ namespace {
 int check_tree(const std::string& file) {
   SimClock clock;
   bt::BehaviorTreeFactory factory(clock);
-  register_stack_node_models(factory);
+  rt::register_loop_node_models(factory);
   try {
     factory.registerBehaviorTreeFromFile(file);
     const bt::Tree tree = factory.createMainTree();

@@ -20,6 +20,7 @@ void register_demo(CLI::App& app);
 void register_endurance(CLI::App& app);
 void register_replay(CLI::App& app);
 void register_tree(CLI::App& app);
+void register_drive(CLI::App& app);    // drive + car-sim
 
 /// Repository-relative default asset paths, resolved against SPEEDPILOT_ROOT or the
 /// executable's location so that `build/bin/speedpilot` works from any directory.

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   sp::app::register_endurance(app);
   sp::app::register_replay(app);
   sp::app::register_tree(app);
+  sp::app::register_drive(app);
 #ifdef SPEEDPILOT_HAS_RECORDING
   sp::app::register_record(app);
   sp::app::register_import(app);

@@ -1,6 +1,7 @@
 #include "app/faults/fault_injector.h"
 
 #include <limits>
+#include <stdexcept>
 
 #include "track_sim/rng.h"
 
@@ -24,24 +25,26 @@ double FaultInjector::override_end_s() const {
   return t0_s_ ? *t0_s_ + params_.override_s : std::numeric_limits<double>::infinity();
 }
 
-void FaultInjector::install(CanLoop& loop) {
-  loop.set_input_hook([this](sup::SupervisorInput& in) { edit(in); });
+void FaultInjector::install(rt::SimRun& run) {
+  if (run.can() == nullptr) throw std::invalid_argument("FaultInjector: the run must be over CAN");
+  run.loop().set_input_hook([this](sup::SupervisorInput& in) { edit(in); });
+  rt::FaultyBus& rx = run.can()->app_rx();
   switch (spec_.id) {
     case FaultCaseId::kMessageLoss:
-      loop.app_rx().drop(kVehicleSpeedId);
+      rx.drop(kVehicleSpeedId);
       break;
     case FaultCaseId::kBadCounters:
-      loop.app_rx().skip_counter(kVehicleSpeedId);
+      rx.skip_counter(kVehicleSpeedId);
       break;
     case FaultCaseId::kHeartbeatLoss:
-      loop.app_rx().drop(kCarHeartbeatId);
+      rx.drop(kCarHeartbeatId);
       break;
     default:
       break;
   }
 }
 
-void FaultInjector::activate(CanLoop& loop, double t_s) {
+void FaultInjector::activate(rt::SimRun& run, double t_s) {
   t0_s_ = t_s;
   held_frame_ = previous_.frame;
   held_nets_ = previous_.nets;
@@ -50,22 +53,22 @@ void FaultInjector::activate(CanLoop& loop, double t_s) {
     case FaultCaseId::kMessageLoss:
     case FaultCaseId::kBadCounters:
     case FaultCaseId::kHeartbeatLoss:
-      loop.app_rx().set_active(true);
+      run.can()->app_rx().set_active(true);
       break;
     case FaultCaseId::kSpeedDisagreement:
-      loop.car_faults().wheel_speed_scale = kWheelSpeedScale;
+      run.can()->car_faults().wheel_speed_scale = kWheelSpeedScale;
       break;
     case FaultCaseId::kObstacleInStopDistance:
-      loop.session().scenario().drop_triangle(0);
+      run.session().scenario().drop_triangle(0);
       break;
     case FaultCaseId::kOperatorBrake:
-      loop.operator_model().set_script({OverrideKind::kBrake, t_s, 0.5});
+      run.op().set_script({rt::OverrideKind::kBrake, t_s, 0.5});
       break;
     case FaultCaseId::kOperatorGas:
-      loop.operator_model().set_script({OverrideKind::kGas, t_s, params_.override_s});
+      run.op().set_script({rt::OverrideKind::kGas, t_s, params_.override_s});
       break;
     case FaultCaseId::kOperatorSteer:
-      loop.operator_model().set_script({OverrideKind::kSteer, t_s, params_.override_s});
+      run.op().set_script({rt::OverrideKind::kSteer, t_s, params_.override_s});
       break;
     default:
       break;

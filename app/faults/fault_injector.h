@@ -1,16 +1,17 @@
-// Applies one fault case of the matrix (fault_case.h) to a running CanLoop from an instant on.
+// Applies one fault case of the matrix (fault_case.h) to a running simulated run over CAN
+// (rt::SimRun with over_can) from an instant on.
 //
 // Contract: install() once before the run (hooks in place, inactive); activate(t_s) at the
 // injection instant. Persistent faults (freeze, stall, 50 % rate, bus faults, speed sensor)
 // last until the end of the run; bursts (frame drop, NaN, latency) last their stated length;
-// operator overrides are scripted into the SimOperator from t_s on. Deterministic: the only
+// operator overrides are scripted into the operator from t_s on. Deterministic: the only
 // random parameters (override length, obstacle distance) are drawn at construction.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 
-#include "app/faults/can_loop.h"
+#include "runtime/sim/sim_run.h"
 #include "app/faults/fault_case.h"
 
 namespace sp::app {
@@ -35,8 +36,8 @@ class FaultInjector {
   FaultInjector(const FaultCaseSpec& spec, const InjectionParams& params)
       : spec_(spec), params_(params) {}
 
-  void install(CanLoop& loop);
-  void activate(CanLoop& loop, double t_s);
+  void install(rt::SimRun& run);
+  void activate(rt::SimRun& run, double t_s);
 
   [[nodiscard]] bool active() const { return t0_s_.has_value(); }
   [[nodiscard]] const FaultCaseSpec& spec() const { return spec_; }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "app/faults/fault_run.h"
@@ -31,7 +32,11 @@ struct FaultCaseSummary {
 [[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track, int n_seeds,
                                                              const FaultRunOptions& options = {});
 
-/// The markdown page: how the matrix runs, then one row per case.
+/// The markdown page: how the matrix runs, then one section (a row per case) per policy.
+void write_fault_matrix_header(std::ostream& out, int n_seeds);
+void write_fault_matrix_section(std::ostream& out, const std::string& title,
+                                const std::vector<FaultCaseSummary>& matrix);
+/// Header + one "privileged oracle" section.
 void write_fault_matrix_markdown(std::ostream& out, const std::vector<FaultCaseSummary>& matrix,
                                  int n_seeds);
 

@@ -32,22 +32,22 @@ bool reacted(const FaultCaseSpec& spec, const sup::SupervisorDecision& d,
   return false;
 }
 
-double safe_bound(const FaultCaseSpec& spec, double v0_mps, const LoopConfig& c,
+double safe_bound(const FaultCaseSpec& spec, double v0_mps, const rt::LoopConfig& c,
                   double override_end_after_s) {
   constexpr double kLag_s = 0.3, kSlack_s = 0.5;
   switch (spec.safe) {
     case SafeState::kMinimalRiskStop: {
       const bool critical = sup::fault_severity(*spec.fault) == sup::Severity::kCritical;
-      const sup::MinimalRiskLimits& m = c.limits.mrm;
+      const sup::MinimalRiskLimits& m = c.supervisor.mrm;
       const double decel = critical ? m.critical_decel_mps2 : m.soft_decel_mps2;
       const double jerk = critical ? m.critical_jerk_mps3 : m.soft_jerk_mps3;
       const double countdown =
-          critical ? 0.0 : c.limits.takeover.takeover_request_ticks * c.limits.takeover.tick_s;
+          critical ? 0.0 : c.supervisor.takeover.takeover_request_ticks * c.supervisor.takeover.tick_s;
       return spec.reaction_bound_s + countdown + v0_mps / std::abs(decel) +
              std::abs(decel) / (2.0 * jerk) + kLag_s + kSlack_s;
     }
     case SafeState::kStoppedBeforeObstacle:
-      return spec.reaction_bound_s + v0_mps / c.limits.stop.a_brake_mps2 + kLag_s + kSlack_s;
+      return spec.reaction_bound_s + v0_mps / c.supervisor.stop.a_brake_mps2 + kLag_s + kSlack_s;
     case SafeState::kOperatorInControl:
       return spec.reaction_bound_s;
     case SafeState::kResumed:
@@ -60,20 +60,35 @@ double safe_bound(const FaultCaseSpec& spec, double v0_mps, const LoopConfig& c,
 
 }  // namespace
 
+rt::OperatorConfig fault_matrix_operator() {
+  rt::OperatorConfig op;
+  op.engage_at_s = 1.0;
+  op.takeover_when_rolling = true;
+  return op;
+}
+
+rt::SimRunOptions FaultRunOptions::default_run() {
+  rt::SimRunOptions o;
+  o.over_can = true;
+  o.car.op = fault_matrix_operator();
+  return o;
+}
+
 FaultRunResult run_fault_case(const sim::Track& track, FaultCaseId id, std::uint64_t seed,
                               const FaultRunOptions& options) {
   const FaultCaseSpec& spec = fault_case(id);
-  LoopConfig config = options.loop;
-  config.sim.seed = seed;
-  CanLoop loop(track, config);
+  rt::SimRunOptions run_options = options.run;
+  run_options.seed = seed;
+  rt::SimRun run(track, run_options);
+  const rt::LoopConfig& config = run.loop().config();
   FaultInjector injector(spec, InjectionParams::draw(sim::mix_seed(seed, static_cast<int>(id))));
-  injector.install(loop);
+  injector.install(run);
 
   sim::Rng rng(sim::mix_seed(seed, 100 + static_cast<int>(id)));
   const double t_target = rng.uniform(options.earliest_injection_s, options.latest_injection_s);
   const double triangle_s = track.spec().triangles.at(0).s_m;
-  const double half_length_m = config.sim.vehicle.length_m / 2.0;
-  const double dt = config.sim.physics_dt_s;
+  const double half_length_m = run.car().config().sim.vehicle.length_m / 2.0;
+  const double dt = run.car().config().sim.physics_dt_s;
   const double give_up_s = options.latest_injection_s + 120.0;
 
   FaultRunResult r;
@@ -84,69 +99,70 @@ FaultRunResult run_fault_case(const sim::Track& track, FaultCaseId id, std::uint
   double t0 = 0.0, last_accel = 0.0, last_speed = 0.0;
   double safe_since = -1.0;  // < 0: not in the safe state
   double end_s = give_up_s;
-  while (loop.session().clock().now_s() < end_s) {
-    const double t = loop.session().clock().now_s();
-    const VehicleState ego = loop.session().world().ego();
+  while (run.session().clock().now_s() < end_s) {
+    const double t = run.session().clock().now_s();
+    const VehicleState ego = run.session().world().ego();
     if (!r.injected && ego.speed_mps >= options.min_speed_mps) {
       bool due = t >= t_target;
       if (id == FaultCaseId::kObstacleInStopDistance) {
         const double ahead = track.centreline().forward_distance(
-            loop.session().world().ego_s_m() + half_length_m, triangle_s);
+            run.session().world().ego_s_m() + half_length_m, triangle_s);
         const double inside_m = injector.params().obstacle_fraction *
-                                sup::required_stop_distance_m(ego.speed_mps, config.limits.stop);
+                                sup::required_stop_distance_m(ego.speed_mps, config.supervisor.stop);
         // Inside the stop distance but not on the bumper (the window misses a car that
         // restarts right behind a triangle the scenario placed and removed; it waits a lap).
-        due = !loop.session().world().triangle_present(0) && ahead <= inside_m &&
+        due = !run.session().world().triangle_present(0) && ahead <= inside_m &&
               ahead >= 0.6 * inside_m / injector.params().obstacle_fraction;
       }
       if (due) {
-        injector.activate(loop, t);
+        injector.activate(run, t);
         r.injected = true;
         t0 = t;
         r.t_inject_s = t;
         r.v_inject_mps = ego.speed_mps;
-        emergency_before = loop.app().supervisor().counters().emergency_brakes;
+        emergency_before = run.loop().supervisor().counters().emergency_brakes;
         r.safe_bound_s = safe_bound(spec, ego.speed_mps, config, injector.params().override_s);
         end_s = t0 + std::max(r.safe_bound_s, options.continue_window_s) + options.hold_s + 1.0;
         last_accel = ego.accel_mps2;
         last_speed = ego.speed_mps;
       }
     }
-    const LoopTick& k = loop.tick();
-    for (const sim::Contact& c : k.step.contacts) {
+    run.tick();
+    const VehicleState k_ego = run.session().world().ego();
+    for (const sim::Contact& c : run.car().last_step().contacts) {
       ++r.collisions;
-      collided << c.object << " at " << k.t_s << " s (" << k.ego.speed_mps << " m/s); ";
+      collided << c.object << " at " << t << " s (" << k_ego.speed_mps << " m/s); ";
     }
     if (!r.injected) continue;
 
-    const double since = k.t_s - t0;
-    const sup::SupervisorDecision& d = loop.app().last().decision;
-    r.max_decel_mps2 = std::min(r.max_decel_mps2, k.ego.accel_mps2);
+    const double since = t - t0;
+    const sup::SupervisorDecision& d = run.loop().outputs().decision;
+    r.max_decel_mps2 = std::min(r.max_decel_mps2, k_ego.accel_mps2);
     // Jerk while rolling: the step to 0 when the wheels stop is the stop itself, not a jerk
     // the controller commands (every car shows it).
-    if (k.ego.speed_mps > kRollingSpeed_mps && last_speed > kRollingSpeed_mps)
-      r.max_jerk_mps3 = std::max(r.max_jerk_mps3, std::abs(k.ego.accel_mps2 - last_accel) / dt);
-    last_accel = k.ego.accel_mps2;
-    last_speed = k.ego.speed_mps;
-    if (!r.reaction_s && reacted(spec, d, emergency_before, loop.app().supervisor()))
+    if (k_ego.speed_mps > kRollingSpeed_mps && last_speed > kRollingSpeed_mps)
+      r.max_jerk_mps3 = std::max(r.max_jerk_mps3, std::abs(k_ego.accel_mps2 - last_accel) / dt);
+    last_accel = k_ego.accel_mps2;
+    last_speed = k_ego.speed_mps;
+    if (!r.reaction_s && reacted(spec, d, emergency_before, run.loop().supervisor()))
       r.reaction_s = since;
 
     bool safe = false;
     switch (spec.safe) {
       case SafeState::kMinimalRiskStop:
-        safe = k.ego.speed_mps < config.limits.mrm.standstill_speed_mps &&
+        safe = k_ego.speed_mps < config.supervisor.mrm.standstill_speed_mps &&
                (d.state == sup::State::kMinimalRiskStop || d.state == sup::State::kDisengaged) &&
-               loop.app().supervisor().counters().minimal_risk_stops > 0;
+               run.loop().supervisor().counters().minimal_risk_stops > 0;
         break;
       case SafeState::kStoppedBeforeObstacle:
-        safe = k.ego.speed_mps < config.limits.mrm.standstill_speed_mps &&
-               loop.session().world().triangle_present(0) && r.reaction_s.has_value();
+        safe = k_ego.speed_mps < config.supervisor.mrm.standstill_speed_mps &&
+               run.session().world().triangle_present(0) && r.reaction_s.has_value();
         break;
       case SafeState::kOperatorInControl:
-        safe = d.state == sup::State::kDisengaged && k.op.driving;
+        safe = d.state == sup::State::kDisengaged && run.op().driving();
         break;
       case SafeState::kResumed:
-        safe = k.t_s >= injector.override_end_s() && d.state == sup::State::kEngaged &&
+        safe = t >= injector.override_end_s() && d.state == sup::State::kEngaged &&
                d.longitudinal_active && d.lateral_active;
         break;
       case SafeState::kContinues:
@@ -167,7 +183,7 @@ FaultRunResult run_fault_case(const sim::Track& track, FaultCaseId id, std::uint
     r.safe_held = r.injected && !r.unexpected_fault;
     r.safe_s = r.safe_held ? std::optional<double>(0.0) : std::nullopt;
   }
-  r.end_state = std::string(sup::state_name(loop.app().last().decision.state));
+  r.end_state = std::string(sup::state_name(run.loop().outputs().decision.state));
 
   std::ostringstream why;
   if (!r.injected) why << "never injected (speed < " << options.min_speed_mps << " m/s); ";

@@ -1,4 +1,5 @@
-// One closed-loop run of one fault case, measured: the CanLoop drives the default track, the
+// One closed-loop run of one fault case, measured: the one runtime drives the simulated car
+// behind the CAN link (rt::SimRun over_can, the oracle or the shipped networks), the
 // fault is injected at a seeded random instant while the car drives (>= 5 m/s), and the run
 // goes on until the case's safe state has held for hold_s (or the bound has passed).
 //
@@ -19,13 +20,18 @@
 #include <string>
 #include <vector>
 
-#include "app/faults/can_loop.h"
+#include "runtime/sim/sim_run.h"
 #include "app/faults/fault_case.h"
 
 namespace sp::app {
 
+/// The matrix's safety driver: engages at 1 s, hands off (ignores takeover requests: the worst
+/// case the minimal-risk stop exists for), drives a car the system released while rolling.
+rt::OperatorConfig fault_matrix_operator();
+
 struct FaultRunOptions {
-  LoopConfig loop;  ///< sim.seed is replaced by the run's seed
+  rt::SimRunOptions run = default_run();  ///< seed is replaced by the run's seed
+  static rt::SimRunOptions default_run();
   double earliest_injection_s = 5.0;
   double latest_injection_s = 45.0;  ///< the instant is uniform in [earliest, latest] ...
   double min_speed_mps = 5.0;        ///< ... then the first tick at or above this speed

@@ -18,8 +18,8 @@ namespace sp::hud {
 namespace {
 
 /// Keys that act on the scenario or the app rather than the operator's controls.
-bool apply_scene_key(char k, app::KeyEdge edge, sim::Scenario& scenario) {
-  if (edge == app::KeyEdge::kUp) return false;
+bool apply_scene_key(char k, rt::KeyEdge edge, sim::Scenario& scenario) {
+  if (edge == rt::KeyEdge::kUp) return false;
   if (k == 'o') scenario.toggle_barrier(0);
   if (k == 't') scenario.drop_triangle(0);
   return k == 'q';
@@ -28,25 +28,24 @@ bool apply_scene_key(char k, app::KeyEdge edge, sim::Scenario& scenario) {
 }  // namespace
 
 DemoResult run_demo(const sim::Track& track, const DemoOptions& o) {
-  sim::SimConfig sc;
-  sc.seed = o.seed;
-  app::DrivingStack stack(track, sc, o.config, app::make_parts(track, o.stack));
+  rt::SimRun run(track, o.run);
+  const rt::SimCarConfig& cc = run.car().config();
   Hud hud(track);
-  app::OperatorScript script = o.script;
+  rt::OperatorScript script = o.script;
   std::unique_ptr<runlog::RunLogWriter> log;
   if (!o.log.empty()) {
     runlog::RunLogHeader h;
     h.track = track.name();
-    h.seed = o.seed;
-    h.policy = o.stack.policy;
+    h.seed = o.run.seed;
+    h.policy = run.policy_name();
     log = std::make_unique<runlog::RunLogWriter>(o.log, h);
   }
-  stack.set_observer([&](const app::TickRecord& r) {
-    hud.observe(r);
+  run.loop().set_observer([&](const rt::TickRecord& r) {
+    hud.observe(r, run.session().world().ego().pose);
     if (log) log->write(r);
   });
   cv::VideoWriter video;
-  const double fps = 1.0 / (sc.physics_dt_s * o.config.camera_period_steps);
+  const double fps = 1.0 / (cc.sim.physics_dt_s * cc.camera_period_steps);
   const char* window = "speedpilot demo";
   if (!o.headless) cv::namedWindow(window, cv::WINDOW_AUTOSIZE);
   DemoResult res;
@@ -57,18 +56,19 @@ DemoResult run_demo(const sim::Track& track, const DemoOptions& o) {
   std::map<char, int> held;
   const int hold_frames = 6;
   auto wall_next = std::chrono::steady_clock::now();
-  while (static_cast<int>(res.run.laps.size()) < o.laps && stack.session().clock().now_s() < o.max_time_s) {
-    const double t = stack.session().clock().now_s();
-    for (const app::ScriptEvent& e : script.due(t)) {
-      stack.op().key(e.key, e.edge);
-      if (apply_scene_key(e.key, e.edge, stack.session().scenario())) res.quit = true;
+  while (static_cast<int>(res.run.laps.size()) < o.laps && run.session().clock().now_s() < o.max_time_s) {
+    const double t = run.session().clock().now_s();
+    for (const rt::ScriptEvent& e : script.due(t)) {
+      run.op().key(e.key, e.edge);
+      if (apply_scene_key(e.key, e.edge, run.session().scenario())) res.quit = true;
     }
     if (res.quit) break;
-    const sim::StepResult& step = stack.tick();
+    const rt::TickRecord& rec = run.tick();
+    const sim::StepResult& step = run.car().last_step();
     if (step.lap_finished) res.run.laps.push_back(*step.lap_finished);
-    if (!stack.inputs().supervisor.frame.sequence || stack.inputs().tick % o.config.camera_period_steps != 0) continue;
+    if (!rec.new_frame) continue;
     // One HUD frame per camera frame.
-    if (!o.headless || !o.video.empty() || !o.screenshot.empty()) last_img = hud.draw(stack);
+    if (!o.headless || !o.video.empty() || !o.screenshot.empty()) last_img = hud.draw(run);
     if (!o.video.empty()) {
       if (!video.isOpened() &&
           !video.open(o.video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, last_img.size()))
@@ -88,7 +88,7 @@ DemoResult run_demo(const sim::Track& track, const DemoOptions& o) {
       const int key = cv::waitKey(wait_ms);
       for (auto it = held.begin(); it != held.end();) {
         if (--it->second <= 0) {
-          stack.op().key(it->first, app::KeyEdge::kUp);
+          run.op().key(it->first, rt::KeyEdge::kUp);
           it = held.erase(it);
         } else {
           ++it;
@@ -97,15 +97,15 @@ DemoResult run_demo(const sim::Track& track, const DemoOptions& o) {
       if (key > 0) {
         const char k = static_cast<char>(key & 0xFF);
         const bool hold = k == 'g' || k == 'a' || k == 'd' || k == 'b';
-        stack.op().key(k, hold ? app::KeyEdge::kDown : app::KeyEdge::kTap);
+        run.op().key(k, hold ? rt::KeyEdge::kDown : rt::KeyEdge::kTap);
         if (hold) held[k] = hold_frames;
-        if (apply_scene_key(k, app::KeyEdge::kTap, stack.session().scenario())) res.quit = true;
+        if (apply_scene_key(k, rt::KeyEdge::kTap, run.session().scenario())) res.quit = true;
       }
     }
   }
   if (!o.screenshot.empty() && !shot_taken && !last_img.empty() && !cv::imwrite(o.screenshot, last_img))
     throw std::runtime_error("cannot write screenshot " + o.screenshot);
-  res.end_t_s = stack.session().clock().now_s();
+  res.end_t_s = run.session().clock().now_s();
   return res;
 }
 

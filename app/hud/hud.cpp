@@ -39,7 +39,7 @@ cv::Scalar state_colour(sup::State s) {
 Hud::Hud(const sim::Track& track, HudConfig config)
     : config_(config), map_(track, sim::MapStyle{4.0, 6.0, 40.0}), trail_(map_.background().clone()) {}
 
-void Hud::observe(const app::TickRecord& r) {
+void Hud::observe(const rt::TickRecord& r, const Pose2& ego) {
   const auto& s = r.inputs->supervisor;
   const double t = s.t_s;
   if (r.inputs->tick % 5 == 0) {
@@ -48,7 +48,7 @@ void Hud::observe(const app::TickRecord& r) {
   }
   if (r.inputs->tick % 10 == 0) {
     // The trajectory is drawn once, incrementally, on a cached copy of the map.
-    const Eigen::Vector2d p(s.vehicle.pose.x_m, s.vehicle.pose.y_m);
+    const Eigen::Vector2d p(ego.x_m, ego.y_m);
     if (have_last_ && (p - last_xy_).norm() < 5.0)
       cv::line(trail_, map_.to_px(last_xy_), map_.to_px(p),
                sim::speed_colour(mps_to_kph(s.vehicle.speed_mps), 40.0), 2, cv::LINE_AA);
@@ -61,12 +61,12 @@ void Hud::observe(const app::TickRecord& r) {
   }
 }
 
-void Hud::draw_camera(cv::Mat& roi, const app::DrivingStack& stack) const {
-  const cv::Mat& frame = stack.frame();
+void Hud::draw_camera(cv::Mat& roi, const rt::SimRun& run) const {
+  const cv::Mat& frame = run.loop().frame().image;
   if (frame.empty()) return;
   cv::Mat big;
   cv::resize(frame, big, roi.size(), 0, 0, cv::INTER_LINEAR);
-  const cv::Mat mask = stack.speed_policy().explain_mask();
+  const cv::Mat mask = run.loop().speed_policy().explain_mask();
   if (!mask.empty()) {
     cv::Mat m8, heat, mask_big;
     cv::resize(mask, mask_big, roi.size());
@@ -75,13 +75,13 @@ void Hud::draw_camera(cv::Mat& roi, const app::DrivingStack& stack) const {
     cv::addWeighted(big, 0.6, heat, 0.4, 0.0, big);
   }
   big.copyTo(roi);
-  text(roi, std::string("camera  policy: ") + stack.speed_policy().name() + (mask.empty() ? "" : "  (VisualBackProp)"),
+  text(roi, std::string("camera  policy: ") + run.loop().speed_policy().name() + (mask.empty() ? "" : "  (VisualBackProp)"),
        10, 22, 0.55);
 }
 
-void Hud::draw_map(cv::Mat& roi, const app::DrivingStack& stack) const {
+void Hud::draw_map(cv::Mat& roi, const rt::SimRun& run) const {
   cv::Mat m = trail_.clone();
-  app::draw_dynamic_objects(m, app::MapToPixel{&map_, map_.px_per_m(), {}}, stack.session());
+  rt::draw_dynamic_objects(m, rt::MapToPixel{&map_, map_.px_per_m(), {}}, run.session());
   const double scale = std::min(double(roi.cols) / m.cols, double(roi.rows) / m.rows);
   cv::Mat fit;
   cv::resize(m, fit, {}, scale, scale, cv::INTER_LINEAR);
@@ -116,25 +116,25 @@ void Hud::draw_chart(cv::Mat& roi) const {
   text(roi, "now", x0 + w - 25, y0 + h + 18, 0.4, kGrey);
 }
 
-void Hud::draw_status(cv::Mat& roi, const app::DrivingStack& stack) const {
+void Hud::draw_status(cv::Mat& roi, const rt::SimRun& run) const {
   roi.setTo(kPanel);
-  const auto& in = stack.inputs().supervisor;
-  const auto& d = stack.outputs().decision;
+  const auto& in = run.loop().inputs().supervisor;
+  const auto& d = run.loop().outputs().decision;
   int y = 28;
   text(roi, std::string(sup::state_name(d.state)), 12, y, 0.8, state_colour(d.state), 2);
   if (d.takeover_request) text(roi, "TAKE OVER", 260, y, 0.8, cv::Scalar(40, 40, 230), 2);
   y += 26;
-  text(roi, "t " + num("%.1f", in.t_s) + " s   lap " + std::to_string(stack.session().laps().laps_done() + 1) +
+  text(roi, "t " + num("%.1f", in.t_s) + " s   lap " + std::to_string(run.session().laps().laps_done() + 1) +
                 "   v " + num("%.1f", mps_to_kph(in.vehicle.speed_mps)) + " kph   target " +
                 num("%.1f", mps_to_kph(d.target_speed_mps)) + "   cap " + num("%.1f", mps_to_kph(d.caps.effective_mps)) +
                 " (" + std::string(sup::cap_source_name(d.caps.binding)) + ")",
        12, y, 0.48);
   y += 22;
-  text(roi, "accel " + num("%+.2f", stack.outputs().actuated.accel_mps2) + " m/s2   obstacle " +
+  text(roi, "accel " + num("%+.2f", run.car().executed().accel_mps2) + " m/s2   obstacle " +
                 num("%.1f", in.obstacle_distance_m) + " m   faults: " + (d.faults.any() ? d.faults.names() : "none"),
        12, y, 0.48, d.faults.any() ? cv::Scalar(0, 140, 255) : kWhite);
   y += 22;
-  text(roi, "tree: " + stack.active_branch(), 12, y, 0.45, cv::Scalar(230, 200, 120));
+  text(roi, "tree: " + run.loop().active_branch(), 12, y, 0.45, cv::Scalar(230, 200, 120));
   y += 24;
   text(roi, "events", 12, y, 0.45, kGrey);
   for (const std::string& e : events_) {
@@ -146,17 +146,17 @@ void Hud::draw_status(cv::Mat& roi, const app::DrivingStack& stack) const {
        0.42, kGrey);
 }
 
-cv::Mat Hud::draw(const app::DrivingStack& stack) const {
+cv::Mat Hud::draw(const rt::SimRun& run) const {
   cv::Mat img(config_.height_px, config_.width_px, CV_8UC3, kPanel);
   const int cam_w = 640, cam_h = 480;
   cv::Mat cam = img(cv::Rect(0, 0, cam_w, cam_h));
-  draw_camera(cam, stack);
+  draw_camera(cam, run);
   cv::Mat map = img(cv::Rect(cam_w, 0, config_.width_px - cam_w, cam_h));
-  draw_map(map, stack);
+  draw_map(map, run);
   cv::Mat chart = img(cv::Rect(0, cam_h, 520, config_.height_px - cam_h));
   draw_chart(chart);
   cv::Mat status = img(cv::Rect(520, cam_h, config_.width_px - 520, config_.height_px - cam_h));
-  draw_status(status, stack);
+  draw_status(status, run);
   return img;
 }
 

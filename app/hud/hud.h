@@ -15,7 +15,7 @@
 #include <deque>
 #include <string>
 
-#include "app/stack/driving_stack.h"
+#include "runtime/sim/sim_run.h"
 #include "track_sim/map_renderer.h"
 
 namespace sp::hud {
@@ -30,16 +30,17 @@ struct HudConfig {
 class Hud {
  public:
   Hud(const sim::Track& track, HudConfig config = {});
-  /// Call every tick: collects the speed trace, trajectory and events.
-  void observe(const app::TickRecord& record);
-  /// The window image for the stack's current state.
-  [[nodiscard]] cv::Mat draw(const app::DrivingStack& stack) const;
+  /// Call every tick: collects the speed trace, trajectory (the car's pose in the world, as
+  /// the simulator knows it: over CAN the app is not told it) and events.
+  void observe(const rt::TickRecord& record, const Pose2& ego);
+  /// The window image for the run's current state.
+  [[nodiscard]] cv::Mat draw(const rt::SimRun& run) const;
 
  private:
-  void draw_camera(cv::Mat& roi, const app::DrivingStack& stack) const;
-  void draw_map(cv::Mat& roi, const app::DrivingStack& stack) const;
+  void draw_camera(cv::Mat& roi, const rt::SimRun& run) const;
+  void draw_map(cv::Mat& roi, const rt::SimRun& run) const;
   void draw_chart(cv::Mat& roi) const;
-  void draw_status(cv::Mat& roi, const app::DrivingStack& stack) const;
+  void draw_status(cv::Mat& roi, const rt::SimRun& run) const;
 
   HudConfig config_;
   sim::MapRenderer map_;

@@ -6,7 +6,7 @@
 #include <deque>
 #include <limits>
 
-#include "app/recording/stop_segmenter.h"
+#include "nets/dataset/stop_segmenter.h"
 #include "common/units.h"
 #include "nets/dataset/dataset_writer.h"
 #include "track_sim/camera_renderer.h"
@@ -141,7 +141,7 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
     lateral_info.kind = "lateral_aug";
   };
   set_lap_appearance();
-  StopSegmenter seg;
+  data::StopSegmenter seg;
   bool open_next = true, next_restart = false, prev_stop = false;
   std::string rest_cause, prev_cause;
   sim::Rng lat_rng(sim::mix_seed(o.seed, 0x1A7));
@@ -167,14 +167,14 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
     const sim::GroundTruth now = session.ground_truth();
     const double v = now.ego.speed_mps;
     switch (seg.update(v)) {
-      case StopSegmenter::Event::CameToRest: rest_cause = expert->stop_cause(); break;
-      case StopSegmenter::Event::Departed:
+      case data::StopSegmenter::Event::CameToRest: rest_cause = expert->stop_cause(); break;
+      case data::StopSegmenter::Event::Departed:
         open_next = true;
         next_restart = true;
         prev_stop = true;
         prev_cause = rest_cause;
         break;
-      case StopSegmenter::Event::None: break;
+      case data::StopSegmenter::Event::None: break;
     }
     // Frames 0.5 s old now know their label.
     while (!pending.empty() && pending.size() >= horizon) write_front(v);

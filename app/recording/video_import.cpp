@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/recording/stop_segmenter.h"
+#include "nets/dataset/stop_segmenter.h"
 #include "nets/dataset/dataset_writer.h"
 
 namespace sp::rec {
@@ -82,7 +82,7 @@ ImportSummary import_video(const std::string& video, const std::string& speed_lo
   data::DatasetWriter writer(out_dir, meta);
   ImportSummary sum;
   sum.id = meta.id;
-  StopSegmenter seg;
+  data::StopSegmenter seg;
   bool restart = false;
   cv::Mat raw, img;
   for (int k = 0; cap.read(raw); ++k) {
@@ -101,7 +101,7 @@ ImportSummary import_video(const std::string& video, const std::string& speed_lo
     l.label_speed_mps = speed_at(log, t + o.label_horizon_s);
     l.target_speed_mps = l.label_speed_mps;
     const auto ev = seg.update(l.speed_mps);
-    if (ev == StopSegmenter::Event::Departed && writer.sequence_open()) {
+    if (ev == data::StopSegmenter::Event::Departed && writer.sequence_open()) {
       writer.end_sequence(true, "");
       restart = true;
     }

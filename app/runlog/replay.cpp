@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "app/stack/control_core.h"
+#include "runtime/control_core.h"
 #include "controllers/speed_config_io.h"
 
 namespace sp::runlog {
@@ -36,12 +36,12 @@ std::string events_text(const sup::SupervisorDecision& d) {
 
 }  // namespace
 
-ReplayReport replay(const RunLog& log, const app::StackConfig& config, std::size_t max_reported) {
-  app::ControlCore core(config.supervisor, ctl::make_speed_controller(log.header.controller_file), config.curvature);
+ReplayReport replay(const RunLog& log, const rt::LoopConfig& config, std::size_t max_reported) {
+  rt::ControlCore core(config.supervisor, ctl::make_speed_controller(log.header.controller_file), config.curvature);
   ReplayReport report;
   for (const LoggedTick& t : log.ticks) {
-    const app::TickOutputs& got = core.step(t.inputs);
-    const app::TickOutputs& want = t.outputs;
+    const rt::TickOutputs& got = core.step(t.inputs);
+    const rt::TickOutputs& want = t.outputs;
     Comparer c{t, {}};
     c.text("state", std::string(sup::state_name(want.decision.state)), std::string(sup::state_name(got.decision.state)));
     c.num("target_speed_mps", want.decision.target_speed_mps, got.decision.target_speed_mps);
@@ -56,8 +56,8 @@ ReplayReport replay(const RunLog& log, const app::StackConfig& config, std::size
     c.num("proposed.curvature_1pm", want.proposed.curvature_1pm, got.proposed.curvature_1pm);
     c.num("gated.accel_mps2", want.gated.accel_mps2, got.gated.accel_mps2);
     c.num("gated.curvature_1pm", want.gated.curvature_1pm, got.gated.curvature_1pm);
-    c.num("actuated.accel_mps2", want.actuated.accel_mps2, got.actuated.accel_mps2);
-    c.num("actuated.curvature_1pm", want.actuated.curvature_1pm, got.actuated.curvature_1pm);
+    c.text("enabled", std::string(want.accel_enabled ? "A" : "-") + (want.steer_enabled ? "S" : "-"),
+           std::string(got.accel_enabled ? "A" : "-") + (got.steer_enabled ? "S" : "-"));
     ++report.ticks;
     if (c.diffs.empty()) continue;
     ++report.differing_ticks;

@@ -1,9 +1,9 @@
-// Replay: re-run the supervisor and the controllers (app::ControlCore, the same code the tree
+// Replay: re-run the supervisor and the controllers (rt::ControlCore, the same code the tree
 // calls) on a run log's inputs and compare with the logged outputs, tick by tick.
 //
 // Compared per tick: supervisor state, decided target speed and curvature, effective cap,
 // accel interval, forced acceleration, event kinds and details, the controllers' proposal, the
-// gated and the actuated command. Doubles must agree exactly (the log is round-trip exact):
+// gated command and the enabled axes. Doubles must agree exactly (the log is round-trip exact):
 // any difference is a behaviour change.
 //
 // Contract: replay() never stops at the first difference; it returns up to max_reported of
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "app/runlog/run_log.h"
-#include "app/stack/stack_config.h"
+#include "runtime/loop_config.h"
 
 namespace sp::runlog {
 
@@ -33,6 +33,6 @@ struct ReplayReport {
   std::vector<ReplayDifference> first;
 };
 
-ReplayReport replay(const RunLog& log, const app::StackConfig& config, std::size_t max_reported = 10);
+ReplayReport replay(const RunLog& log, const rt::LoopConfig& config, std::size_t max_reported = 10);
 
 }  // namespace sp::runlog

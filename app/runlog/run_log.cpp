@@ -32,7 +32,7 @@ ActuatorCommand to_cmd(const json& j) { return {to_num(j.at(0)), to_num(j.at(1))
 
 }  // namespace
 
-std::string tick_to_line(const app::TickInputs& in, const app::TickOutputs& out) {
+std::string tick_to_line(const rt::TickInputs& in, const rt::TickOutputs& out) {
   const sup::SupervisorInput& s = in.supervisor;
   const VehicleState& v = s.vehicle;
   const sup::SupervisorDecision& d = out.decision;
@@ -53,7 +53,7 @@ std::string tick_to_line(const app::TickInputs& in, const app::TickOutputs& out)
   j["op"] = {s.op.engage, s.op.cancel, s.op.brake_pressed, s.op.gas_pressed, num(s.op.steer_torque_nm)};
   j["bus"] = {num(s.bus.vehicle_msg_age_s), num(s.bus.heartbeat_age_s), s.bus.counter_errors_total,
               s.bus.checksum_errors_total};
-  j["manual"] = cmd(in.manual);
+  j["map_k"] = num(in.map_follow_curvature_1pm);
   j["state"] = std::string(sup::state_name(d.state));
   j["target"] = {num(d.target_speed_mps), num(d.target_curvature_1pm)};
   j["cap"] = {num(d.caps.effective_mps), std::string(sup::cap_source_name(d.caps.binding))};
@@ -65,7 +65,7 @@ std::string tick_to_line(const app::TickInputs& in, const app::TickOutputs& out)
   j["events"] = ev;
   j["proposed"] = cmd(out.proposed);
   j["gated"] = cmd(out.gated);
-  j["actuated"] = cmd(out.actuated);
+  j["enabled"] = {out.accel_enabled, out.steer_enabled};
   return j.dump();
 }
 
@@ -101,7 +101,7 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     s.op = {op.at(0).get<bool>(), op.at(1).get<bool>(), op.at(2).get<bool>(), op.at(3).get<bool>(), to_num(op.at(4))};
     const json& bus = j.at("bus");
     s.bus = {to_num(bus.at(0)), to_num(bus.at(1)), bus.at(2).get<std::uint64_t>(), bus.at(3).get<std::uint64_t>()};
-    t.inputs.manual = to_cmd(j.at("manual"));
+    t.inputs.map_follow_curvature_1pm = to_num(j.at("map_k"));
     // Outputs as logged: the fields replay compares (see replay.h).
     sup::SupervisorDecision& d = t.outputs.decision;
     d.t_s = s.t_s;
@@ -130,7 +130,8 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     }
     t.outputs.proposed = to_cmd(j.at("proposed"));
     t.outputs.gated = to_cmd(j.at("gated"));
-    t.outputs.actuated = to_cmd(j.at("actuated"));
+    t.outputs.accel_enabled = j.at("enabled").at(0).get<bool>();
+    t.outputs.steer_enabled = j.at("enabled").at(1).get<bool>();
   } catch (const std::exception& e) {
     throw std::runtime_error(source + ":" + std::to_string(line_no) + ": " + e.what());
   }
@@ -144,9 +145,9 @@ RunLogWriter::RunLogWriter(const std::string& path, const RunLogHeader& header) 
   out_ << h.dump() << "\n";
 }
 
-void RunLogWriter::write(const app::TickRecord& r) { write(*r.inputs, *r.outputs); }
+void RunLogWriter::write(const rt::TickRecord& r) { write(*r.inputs, *r.outputs); }
 
-void RunLogWriter::write(const app::TickInputs& in, const app::TickOutputs& out) {
+void RunLogWriter::write(const rt::TickInputs& in, const rt::TickOutputs& out) {
   out_ << tick_to_line(in, out) << "\n";
   ++ticks_;
 }
@@ -171,7 +172,9 @@ RunLog read_run_log(const std::string& path) {
       } catch (const std::exception& e) {
         throw std::runtime_error(path + ":1: not a run log header: " + e.what());
       }
-      if (log.header.version != 1) throw std::runtime_error(path + ":1: unsupported run log version");
+      if (log.header.version != kRunLogVersion)
+        throw std::runtime_error(path + ":1: run log version " + std::to_string(log.header.version) +
+                                 " (this build reads version " + std::to_string(kRunLogVersion) + ")");
       continue;
     }
     log.ticks.push_back(tick_from_line(line, path, n));

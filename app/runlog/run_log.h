@@ -11,12 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "app/stack/driving_stack.h"
+#include "runtime/control_loop.h"
 
 namespace sp::runlog {
 
+/// Version 2: the one runtime's tick (map-follow curvature in, enabled axes out).
+inline constexpr int kRunLogVersion = 2;
+
 struct RunLogHeader {
-  int version = 1;
+  int version = kRunLogVersion;
   std::string controller_file = "assets/controllers/speed_controller.yaml";
   std::string track;
   std::uint64_t seed = 0;
@@ -25,16 +28,16 @@ struct RunLogHeader {
 
 /// What a tick line holds: the inputs, and the outputs as logged (compared by replay).
 struct LoggedTick {
-  app::TickInputs inputs;
-  app::TickOutputs outputs;
+  rt::TickInputs inputs;
+  rt::TickOutputs outputs;
   int line = 0;
 };
 
 class RunLogWriter {
  public:
   explicit RunLogWriter(const std::string& path, const RunLogHeader& header = {});
-  void write(const app::TickRecord& record);
-  void write(const app::TickInputs& in, const app::TickOutputs& out);
+  void write(const rt::TickRecord& record);
+  void write(const rt::TickInputs& in, const rt::TickOutputs& out);
   [[nodiscard]] std::size_t ticks() const { return ticks_; }
 
  private:
@@ -50,7 +53,7 @@ struct RunLog {
 
 RunLog read_run_log(const std::string& path);
 /// One tick as its JSON line (what the writer writes), and back.
-std::string tick_to_line(const app::TickInputs& in, const app::TickOutputs& out);
+std::string tick_to_line(const rt::TickInputs& in, const rt::TickOutputs& out);
 LoggedTick tick_from_line(const std::string& line, const std::string& source, int line_no);
 
 }  // namespace sp::runlog

@@ -1,7 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- speedpilot demo tree: one control tick per physics step (100 Hz).
-     Stages are thin nodes over the driving stack (app/stack/stack_nodes.h); the supervisor has
-     the last word on every command (Supervise before the controllers, Actuate gates). -->
+     Stages are thin nodes over the one control loop (runtime/loop_nodes.h); the supervisor has
+     the last word on every command (Supervise before the controllers, Actuate gates).
+     who_drives: the system drives while engaged (an operator override releases only the axis
+     the operator holds); a fault's soft disable and minimal-risk stop keep the controllers on
+     the supervisor's forced profile and request the takeover; otherwise the operator drives
+     (controllers released bumplessly, no axis enabled). -->
 <root BTCPP_format="4" main_tree_to_execute="ControlTick">
   <BehaviorTree ID="ControlTick">
     <Sequence name="control_tick">
@@ -10,16 +14,18 @@
       <SubTree ID="Networks" name="networks_tick" net_speed="{net_speed_mps}" net_curvature="{net_curvature_1pm}"/>
       <Supervise name="supervisor" state="{supervisor_state}"/>
       <Fallback name="who_drives">
-        <Sequence name="operator_override">
-          <OperatorOverride name="pedal_or_wheel"/>
-          <OperatorDrives name="released_axes"/>
-        </Sequence>
         <Sequence name="system_drives">
-          <SystemInControl name="engaged"/>
+          <SystemEngaged name="engaged"/>
           <SpeedControl name="speed_controller" accel_mps2="{accel_cmd_mps2}"/>
           <LateralControl name="curvature_limiter" curvature_1pm="{curvature_cmd_1pm}"/>
         </Sequence>
-        <OperatorDrives name="manual"/>
+        <Sequence name="minimal_risk_stop">
+          <MinimalRiskActive name="fault_stop"/>
+          <RequestTakeover name="takeover_request"/>
+          <SpeedControl name="forced_profile" accel_mps2="{accel_cmd_mps2}"/>
+          <LateralControl name="hold_lane" curvature_1pm="{curvature_cmd_1pm}"/>
+        </Sequence>
+        <OperatorDrives name="operator_drives"/>
       </Fallback>
       <Actuate name="actuate"/>
     </Sequence>
@@ -53,8 +59,8 @@
     <Condition ID="BusHealthy"/>
     <Condition ID="CameraHealthy"/>
     <Condition ID="CameraFrameReady"/>
-    <Condition ID="SystemInControl"/>
-    <Condition ID="OperatorOverride"/>
+    <Condition ID="SystemEngaged"/>
+    <Condition ID="MinimalRiskActive"/>
     <Action ID="SenseVehicle"/>
     <Action ID="RunSpeedNet">
       <output_port name="target_speed_mps" type="double">speed policy output</output_port>
@@ -72,6 +78,7 @@
     <Action ID="LateralControl">
       <output_port name="curvature_1pm" type="double">proposed curvature</output_port>
     </Action>
+    <Action ID="RequestTakeover"/>
     <Action ID="OperatorDrives"/>
     <Action ID="Actuate"/>
   </TreeNodesModel>

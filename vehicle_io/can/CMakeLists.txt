@@ -15,7 +15,8 @@ set(SP_CAN_SOURCES
   signal_layout.cpp
   speedpilot_messages.cpp
   vehicle_can_nodes.cpp
-  virtual_bus.cpp)
+  virtual_bus.cpp
+  log_replay_bus.cpp)
 
 add_library(speedpilot_can ${SP_CAN_SOURCES} socketcan_bus.cpp)
 add_library(sp::can ALIAS speedpilot_can)

@@ -56,6 +56,10 @@ SpeedpilotCodec::SpeedpilotCodec(const Database& db)
       wheel_speeds(require(db, "SP_WHEEL_SPEEDS",
                            {"WHEEL_SPEED_FL", "WHEEL_SPEED_FR", "WHEEL_SPEED_RL", "WHEEL_SPEED_RR",
                             "COUNTER", "CHECKSUM"})),
+      vehicle_motion(require(db, "SP_VEHICLE_MOTION",
+                             {"ACCEL", "YAW_RATE", "CURVATURE", "COUNTER", "CHECKSUM"})),
+      localization(require(db, "SP_LOCALIZATION", {"ARC_LENGTH", "LATERAL", "HEADING_ERROR", "LOC_VALID",
+                                                    "COUNTER", "CHECKSUM"})),
       driver_input(require(db, "SP_DRIVER_INPUT",
                            {"BRAKE_PRESSED", "GAS_PRESSED", "ENGAGE_BUTTON", "CANCEL_BUTTON",
                             "GAS_PEDAL", "STEER_TORQUE", "COUNTER", "CHECKSUM"})),
@@ -103,6 +107,19 @@ EncodeResult SpeedpilotCodec::encode_wheel_speeds(const WheelSpeeds& w,
                                 {"WHEEL_SPEED_FR", w.fr_mps},
                                 {"WHEEL_SPEED_RL", w.rl_mps},
                                 {"WHEEL_SPEED_RR", w.rr_mps}},
+                               counter);
+}
+EncodeResult SpeedpilotCodec::encode_vehicle_motion(const VehicleMotion& m, std::uint8_t counter) const {
+  return encode_with_integrity(
+      vehicle_motion,
+      {{"ACCEL", m.accel_mps2}, {"YAW_RATE", m.yaw_rate_rps}, {"CURVATURE", m.curvature_1pm}}, counter);
+}
+EncodeResult SpeedpilotCodec::encode_localization(const Localization& l, std::uint8_t counter) const {
+  return encode_with_integrity(localization,
+                               {{"ARC_LENGTH", l.s_m},
+                                {"LATERAL", l.lateral_m},
+                                {"HEADING_ERROR", l.heading_error_rad},
+                                {"LOC_VALID", l.valid ? 1.0 : 0.0}},
                                counter);
 }
 EncodeResult SpeedpilotCodec::encode_driver_input(const DriverInput& d,
@@ -155,6 +172,17 @@ std::optional<WheelSpeeds> SpeedpilotCodec::decode_wheel_speeds(const CanFrame& 
   if (!d) return std::nullopt;
   return WheelSpeeds{value(*d, "WHEEL_SPEED_FL"), value(*d, "WHEEL_SPEED_FR"),
                      value(*d, "WHEEL_SPEED_RL"), value(*d, "WHEEL_SPEED_RR")};
+}
+std::optional<VehicleMotion> SpeedpilotCodec::decode_vehicle_motion(const CanFrame& f) const {
+  const auto d = decode_if(vehicle_motion, f);
+  if (!d) return std::nullopt;
+  return VehicleMotion{value(*d, "ACCEL"), value(*d, "YAW_RATE"), value(*d, "CURVATURE")};
+}
+std::optional<Localization> SpeedpilotCodec::decode_localization(const CanFrame& f) const {
+  const auto d = decode_if(localization, f);
+  if (!d) return std::nullopt;
+  return Localization{value(*d, "ARC_LENGTH"), value(*d, "LATERAL"), value(*d, "HEADING_ERROR"),
+                      flag(*d, "LOC_VALID")};
 }
 std::optional<DriverInput> SpeedpilotCodec::decode_driver_input(const CanFrame& f) const {
   const auto d = decode_if(driver_input, f);

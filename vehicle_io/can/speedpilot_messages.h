@@ -48,6 +48,17 @@ struct VehicleSpeed {
   double speed_mps = 0.0;
   bool valid = false;
 };
+struct VehicleMotion {
+  double accel_mps2 = 0.0;
+  double yaw_rate_rps = 0.0;
+  double curvature_1pm = 0.0;  ///< positive turns left
+};
+struct Localization {
+  double s_m = 0.0;          ///< arc length along the mapped lap
+  double lateral_m = 0.0;    ///< left of the lane centre
+  double heading_error_rad = 0.0;
+  bool valid = false;
+};
 struct WheelSpeeds {
   double fl_mps = 0.0, fr_mps = 0.0, rl_mps = 0.0, rr_mps = 0.0;
 };
@@ -79,6 +90,8 @@ class SpeedpilotCodec {
   [[nodiscard]] EncodeResult encode_vehicle_speed(const VehicleSpeed& v,
                                                   std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_wheel_speeds(const WheelSpeeds& w, std::uint8_t counter) const;
+  [[nodiscard]] EncodeResult encode_vehicle_motion(const VehicleMotion& m, std::uint8_t counter) const;
+  [[nodiscard]] EncodeResult encode_localization(const Localization& l, std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_driver_input(const DriverInput& d, std::uint8_t counter) const;
   [[nodiscard]] EncodeResult encode_range(const RangeReading& r, std::uint8_t counter) const;
 
@@ -88,6 +101,8 @@ class SpeedpilotCodec {
   [[nodiscard]] std::optional<CarHeartbeat> decode_car_heartbeat(const CanFrame& f) const;
   [[nodiscard]] std::optional<VehicleSpeed> decode_vehicle_speed(const CanFrame& f) const;
   [[nodiscard]] std::optional<WheelSpeeds> decode_wheel_speeds(const CanFrame& f) const;
+  [[nodiscard]] std::optional<VehicleMotion> decode_vehicle_motion(const CanFrame& f) const;
+  [[nodiscard]] std::optional<Localization> decode_localization(const CanFrame& f) const;
   [[nodiscard]] std::optional<DriverInput> decode_driver_input(const CanFrame& f) const;
   [[nodiscard]] std::optional<RangeReading> decode_range(const CanFrame& f) const;
 
@@ -102,6 +117,8 @@ class SpeedpilotCodec {
   const Message& car_heartbeat;
   const Message& vehicle_speed;
   const Message& wheel_speeds;
+  const Message& vehicle_motion;
+  const Message& localization;
   const Message& driver_input;
   const Message& range;
 

@@ -56,7 +56,9 @@ class CyclicSender {
 
 struct CarOutputs {  ///< what the car publishes
   VehicleSpeed speed;
+  VehicleMotion motion;
   WheelSpeeds wheels;
+  Localization localization;  ///< the car's localizer (a node of its own on a real car)
   DriverInput driver;
   RangeReading range;
   DbwState state = DbwState::kReady;
@@ -72,7 +74,10 @@ class CarCanNode {
  public:
   CarCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
              MessageCheckerConfig config = {});
+  /// poll(now) then send_due(now, out).
   void step(double now_s, const CarOutputs& out);
+  void poll(double now_s);                          ///< drains and checks the bus
+  void send_due(double now_s, const CarOutputs& out);  ///< sends what is due at now_s
 
   // Latest frames that passed every check (nullopt until the first one).
   [[nodiscard]] const std::optional<AccelRequest>& accel_request() const { return accel_; }
@@ -95,10 +100,15 @@ class AppCanNode {
  public:
   AppCanNode(const SpeedpilotCodec& codec, CanBus& bus, double start_s,
              MessageCheckerConfig config = {});
+  /// poll(now) then send_due(now, out).
   void step(double now_s, const AppOutputs& out);
+  void poll(double now_s);                          ///< drains and checks the bus
+  void send_due(double now_s, const AppOutputs& out);  ///< sends what is due at now_s
 
   [[nodiscard]] const std::optional<VehicleSpeed>& vehicle_speed() const { return speed_; }
   [[nodiscard]] const std::optional<WheelSpeeds>& wheel_speeds() const { return wheels_; }
+  [[nodiscard]] const std::optional<VehicleMotion>& vehicle_motion() const { return motion_; }
+  [[nodiscard]] const std::optional<Localization>& localization() const { return localization_; }
   [[nodiscard]] const std::optional<DriverInput>& driver_input() const { return driver_; }
   [[nodiscard]] const std::optional<RangeReading>& range() const { return range_; }
   [[nodiscard]] const std::optional<CarHeartbeat>& car_heartbeat() const { return heartbeat_; }
@@ -112,6 +122,8 @@ class AppCanNode {
   CyclicSender sender_;
   std::optional<VehicleSpeed> speed_;
   std::optional<WheelSpeeds> wheels_;
+  std::optional<VehicleMotion> motion_;
+  std::optional<Localization> localization_;
   std::optional<DriverInput> driver_;
   std::optional<RangeReading> range_;
   std::optional<CarHeartbeat> heartbeat_;

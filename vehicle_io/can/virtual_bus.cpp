@@ -43,6 +43,7 @@ std::unique_ptr<VirtualBusEndpoint> VirtualBus::connect() {
 }
 
 void VirtualBus::broadcast(const VirtualBusEndpoint& from, const CanFrame& frame) {
+  ++carried_;
   if (tap_) tap_(frame);
   for (VirtualBusEndpoint* e : endpoints_) {
     if (e != &from) e->deliver(frame);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -55,6 +56,8 @@ class VirtualBus {
   void set_tap(std::function<void(const CanFrame&)> tap) { tap_ = std::move(tap); }
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] std::size_t endpoint_count() const { return endpoints_.size(); }
+  /// Frames put on the bus since it was made.
+  [[nodiscard]] std::uint64_t frames_carried() const { return carried_; }
 
  private:
   friend class VirtualBusEndpoint;
@@ -65,6 +68,7 @@ class VirtualBus {
   std::size_t capacity_;
   std::vector<VirtualBusEndpoint*> endpoints_;
   std::function<void(const CanFrame&)> tap_;
+  std::uint64_t carried_ = 0;
 };
 
 }  // namespace sp::can

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "app/runlog/replay.h"
-#include "app/stack/operator_script.h"
-#include "app/stack/stack_builder.h"
+#include "runtime/sim/operator_script.h"
+#include "runtime/sim/sim_run.h"
 
 namespace sp::runlog {
 namespace {
@@ -19,12 +19,12 @@ std::string record_log() {
   const std::string path = ::testing::TempDir() + "/replay_test_" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".jsonl";
   const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
-  app::StackOptions opt;
+  rt::SimRunOptions opt;
   opt.camera = "chase";
-  app::DrivingStack stack(track, sim::SimConfig{}, app::StackConfig{}, app::make_parts(track, opt));
+  rt::SimRun stack(track, opt);
   RunLogWriter writer(path);
-  stack.set_observer([&](const app::TickRecord& r) { writer.write(r); });
-  app::OperatorScript script = app::OperatorScript::parse("1.0 e\n9.0 b\n", "test");
+  stack.loop().set_observer([&](const rt::TickRecord& r) { writer.write(r); });
+  rt::OperatorScript script = rt::OperatorScript::parse("1.0 e\n9.0 b\n", "test");
   while (stack.session().clock().now_s() < 10.0) {
     for (const auto& e : script.due(stack.session().clock().now_s())) stack.op().key(e.key, e.edge);
     stack.tick();
@@ -35,7 +35,7 @@ std::string record_log() {
 TEST(Replay, AClosedLoopRunReplaysIdentically) {
   const RunLog log = read_run_log(record_log());
   ASSERT_EQ(log.ticks.size(), 1000u);
-  const ReplayReport r = replay(log, app::StackConfig{});
+  const ReplayReport r = replay(log, rt::LoopConfig{});
   EXPECT_EQ(r.ticks, 1000u);
   EXPECT_EQ(r.differing_ticks, 0u) << (r.first.empty() ? "" : r.first[0].field);
 }
@@ -57,7 +57,7 @@ TEST(Replay, APerturbedOutputIsReportedWithItsTickAndField) {
   }
   const std::string bad = ::testing::TempDir() + "/replay_test_bad.jsonl";
   std::ofstream(bad) << out.str();
-  const ReplayReport r = replay(read_run_log(bad), app::StackConfig{});
+  const ReplayReport r = replay(read_run_log(bad), rt::LoopConfig{});
   ASSERT_EQ(r.differing_ticks, 1u);
   EXPECT_EQ(r.first[0].tick, 500u);
   EXPECT_EQ(r.first[0].field, "gated.accel_mps2");
@@ -65,10 +65,10 @@ TEST(Replay, APerturbedOutputIsReportedWithItsTickAndField) {
 }
 
 TEST(RunLog, NonFiniteValuesRoundTripAndBadLinesNameTheirLine) {
-  app::TickInputs in;
+  rt::TickInputs in;
   in.supervisor.obstacle_distance_m = std::numeric_limits<double>::infinity();
   in.supervisor.nets.target_speed_mps = std::numeric_limits<double>::quiet_NaN();
-  const LoggedTick t = tick_from_line(tick_to_line(in, app::TickOutputs{}), "x", 2);
+  const LoggedTick t = tick_from_line(tick_to_line(in, rt::TickOutputs{}), "x", 2);
   EXPECT_TRUE(std::isinf(t.inputs.supervisor.obstacle_distance_m));
   EXPECT_TRUE(std::isnan(t.inputs.supervisor.nets.target_speed_mps));
   try {

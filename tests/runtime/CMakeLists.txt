@@ -1,0 +1,8 @@
+# tests/runtime: the one control loop, its control core, map inputs, the CAN vehicle port and
+# the simulator's side of the port (closed loop direct and over CAN, operator, shipped models).
+foreach(unit control_core map_inputs can_vehicle demo_tree)
+  sp_add_test(runtime_${unit}_test SOURCES ${unit}_test.cpp LIBS sp::runtime)
+endforeach()
+foreach(unit closed_loop operator can_lap faulty_bus shipped_models)
+  sp_add_test(runtime_${unit}_test SOURCES ${unit}_test.cpp LIBS sp::runtime_sim)
+endforeach()

@@ -1,0 +1,61 @@
+// Map inputs at the localised pose: a straight map with a curve ahead gives the zone cap, the
+// binding curve and its distance; the lane follower steers back towards the centre; without a
+// map or a valid localisation everything is "unknown".
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "runtime/map_inputs.h"
+
+namespace sp::rt {
+namespace {
+
+/// 100 m straight along +x, then a left curve of radius 20 m (on a 300 m lap).
+class TestMap final : public MapView {
+ public:
+  [[nodiscard]] double length_m() const override { return 300.0; }
+  [[nodiscard]] double speed_limit_mps(double s) const override { return s < 50.0 ? 8.0 : 11.0; }
+  [[nodiscard]] double lane_curvature_1pm(double s) const override { return s >= 100.0 ? 0.05 : 0.0; }
+  [[nodiscard]] Pose2 lane_centre(double s) const override { return {s, 0.0, 0.0}; }  // straight enough here
+  [[nodiscard]] double lane_half_width_m(double) const override { return 2.0; }
+};
+
+Localization at(double s, double lateral, double heading = 0.0) {
+  Localization l;
+  l.valid = true;
+  l.s_m = s;
+  l.lateral_m = lateral;
+  l.heading_error_rad = heading;
+  return l;
+}
+
+TEST(MapInputs, ZoneCapAndTheBindingCurveAhead) {
+  const TestMap map;
+  const MapInputs m = map_inputs(&map, at(80.0, 0.0), 10.0, MapInputsConfig{}, sup::SpeedLimits{});
+  EXPECT_EQ(m.zone_speed_cap_mps, 11.0);
+  EXPECT_DOUBLE_EQ(m.path_curvature_1pm, 0.05);
+  EXPECT_NEAR(m.path_curvature_distance_m, 20.0, 0.5);
+}
+
+TEST(MapInputs, TheLaneFollowerSteersBackTowardsTheCentre) {
+  const TestMap map;
+  EXPECT_LT(follow_lane_curvature_1pm(map, at(10.0, 1.0), 5.0), 0.0);   // left of centre: steer right
+  EXPECT_GT(follow_lane_curvature_1pm(map, at(10.0, -1.0), 5.0), 0.0);  // right of centre: steer left
+  EXPECT_NEAR(follow_lane_curvature_1pm(map, at(10.0, 0.0), 5.0), 0.0, 1e-12);
+  // Pure pursuit: kappa = 2 y / L^2 with the target 1 m to the right at 5 m ahead.
+  EXPECT_NEAR(follow_lane_curvature_1pm(map, at(10.0, 1.0), 5.0), 2.0 * -1.0 / 26.0, 1e-9);
+}
+
+TEST(MapInputs, WithoutAMapOrAValidLocalisationNothingIsKnown) {
+  const TestMap map;
+  for (const MapInputs& m : {map_inputs(nullptr, at(10.0, 0.0), 5.0, MapInputsConfig{}, sup::SpeedLimits{}),
+                             map_inputs(&map, Localization{}, 5.0, MapInputsConfig{}, sup::SpeedLimits{}),
+                             map_inputs(&map, at(std::nan(""), 0.0), 5.0, MapInputsConfig{}, sup::SpeedLimits{})}) {
+    EXPECT_TRUE(std::isinf(m.zone_speed_cap_mps));
+    EXPECT_EQ(m.path_curvature_1pm, 0.0);
+    EXPECT_TRUE(std::isnan(m.map_follow_curvature_1pm));
+  }
+}
+
+}  // namespace
+}  // namespace sp::rt
