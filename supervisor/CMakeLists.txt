@@ -9,6 +9,7 @@ add_library(speedpilot_supervisor
   limits.cpp
   minimal_risk_profile.cpp
   network_watchdog.cpp
+  path_guard.cpp
   speed_agreement.cpp
   speed_caps.cpp
   stop_distance.cpp

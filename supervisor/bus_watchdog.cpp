@@ -16,8 +16,10 @@ FaultSet BusWatchdog::update(double dt_s, const BusHealth& health) {
   counter_.add(health.counter_errors_total, leak);
   checksum_.add(health.checksum_errors_total, leak);
 
-  const auto timed_out = [](double age_s, double limit_s) {
-    return !(std::isfinite(age_s) && age_s <= limit_s);
+  // A negative age (message stamped in the future) cannot be trusted: a timeout, not fresh.
+  const double future_s = limits_.future_tolerance_s;
+  const auto timed_out = [future_s](double age_s, double limit_s) {
+    return !(std::isfinite(age_s) && age_s >= -future_s && age_s <= limit_s);
   };
   FaultSet f;
   f.set(Fault::kVehicleMsgTimeout,

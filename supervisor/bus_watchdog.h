@@ -2,7 +2,8 @@
 // checksum errors as the I/O layer (CAN rx) counts them.
 //
 // Contract: update() once per tick. Ages are seconds since the last good message (the I/O
-// layer measures them on the injected clock); a non-finite age is a timeout. Error totals are
+// layer measures them on the injected clock); a non-finite age, or one below
+// -future_tolerance_s (a future-stamped message), is a timeout. Error totals are
 // cumulative; each tick's increase goes into a leaky bucket that drains at error_leak_per_s,
 // and the fault is active while the bucket holds more than error_budget. A total that goes
 // down (I/O layer restarted) re-baselines without counting.

@@ -3,6 +3,16 @@
 #include <cmath>
 
 namespace sp::sup {
+namespace {
+
+// Serial-number order (RFC 1982): b comes after a when (b - a) mod 2^64 lies in (0, 2^63), so
+// the successor of UINT64_MAX (sequence 0 being reserved) is 1, not a step back.
+bool sequence_after(std::uint64_t b, std::uint64_t a) {
+  const std::uint64_t d = b - a;
+  return d != 0 && d < (std::uint64_t{1} << 63);
+}
+
+}  // namespace
 
 void CameraWatchdog::reset() {
   have_frame_ = false;
@@ -19,7 +29,7 @@ FaultSet CameraWatchdog::update(double t_s, const FrameMeta& frame) {
       std::isfinite(frame.stamp_s) && frame.stamp_s <= t_s + limits_.future_tolerance_s;
 
   if (frame.sequence != 0 && frame.sequence != last_sequence_) {
-    if (!stamp_ok || (have_frame_ && frame.sequence < last_sequence_)) {
+    if (!stamp_ok || (have_frame_ && !sequence_after(frame.sequence, last_sequence_))) {
       // Untrustworthy frame: report it and keep the last good frame as reference, so a bad
       // stamp can neither refresh the stale timer nor reset the freeze counter.
       faults.set(Fault::kCameraStampInvalid);

@@ -3,7 +3,9 @@
 //
 // Contract: update() once per supervisor tick with the metadata of the newest frame the
 // camera layer holds. A frame is "new" when its sequence number changed. sequence == 0 means
-// no frame yet (reported stale). A single dropped frame is tolerated (the rate filter absorbs
+// no frame (reported stale once the last frame ages; it does not reset anything). Sequence
+// numbers compare in serial-number order (RFC 1982): after UINT64_MAX comes 1 (wrap-around,
+// accepted); any other step back is an invalid stamp. A single dropped frame is tolerated (the rate filter absorbs
 // it); a sustained drop to 50% rate, a freeze or a stall is a fault. Time comes from t_s only.
 #pragma once
 

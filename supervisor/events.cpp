@@ -17,6 +17,8 @@ std::string_view event_kind_name(EventKind k) {
     case EventKind::kMinimalRiskStop: return "minimal_risk_stop";
     case EventKind::kOperatorTakeover: return "operator_takeover";
     case EventKind::kCommandReplaced: return "command_replaced";
+    case EventKind::kPathConflict: return "path_conflict";
+    case EventKind::kStandstillTimeout: return "standstill_timeout";
   }
   return "unknown";
 }

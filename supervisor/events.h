@@ -26,7 +26,9 @@ enum class EventKind : std::uint8_t {
   kMinimalRiskStop,      ///< minimal-risk stop started; detail: "soft" or "critical"
   kOperatorTakeover,     ///< the operator took control while the system was in control
   kCommandReplaced,      ///< gate() replaced a non-finite proposed command
-  kLast = kCommandReplaced,
+  kPathConflict,         ///< swept-path guard: detail "<obstacle|corridor_exit> s_m=.. curvature_1pm=.."
+  kStandstillTimeout,    ///< liveness: stood engaged longer than the bound; detail: seconds
+  kLast = kStandstillTimeout,
 };
 
 [[nodiscard]] std::string_view event_kind_name(EventKind k);
@@ -46,6 +48,8 @@ struct InterventionCounters {
   std::uint32_t operator_takeovers = 0;  ///< brake/cancel/gas while the system was in control
   std::uint32_t engage_refused = 0;
   std::uint32_t commands_replaced = 0;   ///< non-finite proposals caught by gate()
+  std::uint32_t path_conflicts = 0;      ///< swept_path_conflict raised (takeover request follows)
+  std::uint32_t standstill_timeouts = 0; ///< liveness bound exceeded (takeover request follows)
 };
 
 }  // namespace sp::sup

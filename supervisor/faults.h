@@ -38,6 +38,12 @@ enum class Fault : std::uint8_t {
   kVehicleStateInvalid,  ///< ego speed non-finite or negative
   kScenarioInputInvalid, ///< zone cap, path curvature or obstacle distance NaN / negative
   kControllerNonFinite,  ///< the controller proposed a non-finite command (seen by gate())
+  // swept-path guard and liveness
+  kObstaclesInputInvalid,  ///< perceived obstacles stale / future / malformed, or missing when required
+  kCorridorInputInvalid,   ///< lane corridor stale / future / malformed, or missing when required
+  kSweptPathConflict,      ///< the predicted footprint touches an obstacle or leaves the corridor
+                           ///< within the stopping horizon (+ request margin)
+  kStandstillTimeout,      ///< standing engaged longer than liveness.standstill_timeout_s
   kCount
 };
 
@@ -73,6 +79,10 @@ inline constexpr std::array<FaultInfo, kFaultCount> kFaultTable = {{
     {Fault::kVehicleStateInvalid, "vehicle_state_invalid", Severity::kCritical},
     {Fault::kScenarioInputInvalid, "scenario_input_invalid", Severity::kSoft},
     {Fault::kControllerNonFinite, "controller_nonfinite", Severity::kCritical},
+    {Fault::kObstaclesInputInvalid, "obstacles_input_invalid", Severity::kSoft},
+    {Fault::kCorridorInputInvalid, "corridor_input_invalid", Severity::kSoft},
+    {Fault::kSweptPathConflict, "swept_path_conflict", Severity::kSoft},
+    {Fault::kStandstillTimeout, "standstill_timeout", Severity::kSoft},
 }};
 
 

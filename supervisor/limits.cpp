@@ -33,6 +33,8 @@ std::string SpeedLimits::validate() const {
        "a_lat_command_mps2: must be >= a_lat_max_mps2"},
       {std::isfinite(cap_tolerance_mps) && cap_tolerance_mps >= 0.0,
        "cap_tolerance_mps: must be >= 0"},
+      {std::isfinite(cap_release_hold_s) && cap_release_hold_s >= 0.0,
+       "cap_release_hold_s: must be >= 0"},
       {positive(curve_preview_decel_mps2), "curve_preview_decel_mps2: must be > 0"},
       {std::isfinite(curve_preview_margin_m) && curve_preview_margin_m >= 0.0,
        "curve_preview_margin_m: must be >= 0"},
@@ -79,6 +81,7 @@ std::string TakeoverLimits::validate() const {
       {takeover_request_ticks > 0, "takeover_request_ticks: must be > 0"},
       {positive(steer_override_torque_nm), "steer_override_torque_nm: must be > 0"},
       {positive(max_dt_s) && max_dt_s >= tick_s, "max_dt_s: must be >= tick_s"},
+      {positive(soft_disable_jerk_mps3), "soft_disable_jerk_mps3: must be > 0"},
   });
 }
 
@@ -114,6 +117,8 @@ std::string BusWatchdogLimits::validate() const {
       {std::isfinite(error_budget) && error_budget >= 0.0, "error_budget: must be >= 0"},
       {std::isfinite(error_leak_per_s) && error_leak_per_s >= 0.0,
        "error_leak_per_s: must be >= 0"},
+      {std::isfinite(future_tolerance_s) && future_tolerance_s >= 0.0,
+       "future_tolerance_s: must be >= 0"},
   });
 }
 
@@ -125,13 +130,45 @@ std::string SpeedAgreementLimits::validate() const {
   });
 }
 
+std::string VehicleFootprint::validate() const {
+  return first_failure({
+      {positive(length_m), "length_m: must be > 0"},
+      {positive(width_m), "width_m: must be > 0"},
+      {std::isfinite(centre_ahead_of_ref_m) && std::abs(centre_ahead_of_ref_m) <= length_m,
+       "centre_ahead_of_ref_m: must be finite and within +-length_m"},
+  });
+}
+
+std::string PathGuardLimits::validate() const {
+  if (std::string problem = footprint.validate(); !problem.empty()) return "footprint." + problem;
+  return first_failure({
+      {std::isfinite(obstacle_clearance_m) && obstacle_clearance_m >= 0.0,
+       "obstacle_clearance_m: must be >= 0"},
+      {positive(sample_step_m) && sample_step_m <= 1.0, "sample_step_m: must be in (0, 1]"},
+      {positive(max_horizon_m) && max_horizon_m <= 200.0, "max_horizon_m: must be in (0, 200]"},
+      {std::isfinite(request_margin_m) && request_margin_m >= 0.0, "request_margin_m: must be >= 0"},
+      {positive(stale_age_s), "stale_age_s: must be > 0"},
+      {std::isfinite(future_tolerance_s) && future_tolerance_s >= 0.0,
+       "future_tolerance_s: must be >= 0"},
+      {positive(max_point_spacing_m), "max_point_spacing_m: must be > 0"},
+      {positive(max_obstacle_radius_m), "max_obstacle_radius_m: must be > 0"},
+  });
+}
+
+std::string LivenessLimits::validate() const {
+  return first_failure({
+      {positive(standstill_timeout_s), "standstill_timeout_s: must be > 0"},
+  });
+}
+
 std::string SupervisorLimits::validate() const {
   const std::pair<const char*, std::string> parts[] = {
       {"speed.", speed.validate()},       {"accel.", accel.validate()},
       {"stop.", stop.validate()},         {"mrm.", mrm.validate()},
       {"takeover.", takeover.validate()}, {"camera.", camera.validate()},
       {"network.", network.validate()},   {"bus.", bus.validate()},
-      {"agreement.", agreement.validate()},
+      {"agreement.", agreement.validate()}, {"path.", path.validate()},
+      {"liveness.", liveness.validate()},
   };
   for (const auto& [prefix, problem] : parts) {
     if (!problem.empty()) return prefix + problem;
@@ -145,6 +182,11 @@ std::string SupervisorLimits::validate() const {
        "mrm.soft_decel_mps2: must be >= accel.accel_min_mps2"},
       {mrm.critical_decel_mps2 >= accel.emergency_decel_mps2,
        "mrm.critical_decel_mps2: must be >= accel.emergency_decel_mps2"},
+      // The soft-disable ramp takes positive accel away before the countdown ends, so the soft
+      // minimal-risk stop always starts at <= 0 without a step.
+      {takeover.takeover_request_ticks * takeover.tick_s >=
+           accel.accel_max_mps2 / takeover.soft_disable_jerk_mps3,
+       "takeover.takeover_request_ticks: countdown must cover accel_max / soft_disable_jerk"},
   });
 }
 

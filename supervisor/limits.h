@@ -24,6 +24,10 @@ struct SpeedLimits {
   double max_curvature_1pm = 0.3;       ///< largest curvature command (steer limit, ~3.3 m radius)
   double a_lat_command_mps2 = 5.0;      ///< curvature command clamp |k| <= this / v^2 (> a_lat_max)
   double cap_tolerance_mps = 0.05;      ///< speed above cap + this counts as "over the cap"
+  /// speed_cap_released is emitted only after the request has stayed 0.2 m/s under the cap for
+  /// this long (a cap flickering at standstill, e.g. an obstacle distance dropping out for a
+  /// tick, emitted applied / released every 50-100 ms); speed_cap_applied is immediate.
+  double cap_release_hold_s = 0.5;
   /// Curvature preview: a curve d metres ahead caps the speed now at the largest v with
   ///   v * curve_preview_response_s + (v^2 - v_curve^2) / (2 * curve_preview_decel) <= d - margin,
   /// the speed from which the car still slows to the curve speed: first `response` seconds at
@@ -84,6 +88,10 @@ struct TakeoverLimits {
   std::int32_t takeover_request_ticks = 300;  ///< soft-disable countdown, 3 s at 100 Hz
   double steer_override_torque_nm = 1.5;   ///< |driver torque| above this overrides lateral
   double max_dt_s = 0.05;                  ///< dt above this (or <= 0, NaN) is a time fault
+  /// Jerk at which positive acceleration is taken away on entering SoftDisabling (the interval's
+  /// max ramps from the last gated accel to 0; validate() requires the countdown to be long
+  /// enough for the ramp from accel_max, so a soft minimal-risk stop always starts at <= 0).
+  double soft_disable_jerk_mps3 = 2.5;
 
   [[nodiscard]] std::string validate() const;
 };
@@ -116,6 +124,7 @@ struct BusWatchdogLimits {
   double heartbeat_timeout_s = 0.2;      ///< actuator heartbeat age limit
   double error_budget = 3.0;             ///< leaky bucket level above which errors are a fault
   double error_leak_per_s = 1.0;         ///< bucket drains this many errors per second
+  double future_tolerance_s = 0.005;     ///< an age below -this (future-stamped message) is a timeout
 
   [[nodiscard]] std::string validate() const;
 };
@@ -125,6 +134,53 @@ struct SpeedAgreementLimits {
   double abs_tolerance_mps = 1.0;      ///< allowed |v1 - v2| at low speed
   double rel_tolerance = 0.15;         ///< allowed fraction of the larger speed
   double persist_s = 0.2;              ///< disagreement must last this long to be a fault
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// The car's footprint for the swept-path guard, in the vehicle frame (x forward, y left,
+/// origin at the VehicleState reference point). Defaults: the simulator's car (4.3 x 1.8 m,
+/// reference point at the body centre, track_sim/vehicle_params.h).
+struct VehicleFootprint {
+  double length_m = 4.3;
+  double width_m = 1.8;
+  double centre_ahead_of_ref_m = 0.0;  ///< footprint centre this far ahead of the reference point
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Swept-path and corridor guard (path_guard.h): input watchdog and prediction settings.
+struct PathGuardLimits {
+  VehicleFootprint footprint;
+  double obstacle_clearance_m = 0.2;   ///< footprint within radius + this of an obstacle: touch
+  double sample_step_m = 0.25;         ///< arc-length step of the prediction
+  double max_horizon_m = 60.0;         ///< longest prediction (corridor: 64 points <= 1 m apart)
+  /// A conflict this close or closer than required_stop_distance_m(v) + request_margin_m is a
+  /// fault (takeover request); farther ones only cap the speed. The margin makes a car that the
+  /// guard's cap brought to a stop (it stands ~stop.margin_m short) raise the request too.
+  double request_margin_m = 1.0;
+  double stale_age_s = 0.25;           ///< t - stamp above this: stale (fault)
+  double future_tolerance_s = 0.005;   ///< stamp later than t + this: invalid (fault)
+  double max_point_spacing_m = 1.05;   ///< corridor centreline spacing above this: invalid
+  double max_obstacle_radius_m = 5.0;  ///< a larger reported radius is invalid
+  /// Required inputs: valid == false is a fault from the start. Otherwise an input that has
+  /// never been valid is "unavailable" (not checked, no fault: e.g. a car without a map) and
+  /// becomes required from its first valid message on.
+  bool obstacles_required = false;
+  bool corridor_required = false;
+
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Liveness: no state may hold the car still without end.
+struct LivenessLimits {
+  /// Standing engaged (Engaged / Overriding with the longitudinal axis active, speed at or below
+  /// mrm.standstill_speed_mps) for longer than this is a fault (standstill_timeout, soft: a
+  /// takeover request). Must exceed the longest legitimate wait in the simulator's scenarios:
+  /// a barrier closes in 2 s (swing_time_s), stays closed <= 10 s (closed_s, default range
+  /// 3-10 s) and opens in 2 s: 14 s; a triangle is removed <= 8 s after the car stopped
+  /// (wait_s 3-8 s); a lead vehicle stops <= 5 s (stop_s 2-5 s).
+  double standstill_timeout_s = 30.0;
 
   [[nodiscard]] std::string validate() const;
 };
@@ -140,6 +196,8 @@ struct SupervisorLimits {
   NetworkWatchdogLimits network;
   BusWatchdogLimits bus;
   SpeedAgreementLimits agreement;
+  PathGuardLimits path;
+  LivenessLimits liveness;
 
   /// First problem of any member, prefixed with its struct name; "" when all are usable.
   [[nodiscard]] std::string validate() const;

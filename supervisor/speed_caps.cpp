@@ -11,6 +11,7 @@ std::string_view cap_source_name(CapSource s) {
     case CapSource::kZone: return "zone";
     case CapSource::kCurvature: return "curvature";
     case CapSource::kStopDistance: return "stop_distance";
+    case CapSource::kSweptPath: return "swept_path";
   }
   return "unknown";
 }
@@ -40,19 +41,22 @@ double zone_speed_cap_mps(double zone_cap_mps) {
 
 SpeedCaps combine_speed_caps(const SpeedLimits& limits, double zone_cap_mps,
                              double path_curvature_1pm, double path_curvature_distance_m,
-                             double stop_cap_mps) {
+                             double stop_cap_mps, double swept_path_cap_mps) {
   SpeedCaps c;
   c.global_mps = limits.global_cap_mps;
   c.zone_mps = zone_speed_cap_mps(zone_cap_mps);
   c.curvature_mps = curvature_preview_cap_mps(path_curvature_1pm, path_curvature_distance_m, limits);
   c.stop_distance_mps = std::isnan(stop_cap_mps) ? 0.0 : std::max(0.0, stop_cap_mps);
+  c.swept_path_mps = std::isnan(swept_path_cap_mps) ? 0.0 : std::max(0.0, swept_path_cap_mps);
 
-  // Ordered so that ties name the most specific reason last-wins: global, zone, curve, stop.
+  // Ordered so that ties name the most specific reason last-wins: global, zone, curve, stop,
+  // swept path.
   const std::pair<double, CapSource> rows[] = {
       {c.global_mps, CapSource::kGlobal},
       {c.zone_mps, CapSource::kZone},
       {c.curvature_mps, CapSource::kCurvature},
       {c.stop_distance_mps, CapSource::kStopDistance},
+      {c.swept_path_mps, CapSource::kSweptPath},
   };
   c.effective_mps = c.global_mps;  // finite by validate(), so the minimum is finite
   for (const auto& [cap, source] : rows) {

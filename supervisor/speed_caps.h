@@ -1,19 +1,20 @@
 // Speed caps: global, per track zone, and from the curvature ahead (v <= sqrt(a_lat_max/|k|)
 // in the curve, and the braking curve down to it before: curvature_preview_cap_mps),
-// combined with the stop-distance cap into one effective cap and the name of the binding one.
+// combined with the stop-distance and swept-path caps into one effective cap and the name of the binding one.
 //
 // Contract: pure functions. Non-finite or negative zone caps / curvatures are the caller's to
 // flag as faults; here they resolve to the most restrictive value (cap 0), never to "no cap".
 // +infinity zone cap means "no zone limit".
 #pragma once
 
+#include <limits>
 #include <string_view>
 
 #include "supervisor/limits.h"
 
 namespace sp::sup {
 
-enum class CapSource { kGlobal, kZone, kCurvature, kStopDistance };
+enum class CapSource { kGlobal, kZone, kCurvature, kStopDistance, kSweptPath };
 
 [[nodiscard]] std::string_view cap_source_name(CapSource s);
 
@@ -54,13 +55,16 @@ struct SpeedCaps {
   double zone_mps = 0.0;
   double curvature_mps = 0.0;
   double stop_distance_mps = 0.0;
-  double effective_mps = 0.0;        ///< min of the four, always finite and >= 0
+  double swept_path_mps = 0.0;       ///< swept-path guard: stop short of its first conflict
+  double effective_mps = 0.0;        ///< min of the five, always finite and >= 0
   CapSource binding = CapSource::kGlobal;
 };
 
 [[nodiscard]] SpeedCaps combine_speed_caps(const SpeedLimits& limits, double zone_cap_mps,
                                            double path_curvature_1pm, double path_curvature_distance_m,
-                                           double stop_cap_mps);
+                                           double stop_cap_mps,
+                                           double swept_path_cap_mps =
+                                               std::numeric_limits<double>::infinity());
 
 /// True when the speed is above the cap by more than the tolerance (no positive accel then).
 [[nodiscard]] bool over_cap(double speed_mps, double cap_mps, const SpeedLimits& limits);

@@ -10,6 +10,11 @@ double required_stop_distance_m(double speed_mps, const StopDistanceParams& p) {
   return v * p.t_react_s + v * v / (2.0 * p.a_brake_mps2) + p.margin_m;
 }
 
+double cap_stop_distance_m(double speed_mps, const StopDistanceParams& p) {
+  const double v = std::isfinite(speed_mps) ? std::max(0.0, speed_mps) : 0.0;
+  return v * p.cap_react_s + v * v / (2.0 * p.cap_decel_mps2) + p.margin_m;
+}
+
 namespace {
 // Largest v with v t + v^2 / (2 a) + margin <= d.
 double max_speed_within(double distance_m, double a, double t, double margin_m) {

@@ -23,6 +23,10 @@ namespace sp::sup {
 /// cap_decel_mps2, so it is always below max_speed_to_stop_within_mps.
 [[nodiscard]] double stop_cap_speed_mps(double distance_m, const StopDistanceParams& p);
 
+/// Inverse of stop_cap_speed_mps: v * cap_react_s + v^2 / (2 * cap_decel_mps2) + margin, the
+/// distance the cap plans to stop from v (the swept-path guard's preview horizon).
+[[nodiscard]] double cap_stop_distance_m(double speed_mps, const StopDistanceParams& p);
+
 struct StopDistanceCheck {
   double distance_m = 0.0;          ///< obstacle distance as used (unknown -> 0)
   double required_m = 0.0;          ///< required(v) at the current speed

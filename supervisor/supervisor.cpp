@@ -17,6 +17,9 @@ struct Supervisor::Checks {
   FaultSet faults;
   StopDistanceCheck stop;
   SpeedCaps caps;
+  SweptPath path;
+  double curvature_limit_1pm = 0.0;
+  double curvature_1pm = 0.0;  ///< held network curvature after the clamp
   bool over_cap = false;
   bool closing_in = false;  ///< the stop cap binds and the speed is within approach_band of it
   bool no_entry = false;  ///< some no-entry condition holds (see no_entry_reasons)
@@ -58,7 +61,12 @@ std::string no_entry_reasons(const ChecksT& c, const OperatorInput& op) {
 }  // namespace
 
 Supervisor::Supervisor(const SupervisorLimits& limits)
-    : limits_(limits), camera_(limits.camera), bus_(limits.bus), agreement_(limits.agreement) {
+      : limits_(limits),
+      camera_(limits.camera),
+      bus_(limits.bus),
+      agreement_(limits.agreement),
+      obstacles_required_(limits.path.obstacles_required),
+      corridor_required_(limits.path.corridor_required) {
   if (const std::string problem = limits_.validate(); !problem.empty()) {
     throw std::invalid_argument("supervisor limits: " + problem);
   }
@@ -85,11 +93,23 @@ SupervisorDecision Supervisor::step(const SupervisorInput& in) {
   d.events = std::exchange(pending_events_, {});
 
   const Checks c = run_checks(in, dt_s, time_ok);
-  if (const FaultSet raised = c.faults.minus(last_faults_); raised.any()) {
+  const FaultSet raised = c.faults.minus(last_faults_);
+  if (raised.any()) {
     emit(d, EventKind::kFaultRaised, raised.names());
   }
   if (const FaultSet cleared = last_faults_.minus(c.faults); cleared.any()) {
     emit(d, EventKind::kFaultCleared, cleared.names());
+  }
+  if (raised.test(Fault::kSweptPathConflict)) {
+    ++counters_.path_conflicts;
+    emit(d, EventKind::kPathConflict,
+         std::string(path_conflict_name(c.path.conflict)) +
+             " s_m=" + std::to_string(c.path.conflict_s_m) +
+             " curvature_1pm=" + std::to_string(c.path.curvature_1pm));
+  }
+  if (raised.test(Fault::kStandstillTimeout)) {
+    ++counters_.standstill_timeouts;
+    emit(d, EventKind::kStandstillTimeout, "standing_s=" + std::to_string(standing_s_));
   }
   last_faults_ = c.faults;
 
@@ -127,20 +147,62 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   f.set(Fault::kSpeedDisagreement, agreement_.update(dt_s, v1, v2));
   f.set(Fault::kControllerNonFinite, controller_nonfinite_);
 
-  // The networks' outputs are held at their last valid value (soft faults meanwhile).
-  if (!f.test(Fault::kSpeedNetNonFinite) && !f.test(Fault::kSpeedNetOutOfRange)) {
+  // The networks' outputs are held at their last valid value (soft faults meanwhile): a NaN,
+  // out-of-range or late output is not used.
+  if (!f.test(Fault::kSpeedNetNonFinite) && !f.test(Fault::kSpeedNetOutOfRange) &&
+      !f.test(Fault::kSpeedNetLate)) {
     last_valid_target_mps_ = in.nets.target_speed_mps;
   }
-  if (!f.test(Fault::kLateralNetNonFinite) && !f.test(Fault::kLateralNetOutOfRange)) {
+  if (!f.test(Fault::kLateralNetNonFinite) && !f.test(Fault::kLateralNetOutOfRange) &&
+      !f.test(Fault::kLateralNetLate)) {
     last_valid_curvature_1pm_ = in.nets.curvature_1pm;
   }
+  const double v = c.speed_mps;
+  c.curvature_limit_1pm = v > 0.0 ? std::min(limits_.speed.max_curvature_1pm,
+                                             limits_.speed.a_lat_command_mps2 / (v * v))
+                                  : limits_.speed.max_curvature_1pm;
+  c.curvature_1pm =
+      std::clamp(last_valid_curvature_1pm_, -c.curvature_limit_1pm, c.curvature_limit_1pm);
 
-  c.stop = check_stop_distance(c.speed_mps, in.obstacle_distance_m, limits_.stop);
+  // Swept-path guard: along the commanded curvature (the driver's, measured, while the wheel
+  // is overridden) over the distance the cap plans to stop from the speed the car drives or is
+  // asked to drive, so that the cap binds before the car gets there.
+  const PathInputCheck pin = check_path_inputs(c.t_s, in.obstacles, obstacles_required_,
+                                               in.corridor, corridor_required_, limits_.path);
+  obstacles_required_ = obstacles_required_ || pin.obstacles_usable;
+  corridor_required_ = corridor_required_ || pin.corridor_usable;
+  f |= pin.faults;
+  const bool torque = !(std::abs(in.op.steer_torque_nm) <= limits_.takeover.steer_override_torque_nm);
+  const double measured_k = in.vehicle.curvature_1pm;
+  const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : c.curvature_1pm;
+  const double scan_v = std::max(v, std::min(last_valid_target_mps_, limits_.speed.global_cap_mps));
+  c.path = predict_swept_path(predict_k, cap_stop_distance_m(scan_v, limits_.stop),
+                              pin.obstacles_usable ? &in.obstacles : nullptr,
+                              pin.corridor_usable ? &in.corridor : nullptr, limits_.path);
+  f.set(Fault::kSweptPathConflict,
+        c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
+
+  // The stop check brakes for the nearer of the obstacle in the lane and the guard's conflict.
+  const double obstacle_m = std::isnan(in.obstacle_distance_m) || in.obstacle_distance_m < 0.0
+                                ? 0.0
+                                : in.obstacle_distance_m;
+  c.stop = check_stop_distance(v, std::min(obstacle_m, c.path.conflict_s_m), limits_.stop);
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
-                              in.path_curvature_distance_m, c.stop.speed_cap_mps);
-  c.over_cap = over_cap(c.speed_mps, c.caps.effective_mps, limits_.speed);
-  c.closing_in = c.caps.binding == CapSource::kStopDistance &&
-                 c.speed_mps >= c.caps.effective_mps - limits_.stop.approach_band_mps;
+                              in.path_curvature_distance_m,
+                              stop_cap_speed_mps(obstacle_m, limits_.stop),
+                              stop_cap_speed_mps(std::min(c.path.conflict_s_m, c.path.corridor_end_m),
+                                                 limits_.stop));
+  c.over_cap = over_cap(v, c.caps.effective_mps, limits_.speed);
+  c.closing_in = (c.caps.binding == CapSource::kStopDistance ||
+                  c.caps.binding == CapSource::kSweptPath) &&
+                 v >= c.caps.effective_mps - limits_.stop.approach_band_mps;
+
+  // Liveness: standing engaged (longitudinal axis active) for longer than the bound.
+  const bool standing = (state_ == State::kEngaged ||
+                         (state_ == State::kOverriding && !in.op.gas_pressed)) &&
+                        v <= limits_.mrm.standstill_speed_mps;
+  standing_s_ = standing ? standing_s_ + dt_s : 0.0;
+  f.set(Fault::kStandstillTimeout, standing_s_ > limits_.liveness.standstill_timeout_s);
 
   const auto rows = no_entry_table(c, in.op);
   c.no_entry = std::any_of(rows.begin(), rows.end(), [](const NoEntryRow& r) { return r.holds; });
@@ -216,13 +278,12 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
   d.lateral_active = d.active && !torque;
   d.takeover_request = state_ == State::kSoftDisabling || state_ == State::kMinimalRiskStop;
 
+  d.path = c.path;
+  d.standing_engaged_s = standing_s_;
+  d.mrm_kind = mrm_kind_;
   d.target_speed_mps = std::min(last_valid_target_mps_, c.caps.effective_mps);
-  const double v = c.speed_mps;
-  d.curvature_limit_1pm = v > 0.0 ? std::min(limits_.speed.max_curvature_1pm,
-                                             limits_.speed.a_lat_command_mps2 / (v * v))
-                                  : limits_.speed.max_curvature_1pm;
-  d.target_curvature_1pm =
-      std::clamp(last_valid_curvature_1pm_, -d.curvature_limit_1pm, d.curvature_limit_1pm);
+  d.curvature_limit_1pm = c.curvature_limit_1pm;
+  d.target_curvature_1pm = c.curvature_1pm;
 
   const AccelLimits& a = limits_.accel;
   switch (state_) {
@@ -233,9 +294,14 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
     case State::kOverriding:
       d.accel = {a.accel_min_mps2, c.over_cap || c.closing_in ? 0.0 : a.accel_max_mps2};
       break;
-    case State::kSoftDisabling:
-      d.accel = {a.accel_min_mps2, 0.0};  // no positive accel while asking for a takeover
+    case State::kSoftDisabling: {
+      // No positive accel while asking for a takeover: taken away at the soft-disable jerk
+      // (a clamp straight to 0 stepped the command), at once when over / closing in on a cap.
+      const double ramp = std::clamp(last_accel_mps2_ - limits_.takeover.soft_disable_jerk_mps3 * ramp_dt_s,
+                                     0.0, a.accel_max_mps2);
+      d.accel = {a.accel_min_mps2, c.over_cap || c.closing_in ? 0.0 : ramp};
       break;
+    }
     case State::kMinimalRiskStop:
       mrm_accel_mps2_ =
           next_mrm_accel_mps2(mrm_accel_mps2_, mrm_profile(mrm_kind_, limits_.mrm), ramp_dt_s);
@@ -279,12 +345,18 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
              " required_m=" + std::to_string(c.stop.required_m));
   }
 
-  // Applied as soon as the request exceeds the cap; released only once it is 0.2 m/s under it,
-  // so a network hovering at a cap does not flip the event (and the run log) every tick.
+  // Applied as soon as the request exceeds the cap; released only once it has been 0.2 m/s
+  // under it (or the axis inactive) for cap_release_hold_s, so neither a network hovering at a
+  // cap nor a cap flickering at standstill flips the event (and the run log) every few ticks.
   constexpr double kCapEps_mps = 1e-6, kCapRelease_mps = 0.2;
-  const double hysteresis = last_cap_applied_ ? -kCapRelease_mps : kCapEps_mps;
-  const bool cap_applied =
-      d.longitudinal_active && last_valid_target_mps_ > c.caps.effective_mps + hysteresis;
+  bool cap_applied = d.longitudinal_active && last_valid_target_mps_ > c.caps.effective_mps + kCapEps_mps;
+  if (last_cap_applied_) {
+    const bool clear = !d.longitudinal_active ||
+                       last_valid_target_mps_ <= c.caps.effective_mps - kCapRelease_mps;
+    cap_clear_s_ = clear ? cap_clear_s_ + ramp_dt_s : 0.0;
+    cap_applied = !(clear && cap_clear_s_ >= limits_.speed.cap_release_hold_s);
+  }
+  if (!cap_applied) cap_clear_s_ = 0.0;
   if (cap_applied != last_cap_applied_) {
     if (cap_applied) ++counters_.speed_cap_applied;
     emit(d, cap_applied ? EventKind::kSpeedCapApplied : EventKind::kSpeedCapReleased,
@@ -295,7 +367,7 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
 
 ActuatorCommand Supervisor::gate(const SupervisorDecision& decision,
                                  const ActuatorCommand& proposed) {
-  const GateResult r = gate_command(decision, proposed, last_curvature_1pm_);
+  const GateResult r = gate_command(decision, proposed, last_curvature_1pm_, limits_.accel);
   if (r.replaced) {
     ++counters_.commands_replaced;
     pending_events_.push_back(Event{decision.t_s, EventKind::kCommandReplaced,

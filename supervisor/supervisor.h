@@ -59,6 +59,10 @@ class Supervisor {
   bool last_engage_button_ = false;
   FaultSet last_faults_;
   bool last_cap_applied_ = false;
+  double cap_clear_s_ = 0.0;       ///< time the request has been under the cap while applied
+  bool obstacles_required_ = false;  ///< latched on the first usable obstacle report
+  bool corridor_required_ = false;   ///< latched on the first usable corridor
+  double standing_s_ = 0.0;        ///< liveness: time standing engaged
   bool emergency_ = false;         ///< emergency brake latched until standstill
   bool standstill_hold_ = false;   ///< holding after an emergency stop
   double hold_distance_m_ = 0.0;   ///< obstacle distance when the hold began

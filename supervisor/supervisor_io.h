@@ -11,6 +11,9 @@
 //   heartbeat loss     -> bus.heartbeat_age_s grows
 //   speed disagreement -> second_speed_mps far from vehicle.speed_mps
 //   obstacle           -> obstacle_distance_m below the stop distance
+//   wrong steering     -> nets.curvature_1pm steering the footprint out of corridor / into
+//                         obstacles (swept-path guard); corridor / obstacles invalid or stale
+//   endless standstill -> a hold cause (obstacle, cap 0, net target 0) that never clears
 //   operator override  -> op.* fields
 //
 // SupervisorDecision is what the app wires to the controllers, the HUD and the run log; the
@@ -26,7 +29,9 @@
 #include "supervisor/camera_watchdog.h"
 #include "supervisor/events.h"
 #include "supervisor/faults.h"
+#include "supervisor/minimal_risk_profile.h"
 #include "supervisor/network_watchdog.h"
+#include "supervisor/path_guard.h"
 #include "supervisor/speed_caps.h"
 #include "supervisor/stop_distance.h"
 #include "supervisor/takeover_state_machine.h"
@@ -57,6 +62,10 @@ struct SupervisorInput {
   double path_curvature_distance_m = 0.0;      ///< ... and how far ahead it is (0: under the car)
   OperatorInput op;
   BusHealth bus;
+  /// Swept-path guard inputs (path_guard.h), vehicle frame of this tick. valid == false and
+  /// never valid before: unavailable (not checked); see PathGuardLimits::*_required.
+  PerceivedObstacles obstacles;
+  LaneCorridor corridor;
 };
 
 struct AccelInterval {
@@ -75,7 +84,10 @@ struct SupervisorDecision {
   double target_speed_mps = 0.0;     ///< network target held if invalid, then capped; finite
   double target_curvature_1pm = 0.0; ///< network curvature held if invalid, clamped; finite
   SpeedCaps caps;
-  StopDistanceCheck stop;
+  StopDistanceCheck stop;            ///< against min(obstacle_distance_m, path.conflict_s_m)
+  SweptPath path;                    ///< the swept-path guard's prediction this tick
+  double standing_engaged_s = 0.0;   ///< liveness timer: time standing engaged so far
+  MrmKind mrm_kind = MrmKind::kSoft; ///< profile of the minimal-risk stop (in MinimalRiskStop)
   AccelInterval accel;                       ///< allowed command interval ([0, 0] if inactive)
   std::optional<double> forced_accel_mps2;   ///< emergency brake or minimal-risk profile
   double curvature_limit_1pm = 0.0;          ///< allowed |curvature| command

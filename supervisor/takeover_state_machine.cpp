@@ -73,6 +73,8 @@ Trigger select_trigger(State state, const TriggerInputs& in) {
   const std::pair<bool, Trigger> rows[] = {
       {in.brake, Trigger::kBrake},
       {in.cancel, Trigger::kCancel},
+      // Gas answers a takeover request even while the fault that raised it is still active.
+      {(state == State::kSoftDisabling || state == State::kMinimalRiskStop) && in.gas, Trigger::kGas},
       {state == State::kMinimalRiskStop && in.standstill, Trigger::kStandstill},
       {state == State::kSoftDisabling && in.timer_expired, Trigger::kTimerExpired},
       {in.critical_fault, Trigger::kCriticalFault},

@@ -10,7 +10,8 @@
 //   - a soft fault starts SoftDisabling (takeover request); its tick countdown ends in
 //     MinimalRiskStop; a critical fault goes to MinimalRiskStop at once;
 //   - gas or steer torque in Engaged is an override; gas during a takeover request or a
-//     minimal-risk stop is the operator taking over (Disengaged);
+//     minimal-risk stop is the operator taking over (Disengaged), ranked right after brake and
+//     cancel there, so it wins over the still-active fault that raised the request;
 //   - a minimal-risk stop ends Disengaged at standstill.
 #pragma once
 
@@ -30,7 +31,8 @@ enum class State : std::uint8_t {
 inline constexpr std::array kAllStates = {State::kDisengaged, State::kEngaged, State::kOverriding,
                                           State::kSoftDisabling, State::kMinimalRiskStop};
 
-/// In descending priority: select_trigger returns the first one present.
+/// In descending priority: select_trigger returns the first one present (except gas, which
+/// ranks right after cancel in SoftDisabling and MinimalRiskStop).
 enum class Trigger : std::uint8_t {
   kBrake,             ///< brake pedal pressed
   kCancel,            ///< cancel button

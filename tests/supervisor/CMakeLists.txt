@@ -10,6 +10,7 @@ sp_add_test(supervisor_unit_tests
     limits_test.cpp
     minimal_risk_profile_test.cpp
     network_watchdog_test.cpp
+    path_guard_test.cpp
     speed_agreement_test.cpp
     speed_caps_test.cpp
     stop_distance_test.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace sp::sup {
 namespace {
@@ -14,6 +15,17 @@ TEST(SupBusWatchdog, TimeoutsAndHeartbeat) {
   EXPECT_TRUE(w.update(0.01, BusHealth{0.06, 0.05, 0, 0}).test(Fault::kVehicleMsgTimeout));
   EXPECT_TRUE(w.update(0.01, BusHealth{std::nan(""), 0.0, 0, 0}).test(Fault::kVehicleMsgTimeout));
   EXPECT_TRUE(w.update(0.01, BusHealth{0.0, 0.21, 0, 0}).test(Fault::kHeartbeatLost));
+}
+
+// Regression (review): a future-stamped message (negative age) counted as fresh.
+TEST(SupBusWatchdog, FutureStampedMessagesAreTimeoutsNotFresh) {
+  const BusWatchdogLimits l;  // future tolerance 5 ms
+  BusWatchdog w(l);
+  EXPECT_TRUE(w.update(0.01, BusHealth{-0.5, 0.0, 0, 0}).test(Fault::kVehicleMsgTimeout));
+  EXPECT_TRUE(w.update(0.01, BusHealth{0.0, -0.01, 0, 0}).test(Fault::kHeartbeatLost));
+  EXPECT_TRUE(w.update(0.01, BusHealth{-std::numeric_limits<double>::infinity(), 0.0, 0, 0})
+                  .test(Fault::kVehicleMsgTimeout));
+  EXPECT_FALSE(w.update(0.01, BusHealth{-0.004, -0.004, 0, 0}).any()) << "inside the tolerance";
 }
 
 TEST(SupBusWatchdog, IsolatedErrorsLeakAwayBurstsAreFaults) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "support/harness.h"
 
@@ -86,6 +88,39 @@ TEST(SupCameraWatchdog, FutureOrBackwardStampsAreInvalidAndDoNotRefresh) {
   EXPECT_TRUE(w.update(1.25, back).test(Fault::kCameraStale));
   w.reset();
   EXPECT_TRUE(w.update(0.0, FrameMeta{}).test(Fault::kCameraStale));
+}
+
+TEST(SupCameraWatchdog, SequenceZeroAfterFramesIsNoNewFrameAndTurnsStale) {
+  CameraWatchdog w(CameraWatchdogLimits{});
+  ASSERT_FALSE(run(w, 0, 100, [](int k) { return camera_frame(k); }).any());
+  // The camera layer reports "no frame" (sequence 0): nothing resets, nothing refreshes.
+  const FaultSet soon = run(w, 100, 10, [](int) { return FrameMeta{}; });
+  EXPECT_FALSE(soon.any()) << "the last frame (stamp 0.95 s) is 0.15 s old";
+  const FaultSet later = run(w, 110, 20, [](int) { return FrameMeta{}; });
+  EXPECT_TRUE(later.test(Fault::kCameraStale));
+  EXPECT_FALSE(later.test(Fault::kCameraStampInvalid));
+  EXPECT_FALSE(run(w, 130, 40, [](int k) { return camera_frame(k); }).test(Fault::kCameraStale))
+      << "frames again: fresh";
+}
+
+TEST(SupCameraWatchdog, SequenceWrapAroundIsAcceptedAStepBackIsNot) {
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  CameraWatchdog w(CameraWatchdogLimits{});
+  // Frames max - 3 ... max, then 1, 2, ... (0 is reserved for "no frame").
+  FaultSet f;
+  for (int k = 0; k < 100; ++k) {
+    FrameMeta fm = camera_frame(k);
+    const auto n = static_cast<std::uint64_t>(k / test::kCameraPeriodTicks);
+    fm.sequence = n < 4 ? max - 3 + n : n - 3;
+    f |= w.update(k * kTick_s, fm);
+  }
+  EXPECT_FALSE(f.any()) << "wrap-around: " << f.names();
+
+  CameraWatchdog back(CameraWatchdogLimits{});
+  run(back, 0, 50, [](int k) { return camera_frame(k); });  // sequences 1..10
+  FrameMeta step_back = camera_frame(50);
+  step_back.sequence = 3;
+  EXPECT_TRUE(back.update(50 * kTick_s, step_back).test(Fault::kCameraStampInvalid));
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ void corrupt(const Sequence& s, int k, ActuatorCommand& cmd) {
 
 SupervisorLimits limits_for(const Sequence& s) {
   SupervisorLimits l;
-  if (s.short_takeover) l.takeover.takeover_request_ticks = 40;  // reach the MRM within 4 s
+  if (s.short_takeover) l.takeover.takeover_request_ticks = 80;  // reach the MRM within 4 s (>= the 0.8 s ramp)
   return l;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -131,8 +132,13 @@ TEST(SupSupervisor, CapsLimitTheTargetAndForbidPositiveAccelAboveThem) {
   EXPECT_EQ(d.accel.max_mps2, 2.0) << "5 m/s is under the preview cap";
 
 
-  d = sup.step(healthy_input(k++, 5.0));
-  EXPECT_TRUE(has_event(d, EventKind::kSpeedCapReleased));
+  // Released once the request has stayed under the cap for cap_release_hold_s (0.5 s).
+  int released_after = 0;
+  for (; released_after < 100; ++released_after) {
+    d = sup.step(healthy_input(k++, 5.0));
+    if (has_event(d, EventKind::kSpeedCapReleased)) break;
+  }
+  EXPECT_EQ(released_after + 1, 50);
   EXPECT_EQ(d.accel.max_mps2, 2.0);
 }
 
@@ -228,6 +234,7 @@ TEST(SupSupervisor, CriticalFaultStopsAtOnceAndUpgradesASoftStop) {
 
   SupervisorLimits quick;
   quick.takeover.takeover_request_ticks = 2;
+  quick.takeover.soft_disable_jerk_mps3 = 100.0;  // validate(): the ramp fits the countdown
   Supervisor soft(quick);
   k = engage(soft, 5.0);
   in = healthy_input(k++, 5.0);
@@ -339,6 +346,240 @@ TEST(SupSupervisor, EventKindNamesAreDistinct) {
   }
   EXPECT_EQ(names.size(), static_cast<std::size_t>(EventKind::kLast) + 1);
   EXPECT_EQ(event_kind_name(static_cast<EventKind>(200)), "unknown");
+}
+
+// --- liveness --------------------------------------------------------------------------------
+
+// The cone that never moves: the car stops short of it (stop cap, then standing) and, before the
+// liveness bound, stood engaged forever. Now the bound ends in a takeover request.
+TEST(SupSupervisor, StandingEngagedBeyondTheLivenessBoundRequestsTakeover) {
+  Supervisor sup;
+  test::Plant plant;
+  plant.speed_mps = 6.0;
+  const int k0 = engage(sup, 6.0);
+  test::Injector cone;
+  cone.inputs = [&](int, SupervisorInput& in) { in.obstacle_distance_m = 30.0 - plant.distance_m; };
+  const double bound_s = sup.limits().liveness.standstill_timeout_s;
+  const auto trace = test::run_loop(sup, plant, k0, static_cast<int>((bound_s + 15.0) / 0.01), cone);
+  int first_standing = -1, request = -1;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    if (first_standing < 0 && trace[i].true_speed_mps <= 0.1) first_standing = static_cast<int>(i);
+    if (request < 0 && trace[i].d.takeover_request) request = static_cast<int>(i);
+  }
+  ASSERT_GE(first_standing, 0);
+  ASSERT_GE(request, 0) << "stood engaged forever";
+  const double waited_s = (request - first_standing) * 0.01;
+  EXPECT_GE(waited_s, bound_s - 0.011);  // the standing tick itself counts
+  EXPECT_LT(waited_s, bound_s + 0.05);
+  const SupervisorDecision& d = trace[static_cast<std::size_t>(request)].d;
+  EXPECT_TRUE(d.faults.test(Fault::kStandstillTimeout));
+  EXPECT_TRUE(has_event(d, EventKind::kStandstillTimeout));
+  EXPECT_EQ(sup.counters().standstill_timeouts, 1u);
+  EXPECT_LT(plant.distance_m, 30.0 - sup.limits().stop.margin_m + 0.3) << "stopped short of the cone";
+  EXPECT_EQ(trace.back().d.state, State::kDisengaged) << "countdown, then the stop ends at standstill";
+}
+
+// The longest legitimate wait of the simulator's scenarios (barrier: 2 s closing + 10 s closed
+// + 2 s opening) stays engaged and drives on.
+TEST(SupSupervisor, ABarrierWaitShorterThanTheBoundStaysEngaged) {
+  Supervisor sup;
+  test::Plant plant;
+  plant.speed_mps = 6.0;
+  const int k0 = engage(sup, 6.0);
+  int standing_since = -1;
+  test::Injector barrier;
+  barrier.inputs = [&](int k, SupervisorInput& in) {
+    if (standing_since < 0 && plant.speed_mps <= 0.1) standing_since = k;
+    const bool open = standing_since >= 0 && k - standing_since > 1400;  // 14 s
+    in.obstacle_distance_m = open ? kNoObstacle_m : 30.0 - plant.distance_m;
+  };
+  const auto trace = test::run_loop(sup, plant, k0, 2500, barrier);
+  ASSERT_GE(standing_since, 0);
+  for (const auto& r : trace) EXPECT_FALSE(r.d.faults.test(Fault::kStandstillTimeout));
+  EXPECT_EQ(trace.back().d.state, State::kEngaged);
+  EXPECT_GT(plant.speed_mps, 3.0) << "drove on";
+  EXPECT_GT(trace[static_cast<std::size_t>(standing_since - k0 + 1000)].d.standing_engaged_s, 9.9);
+}
+
+// --- defects found in review -------------------------------------------------------------------
+
+// Regression: gas while the fault that raised the takeover request was still active did not
+// take over (select_trigger ranked the fault first).
+TEST(SupSupervisor, GasTakesOverWhileTheFaultIsStillActive) {
+  Supervisor sup;
+  int k = engage(sup, 5.0);
+  SupervisorInput in = healthy_input(k++, 5.0);
+  in.nets.speed_stamp_s = -1.0;  // stays late
+  ASSERT_EQ(sup.step(in).state, State::kSoftDisabling);
+  in = healthy_input(k++, 5.0);
+  in.nets.speed_stamp_s = -1.0;
+  in.op.gas_pressed = true;
+  SupervisorDecision d = sup.step(in);
+  EXPECT_EQ(d.state, State::kDisengaged);
+  EXPECT_TRUE(has_event(d, EventKind::kOperatorTakeover, "gas"));
+
+  Supervisor crit;  // critical fault, minimal-risk stop, gas
+  k = engage(crit, 5.0);
+  in = healthy_input(k++, 5.0);
+  in.bus.heartbeat_age_s = 1.0;
+  ASSERT_EQ(crit.step(in).state, State::kMinimalRiskStop);
+  in.t_s += 0.01;
+  in.op.gas_pressed = true;
+  EXPECT_EQ(crit.step(in).state, State::kDisengaged);
+  EXPECT_EQ(crit.counters().operator_takeovers, 1u);
+}
+
+// Regression: late network outputs were used (only NaN / out-of-range ones were held).
+TEST(SupSupervisor, LateNetworkOutputsAreHeldAtTheLastValidValue) {
+  Supervisor sup;
+  int k = engage(sup, 5.0);  // target 8 m/s, curvature 0.01
+  SupervisorInput in = healthy_input(k++, 5.0, 3.0);
+  in.nets.curvature_1pm = -0.05;
+  in.nets.speed_stamp_s -= 1.0;
+  in.nets.curvature_stamp_s -= 1.0;
+  const SupervisorDecision d = sup.step(in);
+  EXPECT_TRUE(d.faults.test(Fault::kSpeedNetLate) && d.faults.test(Fault::kLateralNetLate));
+  EXPECT_DOUBLE_EQ(d.target_speed_mps, 8.0) << "held, not the late 3 m/s";
+  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, 0.01) << "held, not the late -0.05";
+}
+
+// Regression: entering SoftDisabling clamped the command from +accel to 0 in one tick (soft stops
+// measured 6.0-6.7 m/s^3 against the 2.5 m/s^3 profile). Now positive accel is taken away at the
+// soft-disable jerk and the soft minimal-risk stop ramps from there: closed loop, every gated
+// step of the stop is within 2.5 m/s^3.
+TEST(SupSupervisor, SoftStopFromAcceleratingStaysWithinTheSoftJerk) {
+  Supervisor sup;
+  test::Plant plant;
+  plant.speed_mps = 3.0;
+  const int k0 = engage(sup, 3.0);
+  test::Injector stall;  // camera stall 1 s in, while accelerating toward 8 m/s
+  stall.inputs = [&](int k, SupervisorInput& in) {
+    if (k >= k0 + 100) in.frame = test::camera_frame(k0 + 100);
+  };
+  const auto trace = test::run_loop(sup, plant, k0, 1500, stall);
+  const SupervisorLimits& l = sup.limits();
+  double worst = 0.0;
+  bool saw_positive = false, saw_mrm = false;
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    const auto& r = trace[i];
+    const bool stopping = r.d.state == State::kSoftDisabling || r.d.state == State::kMinimalRiskStop;
+    if (!stopping || !r.d.longitudinal_active) continue;
+    saw_positive = saw_positive || trace[i - 1].cmd.accel_mps2 > 1.0;
+    saw_mrm = saw_mrm || r.d.state == State::kMinimalRiskStop;
+    if (r.d.state == State::kMinimalRiskStop || r.cmd.accel_mps2 == r.d.accel.max_mps2) {
+      worst = std::max(worst, std::abs(r.cmd.accel_mps2 - trace[i - 1].cmd.accel_mps2));
+    }
+  }
+  EXPECT_TRUE(saw_positive && saw_mrm);
+  EXPECT_LE(worst, l.mrm.soft_jerk_mps3 * 0.01 + 1e-9) << "max step " << worst / 0.01 << " m/s^3";
+  EXPECT_EQ(trace.back().d.state, State::kDisengaged);
+}
+
+// Regression: the cap events flapped (applied / released every 50-100 ms) at standstill when the
+// obstacle distance dropped out for a few ticks.
+TEST(SupSupervisor, CapEventsDoNotFlapWhenTheCapFlickers) {
+  Supervisor sup;
+  int k = engage(sup, 0.0);
+  int applied = 0, released = 0;
+  for (int i = 0; i < 300; ++i) {
+    SupervisorInput in = healthy_input(k++, 0.0);
+    in.obstacle_distance_m = (i / 5) % 2 == 0 ? 3.0 : kNoObstacle_m;  // 50 ms on, 50 ms off
+    const SupervisorDecision d = sup.step(in);
+    applied += has_event(d, EventKind::kSpeedCapApplied);
+    released += has_event(d, EventKind::kSpeedCapReleased);
+  }
+  EXPECT_EQ(applied, 1);
+  EXPECT_EQ(released, 0);
+  for (int i = 0; i < 60; ++i) released += has_event(sup.step(healthy_input(k++, 0.0)), EventKind::kSpeedCapReleased);
+  EXPECT_EQ(released, 1) << "released once the cap has stayed clear for cap_release_hold_s";
+  EXPECT_EQ(sup.counters().speed_cap_applied, 1u);
+}
+
+// --- inputs that had no test ---------------------------------------------------------------------
+
+TEST(SupSupervisor, NegativeOrInfiniteSpeedIsAVehicleStateFault) {
+  for (const double bad : {-0.5, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    Supervisor sup;
+    int k = engage(sup, 5.0);
+    SupervisorInput in = healthy_input(k++, 5.0);
+    in.vehicle.speed_mps = bad;
+    in.second_speed_mps = 5.0;
+    const SupervisorDecision d = sup.step(in);
+    EXPECT_TRUE(d.faults.test(Fault::kVehicleStateInvalid)) << bad;
+    EXPECT_EQ(d.state, State::kMinimalRiskStop) << bad;
+    EXPECT_TRUE(std::isfinite(d.target_speed_mps) && std::isfinite(d.curvature_limit_1pm)) << bad;
+    in.second_speed_mps = bad;  // neither source valid: the speed used is the ceiling
+    in.t_s += 0.01;
+    EXPECT_FALSE(sup.step(in).caps.effective_mps > kAbsoluteSpeedCeiling_mps) << bad;
+  }
+}
+
+TEST(SupSupervisor, NaNTimeNaNDtTooLargeDtAndRepeatedTimeAreTimeFaults) {
+  const double max_dt = TakeoverLimits{}.max_dt_s;
+  struct Case {
+    const char* what;
+    double t_offset_s;
+    double dt_s;
+  };
+  const Case cases[] = {
+      {"NaN t_s", std::nan(""), 0.01},
+      {"NaN dt", 0.0, std::nan("")},
+      {"dt just above max", 0.0, max_dt + 1e-9},
+      {"repeated t_s", -0.01, 0.01},
+      {"infinite t_s", std::numeric_limits<double>::infinity(), 0.01},
+  };
+  for (const Case& c : cases) {
+    Supervisor sup;
+    int k = engage(sup, 5.0);
+    SupervisorInput in = healthy_input(k, 5.0);
+    in.t_s += c.t_offset_s;
+    in.dt_s = c.dt_s;
+    const SupervisorDecision d = sup.step(in);
+    EXPECT_TRUE(d.faults.test(Fault::kTimeInvalid)) << c.what;
+    EXPECT_EQ(d.state, State::kMinimalRiskStop) << c.what;
+    EXPECT_TRUE(std::isfinite(d.t_s)) << c.what;
+  }
+  Supervisor ok;  // dt exactly at the maximum is fine
+  int k = engage(ok, 5.0);
+  SupervisorInput in = healthy_input(k, 5.0);
+  in.dt_s = max_dt;
+  EXPECT_FALSE(ok.step(in).faults.test(Fault::kTimeInvalid));
+}
+
+TEST(SupSupervisor, OperatorInputsDuringSoftDisablingAndMinimalRiskStop) {
+  struct Case {
+    const char* what;
+    void (*press)(OperatorInput&);
+    State from_soft, from_mrm;
+    bool lateral;
+  };
+  const Case cases[] = {
+      {"brake", [](OperatorInput& op) { op.brake_pressed = true; }, State::kDisengaged, State::kDisengaged, false},
+      {"cancel", [](OperatorInput& op) { op.cancel = true; }, State::kDisengaged, State::kDisengaged, false},
+      {"gas", [](OperatorInput& op) { op.gas_pressed = true; }, State::kDisengaged, State::kDisengaged, false},
+      {"steer torque", [](OperatorInput& op) { op.steer_torque_nm = -3.0; }, State::kSoftDisabling,
+       State::kMinimalRiskStop, false},
+  };
+  for (const Case& c : cases) {
+    for (const bool critical : {false, true}) {
+      Supervisor sup;
+      int k = engage(sup, 5.0);
+      SupervisorInput in = healthy_input(k++, 5.0);
+      if (critical) in.bus.heartbeat_age_s = 1.0; else in.nets.speed_stamp_s = -1.0;
+      ASSERT_EQ(sup.step(in).state, critical ? State::kMinimalRiskStop : State::kSoftDisabling);
+      in.t_s += 0.01;
+      c.press(in.op);
+      const SupervisorDecision d = sup.step(in);
+      EXPECT_EQ(d.state, critical ? c.from_mrm : c.from_soft) << c.what << (critical ? " in MRM" : " in SD");
+      EXPECT_EQ(d.lateral_active, c.lateral) << c.what;
+      if (d.state != State::kDisengaged) {
+        EXPECT_TRUE(d.longitudinal_active && d.takeover_request) << c.what << ": still braking";
+        EXPECT_EQ(sup.gate(d, {0.0, 0.2}).curvature_1pm, 0.0) << "the driver steers";
+      } else {
+        EXPECT_EQ(sup.counters().operator_takeovers, 1u) << c.what;
+      }
+    }
+  }
 }
 
 }  // namespace

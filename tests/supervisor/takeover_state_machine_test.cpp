@@ -69,8 +69,12 @@ TEST(SupTakeoverStateMachine, SelectTriggerFollowsPriority) {
   all.brake = false;
   EXPECT_EQ(select_trigger(E, all), Trigger::kCancel);
   all.cancel = false;
+  EXPECT_EQ(select_trigger(M, all), Trigger::kGas) << "gas answers the takeover request";
+  EXPECT_EQ(select_trigger(S, all), Trigger::kGas) << "gas answers the takeover request";
+  all.gas = false;
   EXPECT_EQ(select_trigger(M, all), Trigger::kStandstill);
   EXPECT_EQ(select_trigger(S, all), Trigger::kTimerExpired);
+  all.gas = true;
   EXPECT_EQ(select_trigger(E, all), Trigger::kCriticalFault) << "standstill/timer need their state";
   all.critical_fault = false;
   EXPECT_EQ(select_trigger(E, all), Trigger::kSoftFault);
@@ -98,6 +102,22 @@ TEST(SupTakeoverStateMachine, NamesAreDistinct) {
 
 TEST(SupTakeoverStateMachine, ActiveMeansNotDisengaged) {
   for (State s : kAllStates) EXPECT_EQ(is_active(s), s != D);
+}
+
+// Regression (review): select_trigger ranked the faults above gas, so gas while the fault that
+// raised the takeover request was still active did not take over (docs: any pedal does).
+TEST(SupTakeoverStateMachine, GasTakesOverWhileTheFaultIsStillActive) {
+  TriggerInputs in;
+  in.gas = true;
+  in.soft_fault = true;
+  EXPECT_EQ(transition(S, select_trigger(S, in)), D);
+  in.critical_fault = true;
+  EXPECT_EQ(transition(S, select_trigger(S, in)), D);
+  EXPECT_EQ(transition(M, select_trigger(M, in)), D);
+  in.soft_fault = false;
+  EXPECT_EQ(transition(M, select_trigger(M, in)), D);
+  // In Engaged a fault still wins over gas: the takeover request is raised first.
+  EXPECT_EQ(transition(E, select_trigger(E, in)), M);
 }
 
 }  // namespace

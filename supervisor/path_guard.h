@@ -1,0 +1,110 @@
+// Swept-path and corridor guard: the check that catches a wrong steering network. It predicts
+// the car's footprint forward along the commanded curvature and finds the first arc length at
+// which the footprint touches a perceived obstacle or leaves the drivable corridor (lane plus
+// margin), so that the supervisor can stop short of it (speed cap, emergency brake inside the
+// stop distance) and raise a takeover request.
+//
+// Frame: the vehicle frame of this tick: x forward, y left, origin at the VehicleState
+// reference point, heading +x. Inputs are typed, fixed capacity and carry a validity flag and
+// a stamp on the supervisor's clock, like every other input; nothing here allocates.
+//
+// Contract:
+//   - check_path_inputs() is the input watchdog, as a table of rules per input: an input with
+//     valid == false is "unavailable" (not checked, no fault) unless it is required (then a
+//     fault); an input with valid == true that is stale, future-stamped or malformed is a fault
+//     and is not used. The Supervisor makes an input required from its first valid message on,
+//     or from the start with PathGuardLimits::{obstacles,corridor}_required.
+//   - predict_swept_path() is pure geometry. The prediction is the constant-curvature arc
+//     x(s) = sin(k s)/k, y(s) = (1 - cos(k s))/k, heading k s, sampled every sample_step_m from
+//     s = 0 to horizon_m (the last sample at horizon_m). At each sample the footprint (a
+//     rectangle length x width whose centre is centre_ahead_of_ref_m ahead of the reference
+//     point) is tested against each obstacle (touch: rectangle-to-centre distance <= radius +
+//     obstacle_clearance_m) and against the corridor (exit: a corner farther than half_width_m
+//     from the centreline polyline). The first sample with a conflict is reported; s = 0 means
+//     the car is in conflict now.
+//   - Corridor distance: each corner is measured against the polyline segments within reach
+//     of the reference sample's nearest segment (tracked forward along the polyline), not
+//     against the whole polyline, so a hairpin's other leg never counts as "inside". The first
+//     segment extends backwards and the last forwards as lines; once a corner projects beyond
+//     the last point the known corridor ends there (corridor_end_m): the supervisor caps the
+//     speed to stop within it, but that is no conflict and no fault.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "supervisor/faults.h"
+#include "supervisor/limits.h"
+
+namespace sp::sup {
+
+inline constexpr int kMaxObstacles = 32;
+inline constexpr int kMaxCorridorPoints = 64;
+
+struct Point2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+struct ObstacleReport {
+  double x_m = 0.0;       ///< centre, vehicle frame
+  double y_m = 0.0;
+  double radius_m = 0.0;  ///< bounding circle, >= 0
+};
+
+/// What perception reports this tick (the simulator: the world's cones, triangles, barriers).
+struct PerceivedObstacles {
+  bool valid = false;   ///< false: no report (unavailable unless required)
+  double stamp_s = 0.0; ///< measurement time, same clock as SupervisorInput::t_s
+  int count = 0;        ///< items[0, count) are used; 0 = a valid "nothing seen"
+  std::array<ObstacleReport, kMaxObstacles> items{};
+};
+
+/// The drivable corridor from the map and localization.
+struct LaneCorridor {
+  bool valid = false;          ///< false: no corridor (unavailable unless required)
+  double stamp_s = 0.0;        ///< localization time, same clock as SupervisorInput::t_s
+  double half_width_m = 0.0;   ///< drivable half width about the centreline (lane / 2 + margin)
+  int count = 0;               ///< centreline[0, count) are used, >= 2
+  /// Lane centre in the vehicle frame, from just behind the car to the horizon, in driving
+  /// order, consecutive points (0, max_point_spacing_m] apart (<= 1 m).
+  std::array<Point2, kMaxCorridorPoints> centreline{};
+};
+
+/// Which inputs the guard may use this tick, and the faults of the input watchdog.
+struct PathInputCheck {
+  bool obstacles_usable = false;
+  bool corridor_usable = false;
+  FaultSet faults;  ///< kObstaclesInputInvalid, kCorridorInputInvalid
+};
+
+[[nodiscard]] PathInputCheck check_path_inputs(double t_s, const PerceivedObstacles& obstacles,
+                                               bool obstacles_required,
+                                               const LaneCorridor& corridor,
+                                               bool corridor_required,
+                                               const PathGuardLimits& limits);
+
+enum class PathConflictKind : std::uint8_t { kNone, kObstacle, kCorridorExit };
+
+[[nodiscard]] const char* path_conflict_name(PathConflictKind k);
+
+struct SweptPath {
+  double curvature_1pm = 0.0;   ///< the curvature predicted along
+  double horizon_m = 0.0;       ///< arc length scanned
+  PathConflictKind conflict = PathConflictKind::kNone;
+  double conflict_s_m = std::numeric_limits<double>::infinity();  ///< first conflict (+inf: none)
+  int obstacle_index = -1;      ///< the obstacle touched (kObstacle)
+  double corridor_end_m = std::numeric_limits<double>::infinity();  ///< known corridor ends (+inf: beyond the horizon)
+  bool obstacles_checked = false;
+  bool corridor_checked = false;
+};
+
+/// nullptr for an input the guard may not use. A non-finite curvature or horizon checks s = 0
+/// only (the car as it stands).
+[[nodiscard]] SweptPath predict_swept_path(double curvature_1pm, double horizon_m,
+                                           const PerceivedObstacles* obstacles,
+                                           const LaneCorridor* corridor,
+                                           const PathGuardLimits& limits);
+
+}  // namespace sp::sup

@@ -1,0 +1,379 @@
+// Swept-path and corridor guard: geometry with hand-built lanes and cones, the input watchdog,
+// and its wiring in the Supervisor (cap, emergency brake, takeover request, event).
+#include "supervisor/path_guard.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "support/harness.h"
+#include "supervisor/supervisor.h"
+
+namespace sp::sup {
+namespace {
+
+using test::healthy_input;
+
+const PathGuardLimits kLimits{};  // 4.3 x 1.8 m footprint centred on the reference point
+
+/// Straight lane along +x, from x = x0 in 1 m steps (64 points: x0 .. x0 + 63).
+LaneCorridor straight_corridor(double half_width_m, double x0_m = -3.0, int count = 64,
+                               double y_m = 0.0, double t_s = 0.0) {
+  LaneCorridor c;
+  c.valid = true;
+  c.stamp_s = t_s;
+  c.half_width_m = half_width_m;
+  c.count = count;
+  for (int i = 0; i < count; ++i) c.centreline[static_cast<std::size_t>(i)] = {x0_m + i, y_m};
+  return c;
+}
+
+/// Lane turning left on a circle of radius r tangent to +x at the origin, from s = -3 m to
+/// s = 24.9 m (half a turn of the track's 8 m hairpin), 0.9 m apart.
+LaneCorridor arc_corridor(double radius_m, double half_width_m) {
+  LaneCorridor c;
+  c.valid = true;
+  c.half_width_m = half_width_m;
+  c.count = 32;
+  for (int i = 0; i < c.count; ++i) {
+    const double th = (-3.0 + 0.9 * i) / radius_m;
+    c.centreline[static_cast<std::size_t>(i)] = {radius_m * std::sin(th), radius_m * (1.0 - std::cos(th))};
+  }
+  return c;
+}
+
+Point2 on_arc(double k, double s) { return {std::sin(k * s) / k, (1.0 - std::cos(k * s)) / k}; }
+
+PerceivedObstacles cones(std::initializer_list<ObstacleReport> items, double t_s = 0.0) {
+  PerceivedObstacles o;
+  o.valid = true;
+  o.stamp_s = t_s;
+  for (const ObstacleReport& r : items) o.items[static_cast<std::size_t>(o.count++)] = r;
+  return o;
+}
+
+// --- geometry -------------------------------------------------------------------------------
+
+TEST(SupPathGuard, StraightLaneWithDriftingCurvatureLeavesTheCorridorAtThePredictedArcLength) {
+  const LaneCorridor lane = straight_corridor(2.0);
+  const double k = 0.02;  // a slow drift to the left
+  // Independent reference: the front-left corner's lateral offset along the arc, finely.
+  double s_exit = 0.0;
+  for (double s = 0.0; s < 40.0; s += 1e-3) {
+    const double th = k * s;
+    const Point2 p = on_arc(k, s);
+    const double y_front_left = p.y_m + std::sin(th) * 2.15 + std::cos(th) * 0.9;
+    if (y_front_left > 2.0) {
+      s_exit = s;
+      break;
+    }
+  }
+  ASSERT_NEAR(s_exit, 8.6, 0.1) << "about k s^2/2 + k s L/2 + W/2 = 2.0";
+  const SweptPath p = predict_swept_path(k, 30.0, nullptr, &lane, kLimits);
+  EXPECT_EQ(p.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_GE(p.conflict_s_m, s_exit);
+  EXPECT_LT(p.conflict_s_m, s_exit + kLimits.sample_step_m);
+  EXPECT_TRUE(p.corridor_checked);
+  EXPECT_FALSE(p.obstacles_checked);
+
+  // The same drift to the right leaves on the right at the same arc length.
+  const SweptPath right = predict_swept_path(-k, 30.0, nullptr, &lane, kLimits);
+  EXPECT_EQ(right.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_DOUBLE_EQ(right.conflict_s_m, p.conflict_s_m);
+
+  // Beyond the horizon: nothing reported; straight ahead: nothing either.
+  EXPECT_EQ(predict_swept_path(k, 8.0, nullptr, &lane, kLimits).conflict, PathConflictKind::kNone);
+  EXPECT_EQ(predict_swept_path(0.0, 50.0, nullptr, &lane, kLimits).conflict, PathConflictKind::kNone);
+}
+
+TEST(SupPathGuard, CarAlreadyOutsideTheCorridorConflictsNow) {
+  const LaneCorridor lane = straight_corridor(2.0, -3.0, 64, /*y_m=*/1.5);  // car 1.5 m right of centre
+  const SweptPath p = predict_swept_path(0.0, 20.0, nullptr, &lane, kLimits);
+  EXPECT_EQ(p.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_EQ(p.conflict_s_m, 0.0);
+}
+
+TEST(SupPathGuard, FollowingAHairpinStaysInsideGoingStraightLeavesIt) {
+  const LaneCorridor hairpin = arc_corridor(8.0, 2.0);  // the track's 16 m hairpin
+  const SweptPath follow = predict_swept_path(1.0 / 8.0, 40.0, nullptr, &hairpin, kLimits);
+  EXPECT_EQ(follow.conflict, PathConflictKind::kNone) << "corner offset ~1.2 m < 2.0 m";
+  const SweptPath straight = predict_swept_path(0.0, 40.0, nullptr, &hairpin, kLimits);
+  EXPECT_EQ(straight.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_GT(straight.conflict_s_m, 2.0);
+  EXPECT_LT(straight.conflict_s_m, 3.5) << "the front-right corner is 2 m off at s ~ 2.8 m";
+  // Turning the wrong way leaves it on the right, sooner.
+  const SweptPath wrong_way = predict_swept_path(-1.0 / 8.0, 40.0, nullptr, &hairpin, kLimits);
+  EXPECT_EQ(wrong_way.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_LT(wrong_way.conflict_s_m, straight.conflict_s_m);
+  EXPECT_NEAR(follow.corridor_end_m, 24.9 - 2.15, 0.5) << "the half turn ends within the horizon";
+}
+
+TEST(SupPathGuard, ConeOnTheArcIsTouchedConeBesideItIsNot) {
+  const double k = 0.05;
+  const Point2 c = on_arc(k, 12.0);
+  const PerceivedObstacles on_path = cones({{c.x_m, c.y_m, 0.2}});
+  const SweptPath hit = predict_swept_path(k, 30.0, &on_path, nullptr, kLimits);
+  EXPECT_EQ(hit.conflict, PathConflictKind::kObstacle);
+  EXPECT_EQ(hit.obstacle_index, 0);
+  // The front bumper (2.15 m ahead) reaches radius + clearance (0.4 m) before the cone.
+  EXPECT_NEAR(hit.conflict_s_m, 12.0 - 2.15 - 0.4, 0.3);
+
+  // Beside the arc: 1.6 m from the arc's centre line, outside 0.9 m + 0.2 m + 0.2 m clearance.
+  const double th = k * 12.0;
+  const Point2 beside{c.x_m + std::sin(th) * 1.6, c.y_m - std::cos(th) * 1.6};
+  const PerceivedObstacles clear = cones({{beside.x_m, beside.y_m, 0.2}});
+  EXPECT_EQ(predict_swept_path(k, 30.0, &clear, nullptr, kLimits).conflict, PathConflictKind::kNone);
+  // Not vacuous: 1.2 m beside it is inside the clearance band and is touched.
+  const Point2 close{c.x_m + std::sin(th) * 1.2, c.y_m - std::cos(th) * 1.2};
+  const PerceivedObstacles grazing = cones({{beside.x_m, beside.y_m, 0.2}, {close.x_m, close.y_m, 0.2}});
+  const SweptPath graze = predict_swept_path(k, 30.0, &grazing, nullptr, kLimits);
+  EXPECT_EQ(graze.conflict, PathConflictKind::kObstacle);
+  EXPECT_EQ(graze.obstacle_index, 1);
+  // A cone on the straight line ahead, but the car turns away from it: not on the arc.
+  const PerceivedObstacles ahead = cones({{20.0, 0.0, 0.2}});
+  EXPECT_EQ(predict_swept_path(0.15, 30.0, &ahead, nullptr, kLimits).conflict, PathConflictKind::kNone);
+  EXPECT_EQ(predict_swept_path(0.0, 30.0, &ahead, nullptr, kLimits).conflict, PathConflictKind::kObstacle);
+}
+
+TEST(SupPathGuard, TheKnownCorridorEndingBeforeTheHorizonIsReportedNotAConflict) {
+  const LaneCorridor short_lane = straight_corridor(2.0, -3.0, 14);  // to x = 10 m
+  const SweptPath p = predict_swept_path(0.0, 30.0, nullptr, &short_lane, kLimits);
+  EXPECT_EQ(p.conflict, PathConflictKind::kNone);
+  EXPECT_NEAR(p.corridor_end_m, 10.0 - 2.15, kLimits.sample_step_m) << "the front corners pass the end";
+  // Obstacles are still checked beyond the corridor's end.
+  const PerceivedObstacles far = cones({{20.0, 0.0, 0.2}});
+  EXPECT_EQ(predict_swept_path(0.0, 30.0, &far, &short_lane, kLimits).conflict, PathConflictKind::kObstacle);
+}
+
+TEST(SupPathGuard, NonFiniteCurvatureOrHorizonChecksTheCarAsItStands) {
+  const LaneCorridor lane = straight_corridor(2.0);
+  const SweptPath p = predict_swept_path(std::nan(""), 30.0, nullptr, &lane, kLimits);
+  EXPECT_EQ(p.conflict, PathConflictKind::kNone);
+  EXPECT_EQ(p.horizon_m, 0.0);
+  EXPECT_EQ(predict_swept_path(0.0, std::numeric_limits<double>::infinity(), nullptr, &lane, kLimits).horizon_m, 0.0);
+  EXPECT_EQ(predict_swept_path(0.0, 500.0, nullptr, &lane, kLimits).horizon_m, kLimits.max_horizon_m);
+  const SweptPath none = predict_swept_path(0.1, 30.0, nullptr, nullptr, kLimits);
+  EXPECT_FALSE(none.obstacles_checked || none.corridor_checked);
+  EXPECT_EQ(none.conflict, PathConflictKind::kNone);
+  EXPECT_STREQ(path_conflict_name(PathConflictKind::kCorridorExit), "corridor_exit");
+  EXPECT_STREQ(path_conflict_name(PathConflictKind::kObstacle), "obstacle");
+  EXPECT_STREQ(path_conflict_name(PathConflictKind::kNone), "none");
+}
+
+// --- input watchdog --------------------------------------------------------------------------
+
+TEST(SupPathGuardInputs, UnavailableUnlessRequiredStaleFutureAndMalformedAreFaults) {
+  const PerceivedObstacles no_obstacles;
+  const LaneCorridor no_corridor;
+  PathInputCheck r = check_path_inputs(1.0, no_obstacles, false, no_corridor, false, kLimits);
+  EXPECT_FALSE(r.obstacles_usable || r.corridor_usable);
+  EXPECT_FALSE(r.faults.any()) << "never reported, not required: guard unavailable";
+  r = check_path_inputs(1.0, no_obstacles, true, no_corridor, true, kLimits);
+  EXPECT_TRUE(r.faults.test(Fault::kObstaclesInputInvalid));
+  EXPECT_TRUE(r.faults.test(Fault::kCorridorInputInvalid));
+
+  const PerceivedObstacles fresh = cones({{5.0, 0.0, 0.2}}, 0.9);
+  const LaneCorridor lane = straight_corridor(2.0, -3.0, 64, 0.0, 0.9);
+  r = check_path_inputs(1.0, fresh, false, lane, false, kLimits);
+  EXPECT_TRUE(r.obstacles_usable && r.corridor_usable);
+  EXPECT_FALSE(r.faults.any());
+  EXPECT_FALSE(check_path_inputs(1.0, cones({}, 1.0), false, lane, false, kLimits).faults.any())
+      << "a valid empty report is 'nothing seen'";
+
+  struct Case {
+    const char* what;
+    PerceivedObstacles o;
+    LaneCorridor c;
+    Fault expected;
+  };
+  std::vector<Case> cases;
+  auto add = [&](const char* what, auto mutate_o, auto mutate_c, Fault f) {
+    Case cs{what, fresh, lane, f};
+    mutate_o(cs.o);
+    mutate_c(cs.c);
+    cases.push_back(cs);
+  };
+  auto keep_o = [](PerceivedObstacles&) {};
+  auto keep_c = [](LaneCorridor&) {};
+  add("obstacles stale", [](PerceivedObstacles& o) { o.stamp_s = 0.7; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacles future", [](PerceivedObstacles& o) { o.stamp_s = 1.01; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacles NaN stamp", [](PerceivedObstacles& o) { o.stamp_s = std::nan(""); }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacles count 33", [](PerceivedObstacles& o) { o.count = 33; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacles count -1", [](PerceivedObstacles& o) { o.count = -1; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacle NaN x", [](PerceivedObstacles& o) { o.items[0].x_m = std::nan(""); }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacle negative radius", [](PerceivedObstacles& o) { o.items[0].radius_m = -0.1; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("obstacle huge radius", [](PerceivedObstacles& o) { o.items[0].radius_m = 50.0; }, keep_c, Fault::kObstaclesInputInvalid);
+  add("corridor stale", keep_o, [](LaneCorridor& c) { c.stamp_s = 0.5; }, Fault::kCorridorInputInvalid);
+  add("corridor future", keep_o, [](LaneCorridor& c) { c.stamp_s = 2.0; }, Fault::kCorridorInputInvalid);
+  add("corridor count 1", keep_o, [](LaneCorridor& c) { c.count = 1; }, Fault::kCorridorInputInvalid);
+  add("corridor count 65", keep_o, [](LaneCorridor& c) { c.count = 65; }, Fault::kCorridorInputInvalid);
+  add("corridor half width 0", keep_o, [](LaneCorridor& c) { c.half_width_m = 0.0; }, Fault::kCorridorInputInvalid);
+  add("corridor half width NaN", keep_o, [](LaneCorridor& c) { c.half_width_m = std::nan(""); }, Fault::kCorridorInputInvalid);
+  add("corridor NaN point", keep_o, [](LaneCorridor& c) { c.centreline[10].y_m = std::nan(""); }, Fault::kCorridorInputInvalid);
+  add("corridor 2 m gap", keep_o, [](LaneCorridor& c) { c.centreline[10].x_m += 1.5; }, Fault::kCorridorInputInvalid);
+  add("corridor repeated point", keep_o, [](LaneCorridor& c) { c.centreline[11] = c.centreline[10]; }, Fault::kCorridorInputInvalid);
+  for (const Case& cs : cases) {
+    const PathInputCheck got = check_path_inputs(1.0, cs.o, false, cs.c, false, kLimits);
+    EXPECT_TRUE(got.faults.test(cs.expected)) << cs.what;
+    EXPECT_EQ(got.faults.bits(), FaultSet{}.bits() | (1u << static_cast<unsigned>(cs.expected))) << cs.what;
+    EXPECT_EQ(got.obstacles_usable, cs.expected != Fault::kObstaclesInputInvalid) << cs.what;
+    EXPECT_EQ(got.corridor_usable, cs.expected != Fault::kCorridorInputInvalid) << cs.what;
+  }
+}
+
+// --- in the supervisor -----------------------------------------------------------------------
+
+/// Healthy input plus a fresh straight corridor (half width 2.0 m) and an obstacle report.
+SupervisorInput guarded_input(int tick, double speed_mps, double curvature_1pm,
+                              std::initializer_list<ObstacleReport> obstacles = {}) {
+  SupervisorInput in = healthy_input(tick, speed_mps);
+  in.nets.curvature_1pm = curvature_1pm;
+  in.corridor = straight_corridor(2.0, -3.0, 64, 0.0, in.t_s);
+  in.obstacles = cones(obstacles, in.t_s);
+  return in;
+}
+
+bool has_event(const SupervisorDecision& d, EventKind k, std::string_view part = "") {
+  return std::any_of(d.events.begin(), d.events.end(), [&](const Event& e) {
+    return e.kind == k && e.detail.find(part) != std::string::npos;
+  });
+}
+
+int engage_guarded(Supervisor& sup, double v) {
+  int tick = 0;
+  for (; tick < 10; ++tick) sup.step(guarded_input(tick, v, 0.0));
+  SupervisorInput in = guarded_input(tick++, v, 0.0);
+  in.op.engage = true;
+  EXPECT_EQ(sup.step(in).state, State::kEngaged);
+  return tick;
+}
+
+TEST(SupPathGuardInSupervisor, DriftOutOfTheCorridorInsideTheStopDistanceBrakesAndRequestsTakeover) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  // A wrong lateral network: 0.02 1/m on a straight lane leaves it at s ~ 8.6 m; at 8 m/s the
+  // car needs 8 * 0.5 + 64 / 8 + 1.5 = 13.5 m to stop.
+  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.02));
+  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_NEAR(d.path.conflict_s_m, 8.6, 0.3);
+  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
+  EXPECT_EQ(d.state, State::kSoftDisabling);
+  EXPECT_TRUE(d.takeover_request);
+  EXPECT_TRUE(d.stop.inside);
+  EXPECT_EQ(d.forced_accel_mps2.value_or(0.0), sup.limits().accel.emergency_decel_mps2);
+  EXPECT_TRUE(has_event(d, EventKind::kPathConflict, "corridor_exit s_m=8."));
+  EXPECT_TRUE(has_event(d, EventKind::kTakeoverRequest, "swept_path_conflict"));
+  EXPECT_EQ(sup.counters().path_conflicts, 1u);
+  EXPECT_EQ(d.caps.binding, CapSource::kSweptPath);
+}
+
+TEST(SupPathGuardInSupervisor, AFarConflictOnlyCapsTheSpeedToStopShortOfIt) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 3.0);
+  // 0.01 1/m at 3 m/s: exit at s ~ 12.8 m, beyond required(3) + 1 m = 5.1 m, but inside the
+  // preview horizon for the requested 8 m/s (cap curve: 26.3 m).
+  const SupervisorDecision d = sup.step(guarded_input(k++, 3.0, 0.01));
+  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_EQ(d.state, State::kEngaged);
+  EXPECT_EQ(d.caps.binding, CapSource::kSweptPath);
+  EXPECT_NEAR(d.target_speed_mps, stop_cap_speed_mps(d.path.conflict_s_m, sup.limits().stop), 1e-9);
+  EXPECT_LT(d.target_speed_mps, 5.0);
+  EXPECT_FALSE(d.stop.inside);
+}
+
+TEST(SupPathGuardInSupervisor, ConeOnTheCommandedArcInClosedLoopStopsShortAndRequestsTakeover) {
+  // Closed loop: the network steers 0.05 1/m toward a cone on that arc 25 m ahead. The car
+  // (starting at 6 m/s) must stop before touching it and raise the takeover request.
+  Supervisor sup;
+  test::Plant plant;
+  plant.speed_mps = 6.0;
+  const double k_net = 0.05;
+  const Point2 cone = on_arc(k_net, 25.0);
+  double travelled_at_request = -1.0;
+  int tick = 0;
+  auto frame_input = [&](int t) {
+    // The cone in the vehicle frame: the car has driven plant.distance_m along the same arc.
+    const double s = plant.distance_m, th = k_net * s;
+    const Point2 car = on_arc(k_net, s);
+    const double dx = cone.x_m - car.x_m, dy = cone.y_m - car.y_m;
+    SupervisorInput in = healthy_input(t, plant.speed_mps);
+    in.nets.curvature_1pm = k_net;
+    in.obstacles = cones({{dx * std::cos(th) + dy * std::sin(th), -dx * std::sin(th) + dy * std::cos(th), 0.2}}, in.t_s);
+    return in;
+  };
+  for (; tick < 10; ++tick) sup.step(frame_input(tick));
+  SupervisorInput in = frame_input(tick++);
+  in.op.engage = true;
+  ASSERT_EQ(sup.step(in).state, State::kEngaged);
+  int touching_ticks = 0;
+  for (int i = 0; i < 1500; ++i, ++tick) {
+    const SupervisorInput now = frame_input(tick);
+    const SupervisorDecision d = sup.step(now);
+    if (d.takeover_request && travelled_at_request < 0) travelled_at_request = plant.distance_m;
+    const ActuatorCommand cmd = sup.gate(d, test::simple_controller(d, plant.speed_mps));
+    plant.step(d.longitudinal_active ? cmd.accel_mps2 : 0.0);
+    // Touching now (with the clearance): the footprint as it stands.
+    touching_ticks += predict_swept_path(k_net, 0.0, &now.obstacles, nullptr, kLimits).conflict ==
+                      PathConflictKind::kObstacle;
+  }
+  EXPECT_EQ(plant.speed_mps, 0.0);
+  EXPECT_GT(travelled_at_request, 0.0) << "takeover requested";
+  EXPECT_EQ(touching_ticks, 0) << "the footprint never came within the clearance of the cone";
+  EXPECT_LT(plant.distance_m, 25.0 - 2.15 - 0.4);
+  EXPECT_GE(sup.counters().path_conflicts, 1u);
+}
+
+TEST(SupPathGuardInSupervisor, InputsAreRequiredOnceSeenOrWhenConfigured) {
+  Supervisor sup;
+  int k = 0;
+  SupervisorDecision d = sup.step(healthy_input(k++, 5.0));
+  EXPECT_FALSE(d.path.corridor_checked || d.path.obstacles_checked);
+  EXPECT_FALSE(d.faults.any()) << "a car without a map: guard unavailable, no fault";
+  d = sup.step(guarded_input(k++, 5.0, 0.0));
+  EXPECT_TRUE(d.path.corridor_checked && d.path.obstacles_checked);
+  EXPECT_FALSE(d.faults.any());
+  // The corridor stops coming (stale: same stamp) and the obstacles vanish: faults now.
+  SupervisorInput stale = guarded_input(k++, 5.0, 0.0);
+  for (int i = 0; i < 30; ++i) {
+    stale = guarded_input(k++, 5.0, 0.0);
+    stale.corridor.stamp_s = 0.01;
+    stale.obstacles.valid = false;
+    d = sup.step(stale);
+  }
+  EXPECT_TRUE(d.faults.test(Fault::kCorridorInputInvalid));
+  EXPECT_TRUE(d.faults.test(Fault::kObstaclesInputInvalid));
+  EXPECT_FALSE(d.path.corridor_checked);
+
+  SupervisorLimits required;
+  required.path.corridor_required = true;
+  Supervisor strict(required);
+  d = strict.step(healthy_input(0, 5.0));
+  EXPECT_TRUE(d.faults.test(Fault::kCorridorInputInvalid));
+  EXPECT_FALSE(d.faults.test(Fault::kObstaclesInputInvalid));
+  SupervisorInput press = healthy_input(1, 5.0);
+  press.op.engage = true;
+  EXPECT_TRUE(has_event(strict.step(press), EventKind::kEngageRefused, "corridor_input_invalid"));
+}
+
+TEST(SupPathGuardInSupervisor, OverriddenWheelPredictsAlongTheMeasuredCurvature) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  SupervisorInput in = guarded_input(k++, 8.0, 0.02);  // the network would drift out...
+  in.op.steer_torque_nm = 3.0;                       // ...but the driver holds the lane
+  in.vehicle.curvature_1pm = 0.0;
+  SupervisorDecision d = sup.step(in);
+  EXPECT_EQ(d.path.conflict, PathConflictKind::kNone);
+  EXPECT_EQ(d.state, State::kOverriding);
+  in = guarded_input(k++, 8.0, 0.0);
+  in.op.steer_torque_nm = 3.0;
+  in.vehicle.curvature_1pm = -0.05;  // the driver steers out of the lane
+  d = sup.step(in);
+  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_DOUBLE_EQ(d.path.curvature_1pm, -0.05);
+}
+
+}  // namespace
+}  // namespace sp::sup
