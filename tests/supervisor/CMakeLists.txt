@@ -18,9 +18,17 @@ sp_add_test(supervisor_unit_tests
     takeover_state_machine_test.cpp
   LIBS sp::supervisor)
 
-sp_add_test(supervisor_property_tests
-  SOURCES supervisor_properties_test.cpp
-  LIBS sp::supervisor rapidcheck rapidcheck_gtest)
+# The property suite runs with a fixed rapidcheck seed under CTest (reproducible CI); a failure
+# prints the seed, RC_PARAMS="seed=N" replays it. Registered by hand (not sp_add_test) to carry
+# RC_PARAMS in the test environment.
+set(SPEEDPILOT_RC_SEED 1416 CACHE STRING "rapidcheck seed of the supervisor property tests under CTest")
+add_executable(supervisor_property_tests supervisor_properties_test.cpp)
+target_link_libraries(supervisor_property_tests PRIVATE sp::supervisor rapidcheck rapidcheck_gtest
+                      GTest::gtest GTest::gtest_main speedpilot_warnings)
+target_include_directories(supervisor_property_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(supervisor_property_tests TEST_PREFIX "supervisor_property_tests."
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "RC_PARAMS=seed=${SPEEDPILOT_RC_SEED}")
 
 sp_add_test(supervisor_fault_injection_tests
   SOURCES fault_injection_test.cpp

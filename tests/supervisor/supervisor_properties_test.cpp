@@ -5,6 +5,11 @@
 //
 // Each property runs an explicit number of sequences (kCases below): together >= 10 000
 // (static_assert), and each property checks that rapidcheck really ran all of them.
+//
+// Seed: CTest runs this with RC_PARAMS="seed=${SPEEDPILOT_RC_SEED}" (tests/supervisor/
+// CMakeLists.txt), so CI is reproducible; a failure prints the seed, and
+//   RC_PARAMS="seed=N" build/bin/supervisor_property_tests --gtest_filter=SupProperties.X
+// replays it (RC_PARAMS="seed=N verbose_shrinking=1" to watch the shrink).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
@@ -28,6 +33,7 @@ enum class What : int {
   kMsgLoss, kCounterErrors, kChecksumErrors, kHeartbeatLoss, kSpeedDisagree, // vehicle bus
   kObstacle, kZoneCap, kCurvature,                                          // world
   kControllerNaN, kControllerHuge, kTimeGlitch, kSpeedNaN,                  // bad numbers
+  kCone, kDrift, kCorridorStale, kNetStop,                                 // guard, liveness
   kCount
 };
 
@@ -42,13 +48,26 @@ struct Sequence {
   std::vector<Episode> episodes;
   int v0_dmps = 0;          // initial speed, 0.1 m/s units
   bool short_takeover = false;
+  bool short_liveness = false;  // liveness bound 0.5 s and a standing start, so that the bound
+                                // is reached within kTicks
 };
+
+// Printed by rapidcheck for a falsifying sequence.
+void showValue(const Sequence& s, std::ostream& os) {
+  os << "v0=" << s.v0_dmps * 0.1 << " m/s short_takeover=" << s.short_takeover
+     << " short_liveness=" << s.short_liveness << " episodes:";
+  for (const Episode& e : s.episodes) {
+    os << " {what=" << e.what << " start=" << e.start << " len=" << e.length << " p=" << e.param << "}";
+  }
+}
 
 constexpr int kTicks = 400;  // 4 s per sequence
 
 rc::Gen<Sequence> gen_sequence() {
   const auto episode = rc::gen::build<Episode>(
-      rc::gen::set(&Episode::what, rc::gen::inRange(0, static_cast<int>(What::kCount))),
+      // inRange scales with rapidcheck's size (small first): at full size every kind is equally
+      // likely, so that the last kinds of the enum are not starved.
+      rc::gen::set(&Episode::what, rc::gen::resize(100, rc::gen::inRange(0, static_cast<int>(What::kCount)))),
       rc::gen::set(&Episode::start, rc::gen::inRange(0, kTicks)),
       rc::gen::set(&Episode::length, rc::gen::inRange(1, 150)),
       rc::gen::set(&Episode::param, rc::gen::inRange(0, 1001)));
@@ -59,7 +78,8 @@ rc::Gen<Sequence> gen_sequence() {
                                      return rc::gen::container<std::vector<Episode>>(n, episode);
                                    })),
       rc::gen::set(&Sequence::v0_dmps, rc::gen::inRange(0, 140)),
-      rc::gen::set(&Sequence::short_takeover, rc::gen::arbitrary<bool>()));
+      rc::gen::set(&Sequence::short_takeover, rc::gen::arbitrary<bool>()),
+      rc::gen::set(&Sequence::short_liveness, rc::gen::arbitrary<bool>()));
 }
 
 // Engage presses are added every 50 ticks (rising edges), so that engaged states are
@@ -67,7 +87,9 @@ rc::Gen<Sequence> gen_sequence() {
 void apply(const Sequence& s, int k, SupervisorInput& in) {
   in.op.engage = (k % 50) < 2;
   for (const Episode& e : s.episodes) {
-    if (k < e.start || k >= e.start + e.length) continue;
+    // With the short liveness bound, a net asking to stand keeps asking (the endless hold).
+    const bool sticky = s.short_liveness && e.what == static_cast<int>(What::kNetStop);
+    if (k < e.start || (!sticky && k >= e.start + e.length)) continue;
     const double p = e.param / 1000.0;
     switch (static_cast<What>(e.what)) {
       case What::kEngage: in.op.engage = (k - e.start) % 4 < 2; break;
@@ -91,6 +113,23 @@ void apply(const Sequence& s, int k, SupervisorInput& in) {
       case What::kCurvature: in.path_curvature_1pm = p > 0.95 ? std::nan("") : 0.3 * p - 0.15; break;
       case What::kTimeGlitch: in.dt_s = p > 0.5 ? -kTick_s : std::numeric_limits<double>::infinity(); break;
       case What::kSpeedNaN: in.vehicle.speed_mps = std::nan(""); break;
+      case What::kNetStop: in.nets.target_speed_mps = 0.0; break;  // the net asks to stand
+      case What::kCone:  // a cone on the lane centre 0..30 m ahead, seen by perception
+        in.obstacles.valid = true;
+        in.obstacles.stamp_s = in.t_s;
+        in.obstacles.count = 1;
+        in.obstacles.items[0] = {30.0 * p, 0.0, 0.2};
+        break;
+      case What::kDrift:  // a straight corridor and a lateral net steering off it
+      case What::kCorridorStale: {
+        in.corridor.valid = true;
+        in.corridor.stamp_s = e.what == static_cast<int>(What::kDrift) ? in.t_s : e.start * kTick_s - 1.0;
+        in.corridor.half_width_m = 2.3;
+        in.corridor.count = kMaxCorridorPoints;
+        for (int i = 0; i < kMaxCorridorPoints; ++i) in.corridor.centreline[static_cast<std::size_t>(i)] = {i - 3.0, 0.0};
+        if (e.what == static_cast<int>(What::kDrift)) in.nets.curvature_1pm = 0.1 * p - 0.05;
+        break;
+      }
       case What::kControllerNaN: case What::kControllerHuge: case What::kCount: break;
     }
   }
@@ -111,13 +150,14 @@ void corrupt(const Sequence& s, int k, ActuatorCommand& cmd) {
 SupervisorLimits limits_for(const Sequence& s) {
   SupervisorLimits l;
   if (s.short_takeover) l.takeover.takeover_request_ticks = 80;  // reach the MRM within 4 s (>= the 0.8 s ramp)
+  if (s.short_liveness) l.liveness.standstill_timeout_s = 0.5;
   return l;
 }
 
 std::vector<test::TraceRow> run(const Sequence& s, const SupervisorLimits& l) {
   Supervisor sup(l);
   test::Plant plant;
-  plant.speed_mps = s.v0_dmps * 0.1;
+  plant.speed_mps = s.short_liveness ? 0.0 : s.v0_dmps * 0.1;  // liveness: start standing
   test::Injector inj;
   inj.inputs = [&](int k, SupervisorInput& in) { apply(s, k, in); };
   inj.proposal = [&](int k, ActuatorCommand& cmd) { corrupt(s, k, cmd); };
@@ -144,14 +184,15 @@ void check_sequences(int cases, Prop prop) {
   } else {
     std::ostringstream ss;
     rc::detail::printResultMessage(result, ss);
-    FAIL() << ss.str();
+    FAIL() << "rapidcheck seed=" << params.seed << " (replay: RC_PARAMS=\"seed=" << params.seed
+           << "\" " << meta.id << ")\n" << ss.str();
   }
 }
 
 // clang-format off
 enum Prop { kInsideLimits, kNotEngagedInactive, kBrakeWins, kCapNoAccel, kStopBrakes,
-            kFiniteActuation, kNoAutoReengage, kMrmJerk, kPropCount };
-constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 500};
+            kFiniteActuation, kNoAutoReengage, kMrmJerk, kGuardTakeover, kLiveness, kPropCount };
+constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 1000, 500, 500};
 // clang-format on
 static_assert(std::accumulate(std::begin(kCases), std::end(kCases), 0) >= 10000);
 
@@ -251,21 +292,76 @@ TEST(SupProperties, NoAutomaticReEngage) {
   });
 }
 
-TEST(SupProperties, MinimalRiskStopIsJerkBoundedAndNeverAccelerates) {
-  check_sequences(kCases[kMrmJerk], [](const Sequence& s) {
+// Soft and critical stops have their own jerk bounds (2.5 and 5 m/s^3): one shared (critical)
+// bound let soft stops at 6-6.7 m/s^3 through. Exempt: the emergency brake, and the first tick
+// of a stop entered by a critical fault (propulsion is cut to <= 0 at once, documented). A soft
+// stop entered from SoftDisabling starts without a step (the soft-disable ramp took positive
+// accel away during the countdown).
+TEST(SupProperties, MinimalRiskStopIsJerkBoundedPerProfileAndNeverAccelerates) {
+  std::array<int, 2> checked_ticks{};  // soft, critical
+  check_sequences(kCases[kMrmJerk], [&](const Sequence& s) {
     const SupervisorLimits l = limits_for(s);
-    const double jerk_step = l.mrm.critical_jerk_mps3 * l.takeover.tick_s + 1e-9;
     std::optional<double> previous;
+    State previous_state = State::kDisengaged;
     for (const auto& r : run(s, l)) {
       const bool mrm = r.d.state == State::kMinimalRiskStop && r.d.longitudinal_active;
       const bool emergency = r.cmd.accel_mps2 == l.accel.emergency_decel_mps2;
+      const bool hold = r.d.forced_accel_mps2 == l.accel.accel_min_mps2 && r.d.stop.distance_m < kNoObstacle_m;
       if (mrm) RC_ASSERT(r.cmd.accel_mps2 <= 0.0);
-      if (mrm && previous && !emergency && r.prev_state == State::kMinimalRiskStop) {
-        RC_ASSERT(std::abs(r.cmd.accel_mps2 - *previous) <= jerk_step);
+      const bool critical = r.d.mrm_kind == MrmKind::kCritical;
+      const double bound = (critical ? l.mrm.critical_jerk_mps3 : l.mrm.soft_jerk_mps3) * l.takeover.tick_s + 1e-9;
+      const bool critical_entry = critical && r.prev_state != State::kMinimalRiskStop;
+      if (mrm && previous && !emergency && !hold && !critical_entry &&
+          (r.prev_state == State::kMinimalRiskStop || previous_state == State::kSoftDisabling)) {
+        RC_ASSERT(std::abs(r.cmd.accel_mps2 - *previous) <= bound);
+        ++checked_ticks[critical ? 1 : 0];
       }
-      previous = mrm && !emergency ? std::optional<double>(r.cmd.accel_mps2) : std::nullopt;
+      const bool sd = r.d.state == State::kSoftDisabling && r.d.longitudinal_active;
+      previous = (mrm || sd) && !emergency && !hold ? std::optional<double>(r.cmd.accel_mps2) : std::nullopt;
+      previous_state = r.d.state;
     }
   });
+  EXPECT_GT(checked_ticks[0], 1000) << "soft stops exercised";
+  EXPECT_GT(checked_ticks[1], 1000) << "critical stops exercised";
+}
+
+// A swept-path conflict inside the request horizon never leaves the car in normal operation:
+// the same tick shows a takeover request (or the operator already has the car).
+TEST(SupProperties, SweptPathConflictAlwaysRaisesTheTakeoverRequest) {
+  int conflicts = 0;
+  check_sequences(kCases[kGuardTakeover], [&](const Sequence& s) {
+    for (const auto& r : run(s, limits_for(s))) {
+      if (!r.d.faults.test(Fault::kSweptPathConflict)) continue;
+      ++conflicts;
+      RC_ASSERT(!r.d.engaged);
+      RC_ASSERT(r.d.takeover_request || r.d.state == State::kDisengaged);
+      RC_ASSERT(r.d.caps.effective_mps <= r.d.caps.swept_path_mps);
+    }
+  });
+  EXPECT_GT(conflicts, 100) << "the generator must reach the guard";
+}
+
+// Liveness: the car never stands engaged (longitudinal axis active) for longer than the bound,
+// counted here independently of the supervisor's timer.
+TEST(SupProperties, NeverStandsEngagedBeyondTheLivenessBound) {
+  int sequences_at_bound = 0;
+  check_sequences(kCases[kLiveness], [&](const Sequence& s) {
+    const SupervisorLimits l = limits_for(s);
+    const int max_ticks = static_cast<int>(l.liveness.standstill_timeout_s / kTick_s) + 1;
+    int standing_ticks = 0, longest = 0;
+    for (const auto& r : run(s, l)) {
+      const double v1 = r.in.vehicle.speed_mps, v2 = r.in.second_speed_mps;
+      const bool ok1 = std::isfinite(v1) && v1 >= 0.0, ok2 = std::isfinite(v2) && v2 >= 0.0;
+      const double seen = ok1 && ok2 ? std::max(v1, v2) : ok1 ? v1 : ok2 ? v2 : 1e9;
+      const bool standing = (r.d.state == State::kEngaged || r.d.state == State::kOverriding) &&
+                            r.d.longitudinal_active && seen <= l.mrm.standstill_speed_mps;
+      standing_ticks = standing ? standing_ticks + 1 : 0;
+      longest = std::max(longest, standing_ticks);
+      RC_ASSERT(standing_ticks <= max_ticks);
+    }
+    if (s.short_liveness && longest >= max_ticks - 1) ++sequences_at_bound;
+  });
+  EXPECT_GT(sequences_at_bound, 5) << "some sequences must reach the bound";
 }
 
 }  // namespace
