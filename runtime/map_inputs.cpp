@@ -16,20 +16,54 @@ std::string MapInputsConfig::validate() const {
   if (!positive(follow_lookahead_min_m)) return "follow_lookahead_min_m must be > 0";
   if (!(std::isfinite(follow_lookahead_s) && follow_lookahead_s >= 0.0))
     return "follow_lookahead_s must be >= 0";
+  if (!(std::isfinite(corridor_margin_m) && corridor_margin_m >= 0.0)) return "corridor_margin_m must be >= 0";
+  if (!(std::isfinite(corridor_behind_m) && corridor_behind_m >= 0.0 && corridor_behind_m < 10.0))
+    return "corridor_behind_m must be in [0, 10)";
+  if (!(std::isfinite(corridor_step_m) && corridor_step_m > 0.1 && corridor_step_m <= 1.0))
+    return "corridor_step_m must be in (0.1, 1]";
   return "";
 }
 
+namespace {
+
+/// Map points in the frame of the car localised at `loc`.
+class CarFrame {
+ public:
+  CarFrame(const MapView& map, const Localization& loc) {
+    const Pose2 lane = map.lane_centre(loc.s_m);
+    x_ = lane.x_m - loc.lateral_m * std::sin(lane.yaw_rad);
+    y_ = lane.y_m + loc.lateral_m * std::cos(lane.yaw_rad);
+    const double yaw = lane.yaw_rad + loc.heading_error_rad;
+    c_ = std::cos(yaw);
+    s_ = std::sin(yaw);
+  }
+  [[nodiscard]] sup::Point2 of(const Pose2& p) const {
+    const double dx = p.x_m - x_, dy = p.y_m - y_;
+    return {c_ * dx + s_ * dy, -s_ * dx + c_ * dy};
+  }
+
+ private:
+  double x_ = 0, y_ = 0, c_ = 1, s_ = 0;
+};
+
+}  // namespace
+
 double follow_lane_curvature_1pm(const MapView& map, const Localization& loc, double lookahead_m) {
-  // The car's pose from the lane frame at s, then the lookahead point in the car's frame.
-  const Pose2 lane = map.lane_centre(loc.s_m);
-  const double nx = -std::sin(lane.yaw_rad), ny = std::cos(lane.yaw_rad);
-  const double cx = lane.x_m + loc.lateral_m * nx, cy = lane.y_m + loc.lateral_m * ny;
-  const double yaw = lane.yaw_rad + loc.heading_error_rad;
-  const Pose2 target = map.lane_centre(loc.s_m + lookahead_m);
-  const double dx = target.x_m - cx, dy = target.y_m - cy;
-  const double x = std::cos(yaw) * dx + std::sin(yaw) * dy;
-  const double y = -std::sin(yaw) * dx + std::cos(yaw) * dy;
-  return 2.0 * y / std::max(x * x + y * y, 1e-6);
+  const sup::Point2 p = CarFrame(map, loc).of(map.lane_centre(loc.s_m + lookahead_m));
+  return 2.0 * p.y_m / std::max(p.x_m * p.x_m + p.y_m * p.y_m, 1e-6);
+}
+
+sup::LaneCorridor lane_corridor(const MapView& map, const Localization& loc, double margin_m, double behind_m,
+                                double step_m) {
+  sup::LaneCorridor c;
+  c.valid = true;
+  c.stamp_s = loc.stamp_s;
+  c.half_width_m = map.lane_half_width_m(loc.s_m) + margin_m;
+  const CarFrame frame(map, loc);
+  c.count = sup::kMaxCorridorPoints;
+  for (int i = 0; i < c.count; ++i)
+    c.centreline[static_cast<std::size_t>(i)] = frame.of(map.lane_centre(loc.s_m - behind_m + i * step_m));
+  return c;
 }
 
 MapInputs map_inputs(const MapView* map, const Localization& loc, double speed_mps,
@@ -47,6 +81,7 @@ MapInputs map_inputs(const MapView* map, const Localization& loc, double speed_m
   out.path_curvature_distance_m = curve.distance_m;
   out.map_follow_curvature_1pm =
       follow_lane_curvature_1pm(*map, loc, std::max(c.follow_lookahead_min_m, v * c.follow_lookahead_s));
+  out.corridor = lane_corridor(*map, loc, c.corridor_margin_m, c.corridor_behind_m, c.corridor_step_m);
   return out;
 }
 

@@ -56,6 +56,7 @@ struct VehicleSample {
   double obstacle_distance_m = sup::kNoObstacle_m;  ///< range sensor (NaN: no reading)
   sup::BusHealth bus;                       ///< in-process vehicles: always fresh
   Localization localization;
+  sup::PerceivedObstacles obstacles;        ///< object list in the vehicle frame (valid: reported)
   std::optional<CameraFrame> frame;         ///< a new frame this tick
 };
 

@@ -140,6 +140,12 @@ std::string VehicleFootprint::validate() const {
 }
 
 std::string PathGuardLimits::validate() const {
+  if (!(std::isfinite(lateral_persistence_s) && lateral_persistence_s > 0.0 && lateral_persistence_s <= 5.0))
+    return "lateral_persistence_s must be in (0, 5]";
+  if (!(std::isfinite(persistence_min_m) && persistence_min_m > 0.0 && persistence_min_m <= max_horizon_m))
+    return "persistence_min_m must be in (0, max_horizon_m]";
+  if (!(std::isfinite(same_obstacle_tolerance_m) && same_obstacle_tolerance_m >= 0.0))
+    return "same_obstacle_tolerance_m must be >= 0";
   if (std::string problem = footprint.validate(); !problem.empty()) return "footprint." + problem;
   return first_failure({
       {std::isfinite(obstacle_clearance_m) && obstacle_clearance_m >= 0.0,

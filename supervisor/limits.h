@@ -155,6 +155,17 @@ struct PathGuardLimits {
   double obstacle_clearance_m = 0.2;   ///< footprint within radius + this of an obstacle: touch
   double sample_step_m = 0.25;         ///< arc-length step of the prediction
   double max_horizon_m = 60.0;         ///< longest prediction (corridor: 64 points <= 1 m apart)
+  /// The commanded curvature is assumed to persist this long (20 network outputs at 20 Hz):
+  /// the prediction follows it for max(persistence_min_m, v * lateral_persistence_s), no
+  /// farther. A lateral policy that follows the lane corrects its command within that time
+  /// (entering a curve, converging onto the centre); one that does not, leaves the corridor
+  /// inside it. A constant arc over the whole stopping distance (40 m at 40 kph) flags every
+  /// curve entry of a correct policy.
+  double lateral_persistence_s = 1.0;
+  double persistence_min_m = 3.0;
+  /// An obstacle conflict within this of the in-lane obstacle distance is that obstacle (the
+  /// stop cap's job: no takeover request).
+  double same_obstacle_tolerance_m = 1.0;
   /// A conflict this close or closer than required_stop_distance_m(v) + request_margin_m is a
   /// fault (takeover request); farther ones only cap the speed. The margin makes a car that the
   /// guard's cap brought to a stop (it stands ~stop.margin_m short) raise the request too.

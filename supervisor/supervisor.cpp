@@ -165,8 +165,9 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
       std::clamp(last_valid_curvature_1pm_, -c.curvature_limit_1pm, c.curvature_limit_1pm);
 
   // Swept-path guard: along the commanded curvature (the driver's, measured, while the wheel
-  // is overridden) over the distance the cap plans to stop from the speed the car drives or is
-  // asked to drive, so that the cap binds before the car gets there.
+  // is overridden) for as long as a command persists (PathGuardLimits::lateral_persistence_s),
+  // at most over the distance the cap plans to stop from the speed the car drives or is asked
+  // to drive.
   const PathInputCheck pin = check_path_inputs(c.t_s, in.obstacles, obstacles_required_,
                                                in.corridor, corridor_required_, limits_.path);
   obstacles_required_ = obstacles_required_ || pin.obstacles_usable;
@@ -176,16 +177,25 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   const double measured_k = in.vehicle.curvature_1pm;
   const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : c.curvature_1pm;
   const double scan_v = std::max(v, std::min(last_valid_target_mps_, limits_.speed.global_cap_mps));
-  c.path = predict_swept_path(predict_k, cap_stop_distance_m(scan_v, limits_.stop),
+  const double persistence_m =
+      std::max(limits_.path.persistence_min_m, scan_v * limits_.path.lateral_persistence_s);
+  c.path = predict_swept_path(predict_k, std::min(cap_stop_distance_m(scan_v, limits_.stop), persistence_m),
                               pin.obstacles_usable ? &in.obstacles : nullptr,
                               pin.corridor_usable ? &in.corridor : nullptr, limits_.path);
-  f.set(Fault::kSweptPathConflict,
-        c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
-
   // The stop check brakes for the nearer of the obstacle in the lane and the guard's conflict.
   const double obstacle_m = std::isnan(in.obstacle_distance_m) || in.obstacle_distance_m < 0.0
                                 ? 0.0
                                 : in.obstacle_distance_m;
+  // A takeover request is for what the steering causes: leaving the corridor, or touching an
+  // obstacle before the one in the lane ahead. Stopping for the obstacle in the lane (a closed
+  // barrier, a triangle, a stopped lead car) is the stop cap's normal job, not a fault.
+  const bool steering_conflict =
+      c.path.conflict == PathConflictKind::kCorridorExit ||
+      (c.path.conflict == PathConflictKind::kObstacle &&
+       c.path.conflict_s_m + limits_.path.same_obstacle_tolerance_m < obstacle_m);
+  f.set(Fault::kSweptPathConflict,
+        steering_conflict &&
+            c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
   c.stop = check_stop_distance(v, std::min(obstacle_m, c.path.conflict_s_m), limits_.stop);
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
                               in.path_curvature_distance_m,

@@ -353,6 +353,43 @@ class ClosestHit : public b2RayCastCallback {
 
 }  // namespace
 
+std::vector<World::ObstacleCircle> World::obstacles_near(const Eigen::Vector2d& centre, double range_m) const {
+  std::vector<ObstacleCircle> out;
+  auto add = [&](const Eigen::Vector2d& c, double r, ObjectKind k) {
+    if ((c - centre).norm() - r <= range_m) out.push_back({c, r, k});
+  };
+  // A box or segment as circles of radius r every <= 2 r along its axis, covering its ends.
+  auto chain = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, ObjectKind k) {
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / (1.5 * r))));
+    for (int i = 0; i <= n; ++i) add(a + (b - a) * (static_cast<double>(i) / n), r, k);
+  };
+  for (const Eigen::Vector2d& c : track_.cones()) add(c, kConeRadius_m, ObjectKind::Cone);
+  for (const JerseyBlock& j : track_.jersey_blocks()) {
+    const Eigen::Vector2d axis(std::cos(j.heading_rad), std::sin(j.heading_rad));
+    const double r = j.width_m / 2;
+    chain(j.centre - axis * (j.length_m / 2 - r), j.centre + axis * (j.length_m / 2 - r), r, ObjectKind::Jersey);
+  }
+  for (std::size_t i = 0; i < barriers_.size(); ++i) {
+    if (barrier_open_fraction(i) > 0.99) continue;
+    const auto [a, b] = barrier_arm(i);
+    chain(a, b, 0.1, ObjectKind::BarrierArm);
+  }
+  for (const TriangleSlot& t : triangles_)
+    if (t.body != nullptr) add(t.pos, kTriangleSide_m / std::sqrt(3.0), ObjectKind::Triangle);
+  if (lead_ != nullptr) {
+    const Pose2 p = lead_pose();
+    const Eigen::Vector2d axis(std::cos(p.yaw_rad), std::sin(p.yaw_rad));
+    const Eigen::Vector2d c(p.x_m, p.y_m);
+    const double r = kLeadWidth_m / 2;
+    chain(c - axis * (kLeadLength_m / 2 - r), c + axis * (kLeadLength_m / 2 - r), r, ObjectKind::LeadVehicle);
+  }
+  std::sort(out.begin(), out.end(), [&](const ObstacleCircle& x, const ObstacleCircle& y) {
+    return (x.centre - centre).squaredNorm() < (y.centre - centre).squaredNorm();
+  });
+  return out;
+}
+
 std::optional<ObstacleHit> World::obstacle_ahead(double range_m) const {
   constexpr double kStep_m = 5.0;
   std::vector<const b2Body*> ignore;

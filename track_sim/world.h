@@ -74,6 +74,17 @@ class World {
   /// ego's current lateral offset), within range_m. Open barrier arms are not obstacles.
   [[nodiscard]] std::optional<ObstacleHit> obstacle_ahead(double range_m) const;
 
+  /// Every solid object within range_m of `centre` as bounding circles (cones; jersey blocks,
+  /// barrier arms that are not fully open and the lead car as chains of circles along their
+  /// length; warning triangles that are present), nearest first. What a perfect object
+  /// detector reports: the privileged perception of the swept-path guard.
+  struct ObstacleCircle {
+    Eigen::Vector2d centre;
+    double radius_m = 0.0;
+    ObjectKind kind = ObjectKind::Cone;
+  };
+  [[nodiscard]] std::vector<ObstacleCircle> obstacles_near(const Eigen::Vector2d& centre, double range_m) const;
+
   /// FNV-1a hash of every body's position, angle and velocity: two runs are identical iff their
   /// hashes agree (the determinism test, as Box2D's own test_determinism does).
   [[nodiscard]] std::uint64_t state_hash() const;

@@ -130,8 +130,6 @@ void write_fault_matrix_section(std::ostream& out, const std::string& title,
     }
     out << "\n";
   }
-}
-
   out << "\n";
 }
 

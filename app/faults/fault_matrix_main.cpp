@@ -1,12 +1,16 @@
-// speedpilot_fault_matrix: runs the closed-loop fault matrix and writes docs/fault_matrix.md.
-//   speedpilot_fault_matrix [--track FILE] [--seeds N] [--policy oracle|net|both] [--out FILE]
+// speedpilot_fault_matrix: runs the closed-loop fault matrix and the lateral-fault matrix and
+// writes docs/fault_matrix.md.
+//   speedpilot_fault_matrix [--track FILE] [--seeds N] [--policy oracle|net|both]
+//                           [--lateral-track FILE]... [--lateral-seeds N] [--out FILE]
 // Exit status 1 when any run failed (the table is written anyway, failures marked).
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "app/faults/fault_matrix.h"
+#include "app/faults/lateral_fault.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"Closed-loop fault-injection matrix (docs/fault_matrix.md)"};
@@ -19,7 +23,20 @@ int main(int argc, char** argv) {
   cli.add_option("--out", out_path, "markdown file to write ('-' for stdout)");
   cli.add_option("--policy", policy, "perception: oracle, net (shipped models) or both")
       ->check(CLI::IsMember({"oracle", "net", "both"}));
+  std::vector<std::string> lateral_tracks;
+  int lateral_seeds = 3;
+  cli.add_option("--lateral-track", lateral_tracks,
+                 "tracks of the lateral-fault matrix (default: --track and assets/tracks/heldout/gen-9001.yaml, "
+                 "gen-9002.yaml when present)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--lateral-seeds", lateral_seeds, "seeds per lateral case and track (0: skip)")
+      ->check(CLI::Range(0, 100));
   CLI11_PARSE(cli, argc, argv);
+  if (lateral_tracks.empty()) {
+    lateral_tracks.push_back(track_path);
+    for (const char* f : {"assets/tracks/heldout/gen-9001.yaml", "assets/tracks/heldout/gen-9002.yaml"})
+      if (std::ifstream(f)) lateral_tracks.emplace_back(f);
+  }
   try {
     const sp::sim::Track track = sp::sim::Track::load(track_path);
     std::ostringstream md;
@@ -35,6 +52,29 @@ int main(int argc, char** argv) {
           md, std::string("Perception: ") + (std::string(p) == "net" ? "shipped networks" : "privileged oracle"),
           matrix);
       for (const auto& s : matrix) failed += static_cast<int>(s.runs.size()) - s.passed();
+    }
+    for (const char* p : {"oracle", "net"}) {
+      if (lateral_seeds == 0 || (policy != "both" && policy != p)) continue;
+      sp::app::LateralFaultOptions options;
+      options.run.policy = p;
+      if (std::string(p) == "net") options.run.speed_net = true;
+      std::vector<sp::app::LateralFaultResult> results;
+      std::string names;
+      for (const std::string& f : lateral_tracks) {
+        const sp::sim::Track t = sp::sim::Track::load(f);
+        names += (names.empty() ? "" : ", ") + std::string("`") + f + "`";
+        for (const auto& spec : sp::app::kLateralFaults)
+          for (int seed = 1; seed <= lateral_seeds; ++seed) {
+            std::cerr << "lateral fault matrix: " << p << ", " << f << ", " << spec.name << ", seed " << seed << "\n";
+            results.push_back(sp::app::run_lateral_fault(t, spec.id, static_cast<std::uint64_t>(seed), options));
+            failed += results.back().passed ? 0 : 1;
+          }
+      }
+      sp::app::write_lateral_fault_section(
+          md,
+          std::string("Lateral faults, base policy: ") + (std::string(p) == "net" ? "shipped networks" : "oracle") +
+              " (" + std::to_string(lateral_seeds) + " seeds on " + names + ")",
+          results);
     }
     if (out_path == "-") {
       std::cout << md.str();

@@ -108,7 +108,11 @@ void CanSimVehicle::set_tap(std::function<void(double, const can::CanFrame&)> ta
 VehicleSample CanSimVehicle::sense() {
   car_.sense();
   gateway_->publish(car_.session().clock().now_s(), car_faults_);
-  return app_->sense();
+  VehicleSample s = app_->sense();
+  // The object list comes with the camera (a detector on the app computer runs on its frames;
+  // in simulation the privileged one), not over the bus.
+  s.obstacles = car_.obstacles();
+  return s;
 }
 
 void CanSimVehicle::actuate(const Actuation& a) {

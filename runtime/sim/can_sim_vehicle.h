@@ -1,7 +1,8 @@
 // The simulated car behind speedpilot's CAN link, in-process: the loop's vehicle is a
 // CanVehicle (the same port `drive` uses on the real car) on one end of a virtual bus, and the
 // simulated car's drive-by-wire gateway is on the other end. Only the camera bypasses the bus
-// (a camera cable: SimCar's frames go to the CanVehicle's camera source).
+// (a camera cable: SimCar's frames go to the CanVehicle's camera source), and with it the
+// object list a camera detector would report (the simulator's privileged one).
 //
 //   sense():    the car senses (operator, camera), its gateway publishes speed, motion, wheel
 //               speeds, driver input, range, localisation and its heartbeat when due; the

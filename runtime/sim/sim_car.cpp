@@ -38,6 +38,19 @@ void SimCar::sense() {
   op_ = operator_.act(truth_, display_, config_.sim.physics_dt_s);
   const auto hit = session_.world().obstacle_ahead(config_.obstacle_range_m);
   obstacle_m_ = hit ? hit->distance_m : sup::kNoObstacle_m;
+  // Object list: nearest first, those not behind the car, in its frame.
+  const Pose2& p = truth_.ego.pose;
+  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+  obstacles_.valid = true;
+  obstacles_.stamp_s = truth_.t_s;
+  obstacles_.count = 0;
+  for (const auto& o : session_.world().obstacles_near({p.x_m, p.y_m}, config_.obstacle_range_m)) {
+    const double dx = o.centre.x() - p.x_m, dy = o.centre.y() - p.y_m;
+    const double x = c * dx + s * dy, y = -s * dx + c * dy;
+    if (x < -3.0) continue;
+    obstacles_.items[static_cast<std::size_t>(obstacles_.count)] = {x, y, o.radius_m};
+    if (++obstacles_.count == sup::kMaxObstacles) break;
+  }
   if (session_.step_count() % static_cast<std::uint64_t>(config_.camera_period_steps) == 0) {
     CameraFrame f;
     f.sequence = ++frame_seq_;

@@ -27,7 +27,7 @@ namespace sp::rt {
 struct SimCarConfig {
   sim::SimConfig sim;
   int camera_period_steps = 5;      ///< a frame every N physics steps (20 Hz at 100 Hz)
-  double obstacle_range_m = 45.0;   ///< range sensor reach (World::obstacle_ahead)
+  double obstacle_range_m = 45.0;   ///< range sensor and object detector reach
   OperatorConfig op;
 
   [[nodiscard]] std::string validate() const;
@@ -44,6 +44,8 @@ class SimCar {
   [[nodiscard]] const sim::GroundTruth& truth() const { return truth_; }
   [[nodiscard]] const OperatorAction& op() const { return op_; }
   [[nodiscard]] double obstacle_distance_m() const { return obstacle_m_; }
+  /// A perfect object detector: the world's solid objects near the car, vehicle frame.
+  [[nodiscard]] const sup::PerceivedObstacles& obstacles() const { return obstacles_; }
   [[nodiscard]] Localization localization() const;
   /// The frame captured this tick, if one was due (moved out).
   std::optional<CameraFrame> take_frame() { return std::exchange(frame_, std::nullopt); }
@@ -68,6 +70,7 @@ class SimCar {
   sim::GroundTruth truth_;
   OperatorAction op_;
   double obstacle_m_ = sup::kNoObstacle_m;
+  sup::PerceivedObstacles obstacles_;
   std::optional<CameraFrame> frame_;
   std::uint64_t frame_seq_ = 0;
   CarDisplay display_;

@@ -71,7 +71,9 @@ SimRun::SimRun(const sim::Track& track, const SimRunOptions& options) : options_
   }
   LoopConfig lc = options_.loop;
   lc.first_policy_dt_s = cc.sim.physics_dt_s * cc.camera_period_steps;
-  loop_ = std::make_unique<ControlLoop>(lc, *port, make_policies(car_->session(), options_), &map_);
+  Policies policies = make_policies(car_->session(), options_);
+  if (options_.wrap_lateral) policies.lateral = options_.wrap_lateral(std::move(policies.lateral), car_->session());
+  loop_ = std::make_unique<ControlLoop>(lc, *port, std::move(policies), &map_);
 }
 
 SimRun::~SimRun() = default;

@@ -10,6 +10,7 @@
 // throws with its file and line. tick() is ControlLoop::tick().
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,9 @@ struct SimRunOptions {
   SimCarConfig car;                          ///< car.sim.seed is replaced by seed
   LoopConfig loop;
   std::optional<ScriptedOverride> script;    ///< the operator's scripted override
+  /// Wraps the lateral policy (fault injection: a wrong steering network), or null.
+  std::function<std::unique_ptr<LateralPolicy>(std::unique_ptr<LateralPolicy>, const sim::SimSession&)>
+      wrap_lateral;
 };
 
 class SimRun {

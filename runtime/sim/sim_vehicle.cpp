@@ -14,6 +14,7 @@ VehicleSample SimVehicle::sense() {
   s.obstacle_distance_m = car_.obstacle_distance_m();
   s.bus = sup::BusHealth{};  // no bus: every signal is fresh
   s.localization = car_.localization();
+  s.obstacles = car_.obstacles();
   s.frame = car_.take_frame();
   return s;
 }

@@ -222,7 +222,7 @@ TEST_F(DriveRecorded, VideoAndCandumpInputGiveCorrectlyFramedCommands) {
   EXPECT_GT(c.frames, 2000u);
   EXPECT_EQ(c.checker_errors, 0u) << "counters / checksums / dlc as the car checks them";
   EXPECT_EQ(c.per_id.size(), 3u);  // SP_ACCEL_REQUEST, SP_STEER_REQUEST, SP_APP_HEARTBEAT only
-  EXPECT_GT(c.per_id[160], 1000u);
+  EXPECT_GT(c.per_id.at(160), 1000u);
   EXPECT_TRUE(c.any_enabled);
   ASSERT_TRUE(c.last_accel && c.last_steer && c.last_heartbeat);
   EXPECT_FALSE(c.last_accel->enable);

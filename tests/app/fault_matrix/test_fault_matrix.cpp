@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/faults/fault_matrix.h"
+#include "app/faults/lateral_fault.h"
 
 namespace sp::app {
 
@@ -119,6 +120,36 @@ TEST(FaultMatrixReport, MarkdownHasOneRowPerCase) {
   EXPECT_NE(s.find("| 1/1 |"), std::string::npos);
   EXPECT_EQ(s.find("FAILED"), std::string::npos);
 }
+
+}  // namespace
+}  // namespace sp::app
+
+namespace sp::app {
+namespace {
+
+class LateralFaultMatrix : public ::testing::TestWithParam<LateralFaultId> {};
+
+// A wrong steering network on the replica: the swept-path and corridor guard must stop the car
+// before its footprint leaves the corridor, with a takeover request and without touching anything.
+TEST_P(LateralFaultMatrix, StopsBeforeLeavingTheCorridorWithATakeoverRequest) {
+  LateralFaultOptions o;
+  o.run.camera = "chase";  // the oracle's base policy needs no pixels
+  for (std::uint64_t seed : {1, 2}) {
+    const LateralFaultResult r = run_lateral_fault(track(), GetParam(), seed, o);
+    SCOPED_TRACE(std::string(kLateralFaults[static_cast<std::size_t>(GetParam())].name) + ", seed " +
+                 std::to_string(seed) + ": " + r.failure);
+    ASSERT_TRUE(r.injected);
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_FALSE(r.off_track);
+    EXPECT_TRUE(r.takeover_requested);
+    EXPECT_TRUE(r.stopped);
+    EXPECT_LE(r.max_excursion_m, r.corridor_half_width_m);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, LateralFaultMatrix,
+                         ::testing::Values(LateralFaultId::kBias, LateralFaultId::kMirrored, LateralFaultId::kFrozen,
+                                           LateralFaultId::kRandomWalk, LateralFaultId::kIntoCone));
 
 }  // namespace
 }  // namespace sp::app
