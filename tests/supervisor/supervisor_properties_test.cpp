@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -167,8 +169,22 @@ std::vector<test::TraceRow> run(const Sequence& s, const SupervisorLimits& l) {
 // Runs `prop` for exactly `cases` sequences (rapidcheck's seed and size settings from
 // RC_PARAMS still apply) and checks that all of them ran. This is RC_GTEST_PROP with an
 // explicit count: rapidcheck's gtest macro only takes the global max_success.
+//
+// SPEEDPILOT_PROPERTY_SCALE (a factor in (0, 1], default 1) scales every count down for the slow
+// instrumented builds (the coverage and sanitize gates run 0.1); the Release CI run uses the full
+// counts, and only a full run checks that the generator reaches every state, stop and bound.
+double case_scale() {
+  const char* env = std::getenv("SPEEDPILOT_PROPERTY_SCALE");
+  if (env == nullptr) return 1.0;
+  const double f = std::strtod(env, nullptr);
+  return f > 0.0 && f <= 1.0 ? f : 1.0;
+}
+
+bool full_run() { return case_scale() == 1.0; }
+
 template <typename Prop>
-void check_sequences(int cases, Prop prop) {
+void check_sequences(int full_cases, Prop prop) {
+  const int cases = std::max(1, static_cast<int>(full_cases * case_scale()));
   const auto& config = rc::detail::configuration();
   rc::detail::TestParams params = config.testParams;
   params.maxSuccess = cases;
@@ -215,6 +231,7 @@ TEST(SupProperties, CommandsAlwaysInsideTheLimits) {
     }
     for (std::size_t i = 0; i < visited.size(); ++i) sequences_visiting[i] += visited[i];
   });
+  if (!full_run()) return;  // reachability is a property of the full counts
   for (State st : kAllStates) {
     EXPECT_GE(sequences_visiting[static_cast<std::size_t>(st)], kCases[kInsideLimits] / 50)
         << state_name(st) << " visited by too few sequences";
@@ -321,6 +338,7 @@ TEST(SupProperties, MinimalRiskStopIsJerkBoundedPerProfileAndNeverAccelerates) {
       previous_state = r.d.state;
     }
   });
+  if (!full_run()) return;
   EXPECT_GT(checked_ticks[0], 1000) << "soft stops exercised";
   EXPECT_GT(checked_ticks[1], 1000) << "critical stops exercised";
 }
@@ -338,7 +356,9 @@ TEST(SupProperties, SweptPathConflictAlwaysRaisesTheTakeoverRequest) {
       RC_ASSERT(r.d.caps.effective_mps <= r.d.caps.swept_path_mps);
     }
   });
-  EXPECT_GT(conflicts, 100) << "the generator must reach the guard";
+  if (full_run()) {
+    EXPECT_GT(conflicts, 100) << "the generator must reach the guard";
+  }
 }
 
 // Liveness: the car never stands engaged (longitudinal axis active) for longer than the bound,
@@ -361,7 +381,9 @@ TEST(SupProperties, NeverStandsEngagedBeyondTheLivenessBound) {
     }
     if (s.short_liveness && longest >= max_ticks - 1) ++sequences_at_bound;
   });
-  EXPECT_GT(sequences_at_bound, 5) << "some sequences must reach the bound";
+  if (full_run()) {
+    EXPECT_GT(sequences_at_bound, 5) << "some sequences must reach the bound";
+  }
 }
 
 }  // namespace
