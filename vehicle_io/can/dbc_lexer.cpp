@@ -17,11 +17,22 @@ bool is_digit(char c) {
   return c >= '0' && c <= '9';
 }
 
+
 }  // namespace
 
-std::vector<Token> tokenize_dbc(std::string_view text, const std::string& source) {
+std::vector<Token> tokenize_dbc(std::string_view text, const std::string& source,
+                                std::vector<DbcIssue>* errors) {
   std::vector<Token> out;
+  auto report = [&](int at, std::string reason) {
+    if (errors == nullptr) throw DbcError(source, at, std::move(reason));
+    errors->push_back({at, std::move(reason)});
+  };
   int line = 1;
+  int last_token_line = 0;
+  auto push = [&](TokenKind k, std::string t, int at) {
+    out.push_back({k, std::move(t), at, at != last_token_line});
+    last_token_line = line;  // a string spanning lines ends on `line`
+  };
   std::size_t i = 0;
   const std::size_t n = text.size();
   while (i < n) {
@@ -60,14 +71,17 @@ std::vector<Token> tokenize_dbc(std::string_view text, const std::string& source
         s.push_back(d);
         ++i;
       }
-      if (!closed) throw DbcError(source, start_line, "unterminated string");
-      out.push_back({TokenKind::kString, std::move(s), start_line});
+      if (!closed) {
+        report(start_line, "unterminated string (the rest of the file is inside it)");
+        break;
+      }
+      push(TokenKind::kString, std::move(s), start_line);
       continue;
     }
     if (is_ident_start(c)) {
       const std::size_t b = i;
       while (i < n && is_ident_char(text[i])) ++i;
-      out.push_back({TokenKind::kIdent, std::string(text.substr(b, i - b)), line});
+      push(TokenKind::kIdent, std::string(text.substr(b, i - b)), line);
       continue;
     }
     if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(text[i + 1]))) {
@@ -83,19 +97,21 @@ std::vector<Token> tokenize_dbc(std::string_view text, const std::string& source
         }
         break;
       }
-      out.push_back({TokenKind::kNumber, std::string(text.substr(b, i - b)), line});
+      push(TokenKind::kNumber, std::string(text.substr(b, i - b)), line);
       continue;
     }
     static constexpr std::string_view kPunct = ":|@+-(),[];";
     if (kPunct.find(c) != std::string_view::npos) {
-      out.push_back({TokenKind::kPunct, std::string(1, c), line});
+      push(TokenKind::kPunct, std::string(1, c), line);
       ++i;
       continue;
     }
     const auto byte = static_cast<unsigned>(static_cast<unsigned char>(c));
-    throw DbcError(source, line, "unexpected character (byte " + std::to_string(byte) + ")");
+    report(line, "unexpected character (byte " + std::to_string(byte) + ")");
+    ++i;
+    if (errors != nullptr && errors->size() >= kMaxDbcErrors) break;
   }
-  out.push_back({TokenKind::kEnd, "", line});
+  out.push_back({TokenKind::kEnd, "", line, true});
   return out;
 }
 

@@ -1,8 +1,11 @@
 #include "vehicle_io/can/dbc_parser.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <set>
 
+#include "vehicle_io/can/can_frame.h"
 #include "vehicle_io/can/dbc_error.h"
 #include "vehicle_io/can/dbc_lexer.h"
 #include "vehicle_io/can/dbc_token_cursor.h"
@@ -51,16 +54,52 @@ const std::set<std::string, std::less<>>& keywords() {
 
 class Parser : private TokenCursor {
  public:
-  Parser(std::vector<Token> tokens, std::string source)
-      : TokenCursor(std::move(tokens), std::move(source)) {}
+  Parser(std::vector<Token> tokens, std::string source, std::vector<DbcIssue> lex_errors)
+      : TokenCursor(std::move(tokens), std::move(source)) {
+    doc_.errors = std::move(lex_errors);
+  }
 
   DbcDocument run() {
     doc_.source = source();
-    while (peek().kind != TokenKind::kEnd) statement();
+    while (peek().kind != TokenKind::kEnd && doc_.errors.size() < kMaxDbcErrors) {
+      const std::size_t start = pos();
+      try {
+        statement();
+      } catch (const DbcError& e) {
+        record(e);
+        resync(start, /*stop_at_signal=*/false);
+      }
+    }
+    if (doc_.errors.size() >= kMaxDbcErrors) {
+      doc_.errors.resize(kMaxDbcErrors);
+      doc_.errors.push_back({doc_.errors.back().line, "too many errors; stopped reading here"});
+    }
     return std::move(doc_);
   }
 
  private:
+  void record(const DbcError& e) { doc_.errors.push_back({e.line(), e.reason()}); }
+
+  static bool is_keyword(const Token& t) {
+    return t.kind == TokenKind::kIdent && keywords().contains(t.text);
+  }
+
+  // After an error: go on at the failing token if it starts a line with a keyword (a missing
+  // ';' before the next statement), else at the next line-leading keyword. SG_ lines are
+  // skipped too unless `stop_at_signal` (inside a message, a bad signal loses only itself).
+  void resync(std::size_t start, bool stop_at_signal) {
+    std::size_t p = std::max(fail_pos(), start);
+    seek(p);
+    auto stops = [&](const Token& t) {
+      if (t.kind == TokenKind::kEnd) return true;
+      if (!t.line_start || !is_keyword(t)) return false;
+      return stop_at_signal || t.text != "SG_";
+    };
+    if (p > start && stops(peek())) return;
+    take();
+    while (!stops(peek())) take();
+  }
+
   // ---- statements ------------------------------------------------------------------------
   void statement() {
     const Token& kw = take();
@@ -92,10 +131,12 @@ class Parser : private TokenCursor {
       attribute_value(kw);
     else if (k == "SIG_VALTYPE_")
       value_type(kw);
+    else if (k == "SG_MUL_VAL_")
+      mux_values(kw);
     else if (keywords().contains(k))
-      skip_statement(kw);
+      skip_to_semicolon(kw);
     else
-      fail(kw, "unknown keyword '" + k + "'");
+      fail(kw, "unknown keyword " + describe(kw));
   }
 
   void new_symbols() {
@@ -120,23 +161,44 @@ class Parser : private TokenCursor {
 
   void node_list() {
     expect_punct(':', "after BU_");
-    while (peek().kind == TokenKind::kIdent && !keywords().contains(peek().text))
-      doc_.nodes.push_back(take().text);
+    while (is_name(peek()) && !is_keyword(peek())) doc_.nodes.push_back(take().text);
   }
 
   void message(const Token& kw) {
     Message m;
     m.line = kw.line;
+    const Token& id_tok = peek();
     std::tie(m.id, m.extended) = expect_message_id();
-    m.name = expect_ident("message name");
+    std::uint64_t raw_id = 0;
+    std::from_chars(id_tok.text.data(), id_tok.text.data() + id_tok.text.size(), raw_id);
+    const bool flagged = (raw_id & 0x80000000ull) != 0;
+    m.name = expect_name("message name");
     expect_punct(':', "after message name");
     const Token& dlc_tok = peek();
     const std::uint64_t dlc = expect_uint("dlc");
-    if (dlc > 64) fail(dlc_tok, "dlc " + dlc_tok.text + " exceeds 64");
+    if (dlc > 64) fail(dlc_tok, "dlc " + describe(dlc_tok) + " exceeds 64 bytes (CAN FD's maximum)");
     m.dlc = static_cast<int>(dlc);
-    m.sender = expect_ident("sender node");
+    m.sender = expect_name("sender node");
     while (peek().is(TokenKind::kIdent, "SG_")) {
-      m.signals.push_back(signal(take()));
+      const std::size_t start = pos();
+      try {
+        m.signals.push_back(signal(take()));
+      } catch (const DbcError& e) {
+        record(e);
+        resync(start, /*stop_at_signal=*/true);
+        if (doc_.errors.size() >= kMaxDbcErrors) break;
+      }
+    }
+    if (m.name == "VECTOR__INDEPENDENT_SIG_MSG") {  // CANdb++'s holder of unplaced signals
+      doc_.skipped_ids.push_back(dbc_id_key(m.id, m.extended));
+      return;
+    }
+    if (!flagged && m.id > kStandardIdMask && m.id <= kExtendedIdMask) {
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "0x%X", static_cast<unsigned>(m.id));
+      doc_.warnings.push_back({m.line, "message " + m.name + ": id " + hex +
+                                           " has more than 11 bits but not the extended flag "
+                                           "(bit 31): read as a 29-bit extended id"});
     }
     doc_.messages.push_back(std::move(m));
   }
@@ -144,7 +206,7 @@ class Parser : private TokenCursor {
   Signal signal(const Token& kw) {
     Signal s;
     s.line = kw.line;
-    s.name = expect_ident("signal name");
+    s.name = expect_name("signal name");
     if (peek().kind == TokenKind::kIdent) mux_indicator(s, take());
     expect_punct(':', "after signal name");
     const Token& start_tok = peek();
@@ -152,8 +214,9 @@ class Parser : private TokenCursor {
     expect_punct('|', "between start bit and length");
     const Token& len_tok = peek();
     const std::uint64_t length = expect_uint("signal length");
-    if (start > 511) fail(start_tok, "start bit " + start_tok.text + " out of range");
-    if (length < 1 || length > 64) fail(len_tok, "signal length " + len_tok.text + " not in 1..64");
+    if (start > 511) fail(start_tok, "start bit " + describe(start_tok) + " out of range 0..511");
+    if (length < 1 || length > 64)
+      fail(len_tok, "signal length " + describe(len_tok) + " not in 1..64");
     s.start_bit = static_cast<int>(start);
     s.length = static_cast<int>(length);
     expect_punct('@', "before byte order");
@@ -162,6 +225,8 @@ class Parser : private TokenCursor {
       s.byte_order = ByteOrder::kIntel;
     else if (order.is(TokenKind::kNumber, "0"))
       s.byte_order = ByteOrder::kMotorola;
+    else if (order.is(TokenKind::kNumber, "1-") || order.is(TokenKind::kNumber, "0-"))
+      fail(order, "byte order and sign must be separate tokens, got " + describe(order));
     else
       fail(order, "byte order must be 0 (Motorola) or 1 (Intel), got " + describe(order));
     const Token& sign = take();
@@ -182,10 +247,9 @@ class Parser : private TokenCursor {
     s.maximum = expect_double("maximum");
     expect_punct(']', "after maximum");
     s.unit = expect_string("unit");
-    if (peek().kind == TokenKind::kIdent && peek().text != "SG_" &&
-        !keywords().contains(peek().text)) {
+    if (is_name(peek()) && !is_keyword(peek()) && !peek().line_start) {
       s.receivers.push_back(take().text);
-      while (accept_punct(',')) s.receivers.push_back(expect_ident("receiver node"));
+      while (accept_punct(',')) s.receivers.push_back(expect_name("receiver node"));
     }
     return s;
   }
@@ -201,7 +265,7 @@ class Parser : private TokenCursor {
       digits.remove_prefix(1);
       if (digits.back() == 'M') {  // extended multiplexing: multiplexed and a multiplexer
         digits.remove_suffix(1);
-        doc_.multiplexer_extended_lines.push_back(tok.line);
+        s.mux_switch_too = true;
       }
       std::uint64_t v = 0;
       const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
@@ -211,7 +275,7 @@ class Parser : private TokenCursor {
         return;
       }
     }
-    fail(tok, "bad multiplexer indicator '" + t + "' (expected M or mN)");
+    fail(tok, "bad multiplexer indicator " + describe(tok) + " (expected M, mN or mNM)");
   }
 
   DbcObjectRef object_ref() {
@@ -221,7 +285,7 @@ class Parser : private TokenCursor {
     if (k == "BU_" || k == "EV_") {
       take();
       ref.object = k;
-      ref.name = expect_ident(k == "BU_" ? "node name" : "environment variable name");
+      ref.name = expect_name(k == "BU_" ? "node name" : "environment variable name");
     } else if (k == "BO_") {
       take();
       ref.object = k;
@@ -230,7 +294,7 @@ class Parser : private TokenCursor {
       take();
       ref.object = k;
       std::tie(ref.id, ref.extended) = expect_message_id();
-      ref.name = expect_ident("signal name");
+      ref.name = expect_name("signal name");
     }
     return ref;
   }
@@ -248,27 +312,50 @@ class Parser : private TokenCursor {
     std::map<std::int64_t, std::string> out;
     while (!accept_punct(';')) {
       if (peek().kind == TokenKind::kEnd) fail(kw, "missing ';' for " + kw.text + " statement");
+      if (peek().line_start && is_keyword(peek()))
+        fail(peek(), kw.line,
+             "missing ';' at the end of this " + kw.text + " statement (line " +
+                 std::to_string(peek().line) + " starts a " + peek().text + ")");
       const std::int64_t v = expect_int("value");
       out[v] = expect_string("value label");
     }
     return out;
   }
 
+  /// Skips to and including the ';' that ends the statement begun at `kw`; a keyword that
+  /// starts a line before it means the ';' is missing.
+  void skip_to_semicolon(const Token& kw) {
+    while (!peek().is_punct(';')) {
+      if (peek().kind == TokenKind::kEnd) fail(kw, "missing ';' for " + kw.text + " statement");
+      if (peek().line_start && is_keyword(peek()))
+        fail(peek(), kw.line,
+             "missing ';' at the end of this " + kw.text + " statement (line " +
+                 std::to_string(peek().line) + " starts a " + peek().text + ")");
+      take();
+    }
+    take();
+  }
+
+  static bool all_digits(const std::string& t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  }
+
   void choices(const Token& kw) {
-    if (peek().kind == TokenKind::kIdent) {  // VAL_ on an environment variable
-      skip_statement(kw);
+    if (peek().kind == TokenKind::kIdent ||
+        (is_name(peek()) && !all_digits(peek().text))) {  // VAL_ on an environment variable
+      skip_to_semicolon(kw);
       return;
     }
     DbcChoices c;
     c.line = kw.line;
     std::tie(c.id, c.extended) = expect_message_id();
-    c.signal = expect_ident("signal name");
+    c.signal = expect_name("signal name");
     c.labels = labels(kw);
     doc_.choices.push_back(std::move(c));
   }
 
   void value_table(const Token& kw) {
-    const std::string name = expect_ident("value table name");
+    const std::string name = expect_name("value table name");
     std::string text;
     for (const auto& [v, label] : labels(kw)) text += std::to_string(v) + " \"" + label + "\" ";
     doc_.value_tables[name] = text;
@@ -278,8 +365,17 @@ class Parser : private TokenCursor {
     AttributeDefinition d;
     if (peek().kind == TokenKind::kIdent) d.object = take().text;
     d.name = expect_string("attribute name");
-    d.type = expect_ident("attribute type");
-    skip_statement(kw);  // ranges and enum labels are not needed by any consumer
+    d.type = expect_name("attribute type");
+    if (d.type == "ENUM") {
+      while (peek().kind == TokenKind::kString) {
+        if (d.enum_labels.size() >= 4096) fail(peek(), "more than 4096 ENUM labels");
+        d.enum_labels.push_back(take().text);
+        if (!accept_punct(',')) break;
+      }
+      expect_semicolon(kw);
+    } else {
+      skip_to_semicolon(kw);  // INT/HEX/FLOAT ranges are not needed by any consumer
+    }
     doc_.attribute_definitions.push_back(std::move(d));
   }
 
@@ -315,7 +411,7 @@ class Parser : private TokenCursor {
     DbcValueType v;
     v.line = kw.line;
     std::tie(v.id, v.extended) = expect_message_id();
-    v.signal = expect_ident("signal name");
+    v.signal = expect_name("signal name");
     accept_punct(':');
     const Token& at = peek();
     const std::uint64_t type = expect_uint("signal value type");
@@ -325,13 +421,36 @@ class Parser : private TokenCursor {
     doc_.value_types.push_back(v);
   }
 
+  // SG_MUL_VAL_ id signal switch lo-hi[, lo-hi]... ;
+  void mux_values(const Token& kw) {
+    DbcMuxValues v;
+    v.line = kw.line;
+    std::tie(v.id, v.extended) = expect_message_id();
+    v.signal = expect_name("signal name");
+    v.switch_name = expect_name("multiplexer switch name");
+    do {
+      const Token& lo_tok = peek();
+      const std::uint64_t lo = expect_uint("range start");
+      expect_punct('-', "between range start and end");
+      const std::uint64_t hi = expect_uint("range end");
+      if (hi < lo) fail(lo_tok, "range " + std::to_string(lo) + "-" + std::to_string(hi) +
+                                    " ends before it starts");
+      if (v.ranges.size() >= 4096) fail(lo_tok, "more than 4096 ranges");
+      v.ranges.emplace_back(lo, hi);
+    } while (accept_punct(','));
+    expect_semicolon(kw);
+    doc_.mux_values.push_back(std::move(v));
+  }
+
   DbcDocument doc_;
 };
 
 }  // namespace
 
 DbcDocument parse_dbc(std::string_view text, const std::string& source) {
-  return Parser(tokenize_dbc(text, source), source).run();
+  std::vector<DbcIssue> lex_errors;
+  std::vector<Token> tokens = tokenize_dbc(text, source, &lex_errors);
+  return Parser(std::move(tokens), source, std::move(lex_errors)).run();
 }
 
 }  // namespace sp::can

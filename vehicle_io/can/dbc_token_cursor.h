@@ -3,6 +3,8 @@
 // Internal to dbc_parser.cpp; kept apart so the parser reads as one method per statement.
 #pragma once
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -32,17 +34,41 @@ class TokenCursor {
     if (pos_ + 1 < t_.size()) ++pos_;
     return tok;
   }
-  [[noreturn]] void fail(const Token& at, const std::string& reason) const {
-    throw DbcError(src_, at.line, reason);
+  [[noreturn]] void fail(const Token& at, const std::string& reason) { fail(at, at.line, reason); }
+  /// Resynchronises at `at` but names `line` (a missing ';' is the statement's, not the next's).
+  [[noreturn]] void fail(const Token& at, int line, const std::string& reason) {
+    fail_pos_ = static_cast<std::size_t>(&at - t_.data());
+    throw DbcError(src_, line, reason);
+  }
+  /// Index of the token the last fail() named (where resynchronisation starts).
+  [[nodiscard]] std::size_t fail_pos() const { return fail_pos_; }
+  [[nodiscard]] std::size_t pos() const { return pos_; }
+  void seek(std::size_t p) { pos_ = std::min(p, t_.size() - 1); }
+  /// A name where the grammar wants one: an identifier, or a digit-leading run of letters,
+  /// digits and '_' ("0_COUNTER", "2017_5") that the lexer made a number.
+  static bool is_name(const Token& tok) {
+    if (tok.kind == TokenKind::kIdent) return true;
+    if (tok.kind != TokenKind::kNumber || tok.text.empty()) return false;
+    for (char c : tok.text) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    }
+    return true;
+  }
+  std::string expect_name(const char* what) {
+    const Token& tok = take();
+    if (!is_name(tok)) fail(tok, std::string("expected ") + what + ", got " + describe(tok));
+    return tok.text;
   }
   static std::string describe(const Token& tok) {
+    // A token in a message is cut to 40 bytes: a hostile file may hold a 20 MB one.
+    const std::string text = tok.text.size() <= 40 ? tok.text : tok.text.substr(0, 40) + "...";
     switch (tok.kind) {
       case TokenKind::kEnd:
         return "end of file";
       case TokenKind::kString:
-        return "string \"" + tok.text + "\"";
+        return "string \"" + text + "\"";
       default:
-        return "'" + tok.text + "'";
+        return "'" + text + "'";
     }
   }
   void expect_punct(char c, const char* what) {
@@ -54,12 +80,6 @@ class TokenCursor {
     if (!peek().is_punct(c)) return false;
     take();
     return true;
-  }
-  std::string expect_ident(const char* what) {
-    const Token& tok = take();
-    if (tok.kind != TokenKind::kIdent)
-      fail(tok, std::string("expected ") + what + ", got " + describe(tok));
-    return tok.text;
   }
   std::string expect_string(const char* what) {
     const Token& tok = take();
@@ -76,7 +96,7 @@ class TokenCursor {
     const char* e = b + tok.text.size();
     const auto r = std::from_chars(b, e, v);
     if (r.ec != std::errc() || r.ptr != e)
-      fail(tok, std::string("bad ") + what + " '" + tok.text + "'");
+      fail(tok, std::string("bad ") + what + " " + describe(tok));
     return v;
   }
   std::int64_t expect_int(const char* what) {
@@ -99,24 +119,17 @@ class TokenCursor {
     const char* e = b + tok.text.size();
     const auto r = std::from_chars(b, e, v);
     if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
-      fail(tok, std::string("bad ") + what + " '" + tok.text + "'");
+      fail(tok, std::string("bad ") + what + " " + describe(tok));
     return neg ? -v : v;
   }
   std::pair<std::uint32_t, bool> expect_message_id() {
     const Token& at = peek();
     const std::uint64_t raw = expect_uint("message id");
-    if (raw > 0xFFFFFFFFull) fail(at, "message id " + at.text + " does not fit 32 bits");
+    if (raw > 0xFFFFFFFFull) fail(at, "message id " + describe(at) + " does not fit 32 bits");
     return split_dbc_id(raw);
   }
-  /// Skips to and including the ';' that ends the statement begun at `start`.
-  void skip_statement(const Token& start) {
-    while (!peek().is_punct(';')) {
-      if (peek().kind == TokenKind::kEnd)
-        fail(start, "missing ';' for " + start.text + " statement");
-      take();
-    }
-    take();
-  }
+  /// The raw id text of the token just before the cursor's current one, for messages.
+  [[nodiscard]] const Token& previous() const { return t_[pos_ == 0 ? 0 : pos_ - 1]; }
   void expect_semicolon(const Token& start) {
     if (!accept_punct(';'))
       fail(start,
@@ -127,6 +140,7 @@ class TokenCursor {
   std::vector<Token> t_;
   std::string src_;
   std::size_t pos_ = 0;
+  std::size_t fail_pos_ = 0;
 };
 
 }  // namespace sp::can

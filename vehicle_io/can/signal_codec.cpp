@@ -29,7 +29,75 @@ std::uint64_t low_mask(int length) {
   return length >= 64 ? ~0ull : ((1ull << length) - 1ull);
 }
 
+std::size_t index_of(const Message& m, const std::string& name) {
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    if (m.signals[i].name == name) return i;
+  }
+  return m.signals.size();
+}
+
+// Which signals a frame (or an encode request) carries. A multiplexed signal is present when
+// its switch is present and the switch's raw value selects it; `switch_raw(i)` gives the raw
+// value of switch i (nullopt when unknown). Switch chains are followed with a visiting mark,
+// so a cycle (refused by validation) ends as "absent" instead of looping.
+template <typename RawOf>
+std::vector<bool> present_signals(const Message& m, RawOf&& switch_raw) {
+  const std::size_t n = m.signals.size();
+  enum : std::uint8_t { kUnknown, kVisiting, kYes, kNo };
+  std::vector<std::uint8_t> st(n, kUnknown);
+  std::vector<std::size_t> stack;
+  for (std::size_t root = 0; root < n; ++root) {
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      const Signal& s = m.signals[i];
+      if (st[i] == kYes || st[i] == kNo) {
+        stack.pop_back();
+        continue;
+      }
+      if (s.mux != MuxRole::kMultiplexed) {
+        st[i] = kYes;
+        stack.pop_back();
+        continue;
+      }
+      const std::size_t sw = index_of(m, s.mux_switch);
+      if (sw >= n || sw == i) {
+        st[i] = kNo;
+        stack.pop_back();
+        continue;
+      }
+      if (st[sw] == kUnknown) {
+        st[i] = kVisiting;
+        stack.push_back(sw);
+        continue;
+      }
+      if (st[sw] == kVisiting) {  // cycle
+        st[i] = kNo;
+        stack.pop_back();
+        continue;
+      }
+      bool yes = false;
+      if (st[sw] == kYes) {
+        const std::optional<std::uint64_t> raw = switch_raw(sw);
+        yes = raw && s.selected_by(*raw);
+      }
+      st[i] = yes ? kYes : kNo;
+      stack.pop_back();
+    }
+  }
+  std::vector<bool> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = st[i] == kYes;
+  return out;
+}
+
 }  // namespace
+
+bool Signal::selected_by(std::uint64_t switch_raw) const {
+  for (const auto& [lo, hi] : mux_ranges) {
+    if (switch_raw >= lo && switch_raw <= hi) return true;
+  }
+  return false;
+}
 
 const DecodedSignal* DecodeResult::find(const std::string& name) const {
   for (const auto& d : signals) {
@@ -40,7 +108,7 @@ const DecodedSignal* DecodeResult::find(const std::string& name) const {
 
 std::optional<std::uint64_t> extract_raw(const Signal& s, const CanFrame& frame) {
   std::uint64_t raw = 0;
-  const int limit = std::min<int>(frame.dlc, kMaxDlc) * 8;
+  const int limit = std::min<int>(frame.dlc, frame.fd ? kMaxFdLen : kMaxDlc) * 8;
   const bool ok = for_each_bit(s, limit, [&](int pos, int bit) {
     if ((frame.data[static_cast<std::size_t>(pos / 8)] >> (pos % 8)) & 1u) raw |= 1ull << bit;
   });
@@ -49,7 +117,7 @@ std::optional<std::uint64_t> extract_raw(const Signal& s, const CanFrame& frame)
 }
 
 void insert_raw(const Signal& s, std::uint64_t raw, CanFrame& frame) {
-  for_each_bit(s, kMaxDlc * 8, [&](int pos, int bit) {
+  for_each_bit(s, kMaxFdLen * 8, [&](int pos, int bit) {
     auto& byte = frame.data[static_cast<std::size_t>(pos / 8)];
     const auto m = static_cast<std::uint8_t>(1u << (pos % 8));
     byte = ((raw >> bit) & 1ull) ? static_cast<std::uint8_t>(byte | m)
@@ -111,12 +179,12 @@ std::uint64_t physical_to_raw(const Signal& s, double physical, bool& clamped) {
 DecodeResult decode_message(const Message& m, const CanFrame& frame) {
   DecodeResult out;
   out.dlc_mismatch = frame.dlc != m.dlc;
-  std::optional<std::uint64_t> mux_value;
-  if (const Signal* mux = m.multiplexer()) {
-    if (auto raw = extract_raw(*mux, frame)) mux_value = *raw;
-  }
-  for (const auto& s : m.signals) {
-    if (s.mux == MuxRole::kMultiplexed && (!mux_value || *mux_value != s.mux_value)) continue;
+  if (frame.rtr) return out;  // a remote request carries no data: nothing to decode
+  const std::vector<bool> present = present_signals(
+      m, [&](std::size_t i) { return extract_raw(m.signals[i], frame); });
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    if (!present[i]) continue;
+    const Signal& s = m.signals[i];
     const auto raw = extract_raw(s, frame);
     if (!raw) continue;
     out.signals.push_back({&s, raw_to_physical(s, *raw), raw_as_integer(s, *raw)});
@@ -128,7 +196,8 @@ EncodeResult encode_message(const Message& m, const std::map<std::string, double
   EncodeResult out;
   out.frame.id = m.id;
   out.frame.extended = m.extended;
-  out.frame.dlc = static_cast<std::uint8_t>(std::min<int>(m.dlc, kMaxDlc));
+  out.frame.fd = m.fd;
+  out.frame.dlc = static_cast<std::uint8_t>(std::clamp<int>(m.dlc, 0, m.fd ? kMaxFdLen : kMaxDlc));
   for (const auto& [name, value] : physical) {
     if (m.find_signal(name) == nullptr) {
       out.error = "message " + m.name + " has no signal " + name;
@@ -139,27 +208,33 @@ EncodeResult encode_message(const Message& m, const std::map<std::string, double
       return out;
     }
   }
-  std::optional<std::uint64_t> mux_value;
-  if (const Signal* mux = m.multiplexer()) {
-    const auto it = physical.find(mux->name);
-    if (it == physical.end()) {
-      out.error = "message " + m.name + " is multiplexed: give its multiplexer " + mux->name;
+  if (const Signal* mux = m.multiplexer(); mux != nullptr && !physical.contains(mux->name)) {
+    out.error = "message " + m.name + " is multiplexed: give its multiplexer " + mux->name;
+    return out;
+  }
+  const std::vector<bool> present =
+      present_signals(m, [&](std::size_t i) -> std::optional<std::uint64_t> {
+        const Signal& sw = m.signals[i];
+        const auto it = physical.find(sw.name);
+        if (it == physical.end()) return std::nullopt;
+        bool clamped = false;
+        return physical_to_raw(sw, it->second, clamped);
+      });
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    const Signal& s = m.signals[i];
+    const auto it = physical.find(s.name);
+    if (it == physical.end()) continue;  // raw 0, already in the zeroed payload
+    if (!present[i]) {
+      const auto sw = physical.find(s.mux_switch);
+      std::string now = "an absent switch";
+      if (sw != physical.end()) {
+        bool clamped = false;
+        now = std::to_string(physical_to_raw(*m.find_signal(s.mux_switch), sw->second, clamped));
+      }
+      out.error = "signal " + m.name + "." + s.name + " belongs to multiplexer value " +
+                  std::to_string(s.mux_value) + " of " + s.mux_switch + ", not " + now;
       return out;
     }
-    bool clamped = false;
-    mux_value = physical_to_raw(*mux, it->second, clamped);
-  }
-  for (const auto& s : m.signals) {
-    const auto it = physical.find(s.name);
-    if (s.mux == MuxRole::kMultiplexed && *mux_value != s.mux_value) {
-      if (it != physical.end()) {
-        out.error = "signal " + m.name + "." + s.name + " belongs to multiplexer value " +
-                    std::to_string(s.mux_value) + ", not " + std::to_string(*mux_value);
-        return out;
-      }
-      continue;
-    }
-    if (it == physical.end()) continue;  // raw 0, already in the zeroed payload
     bool clamped = false;
     insert_raw(s, physical_to_raw(s, it->second, clamped), out.frame);
     if (clamped) out.clamped.push_back(s.name);

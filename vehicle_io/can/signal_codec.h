@@ -3,8 +3,9 @@
 // physical = raw * factor + offset.
 //
 // Decoding never throws: a frame shorter than the message reports dlc_mismatch and decodes only
-// the signals that fit. Multiplexed messages decode the multiplexer first and then only the
-// signals whose mN matches it. Encoding clamps each physical value to [min, max] (when the DBC
+// the signals that fit; a remote frame (rtr) decodes no signal. Payloads are up to 64 bytes (CAN
+// FD). Multiplexed messages decode a signal only when its switch is present and selects it
+// (simple mN, or extended multiplexing's SG_MUL_VAL_ ranges and switch chains). Encoding clamps each physical value to [min, max] (when the DBC
 // gives a range) and to what the raw field can hold, and lists what it clamped; a non-finite
 // value, an unknown signal name, or a signal of another multiplexer value is an error result.
 #pragma once

@@ -44,7 +44,7 @@ SocketCanBus::~SocketCanBus() {
 }
 
 bool SocketCanBus::send(const CanFrame& frame) {
-  if (!is_well_formed(frame)) {
+  if (!is_well_formed(frame) || frame.fd) {  // a raw CAN_RAW socket carries classic frames
     ++stats_.send_failures;
     return false;
   }

@@ -2,7 +2,12 @@
 // can-utils' log2asc accepting what we write.
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
+#include <atomic>
 #include <cstdio>
+#include <cstring>
+#include <new>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +16,22 @@
 #include <unistd.h>
 
 #include "vehicle_io/can/candump_log.h"
+
+// Heap accounting for the streaming test: bytes currently allocated through operator new.
+std::atomic<std::int64_t> g_live_bytes{0};
+
+void* operator new(std::size_t n) {
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) throw std::bad_alloc();
+  g_live_bytes += static_cast<std::int64_t>(malloc_usable_size(p));
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (p == nullptr) return;
+  g_live_bytes -= static_cast<std::int64_t>(malloc_usable_size(p));
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace sp::can {
 namespace {
@@ -71,15 +92,23 @@ TEST(CanCandumpLog, AcceptsCanUtilsVariants) {
 
 TEST(CanCandumpLog, RefusesMalformedLinesWithLineNumbers) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"1.000000 can0 123#00", "expected '('"},
-      {"(1.0000) can0 123#00", "6 digits"},
+      {"1.000000 can0 123#00", "expected '(' timestamp, interface and ID#DATA (candump -l format)"},
+      {"(1.0000) can0 123#00", "6 (microseconds) or 9 (nanoseconds) digits"},
       {"(1.000000) can0 123", "ID#DATA"},
       {"(1.000000) can0 1234#00", "3 (standard) or 8"},
       {"(1.000000) can0 800#00", "exceeds 0x7FF"},
       {"(1.000000) can0 123#0", "odd number"},
-      {"(1.000000) can0 123#0G", "bad hex"},
+      {"(1.000000) can0 123#0G", "bad hex digit 'G' in data"},
       {"(1.000000) can0 123#000102030405060708", "more than 8"},
-      {"(1.000000) can0 123##1DEAD", "CAN FD"},
+      {"(1.000000) can0 123##GDEAD", "flags nibble"},
+      {"(1.000000) can0 123#1122334455667788_3", "_X needs 8 data bytes (R8) and X in 9..F"},
+      {"(1.000000) can0 123#R9", "bad remote frame length '9' (R0..R8)"},
+      {"(1.000000) can0 12345#00", "CAN XL frames"},
+      {"(1.000000) can0 123#00 X", "after the frame (candump -x writes R or T)"},
+      {"(1.0000000) can0 123#00", "6 (microseconds) or 9 (nanoseconds) digits"},
+      {"  can0  123   [4]  DE AD", "expected 4 data bytes, byte 3 is ''"},
+      {"  can0  123   4  DE AD", "expected the length [N] after the id (candump's plain output)"},
+      {"can0 123#00", "expected '(' timestamp before the interface (candump -l format)"},
       {"(1.000000) can0", "interface and frame"},
   };
   for (const auto& [line, reason] : bad) {
@@ -119,6 +148,180 @@ TEST(CanCandumpLog, Log2ascReadsOurLog) {
   EXPECT_NE(text.find("12345678x       Rx   d 2 00 11"), std::string::npos) << text;
   EXPECT_NE(text.find(" A0              Rx   d 0"), std::string::npos) << text;
   std::filesystem::remove_all(dir);
+}
+
+// ---- issue 15: every format can-utils writes -------------------------------------------
+
+std::vector<LogEntry> read_file(const std::string& name, CandumpReadStats* stats = nullptr,
+                                std::vector<std::string>* bad = nullptr) {
+  std::ifstream in("tests/data/candump/" + name);
+  EXPECT_TRUE(in) << name;
+  std::vector<LogEntry> out;
+  const CandumpReadStats s = read_candump(
+      in, name, {}, [&](const LogEntry& e) { out.push_back(e); },
+      [&](const std::string& m) {
+        if (bad != nullptr) bad->push_back(m);
+      });
+  if (stats != nullptr) *stats = s;
+  return out;
+}
+
+// Regression: `candump -l can0 vcan0` pads names; that was "bad hex digit in data".
+TEST(CanCandumpLog, ReadsPaddedInterfaceNames) {
+  const auto v = read_file("l_padded_interfaces.log");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0].interface, "can0");
+  EXPECT_EQ(v[1].interface, "vcan0");
+  EXPECT_EQ(v[0].frame.dlc, 4);
+}
+
+// Regression: `candump -l -x` appends R / T; that was refused.
+TEST(CanCandumpLog, ReadsAndWritesTheDirectionSuffix) {
+  const auto v = read_file("lx_direction.log");
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].direction, 'R');
+  EXPECT_EQ(v[1].direction, 'T');
+  EXPECT_EQ(format_candump_line(v[1]), "(1436509052.259713) can0 321#0102030405060708 T");
+}
+
+// Regression: DROPCOUNT lines refused the log.
+TEST(CanCandumpLog, CountsDropcountLines) {
+  CandumpReadStats s;
+  const auto v = read_file("dropcount.log", &s);
+  EXPECT_EQ(v.size(), 3u);
+  EXPECT_EQ(s.dropcount_lines, 2u);
+  EXPECT_EQ(s.dropped_frames, 4u);
+  EXPECT_EQ(s.bad_lines, 0u);
+}
+
+// Regression: "123#R8" was written back as "123#R"; the _C raw dlc suffix was refused.
+TEST(CanCandumpLog, RemoteFramesAndRawDlcRoundTrip) {
+  const auto v = read_file("len8_dlc_and_remote.log");
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_EQ(v[0].frame.len8_dlc, 0xC);
+  EXPECT_EQ(to_compact_string(v[0].frame), "321#0102030405060708_C");
+  EXPECT_TRUE(v[1].frame.rtr);
+  EXPECT_EQ(to_compact_string(v[1].frame), "123#R");
+  EXPECT_EQ(to_compact_string(v[2].frame), "123#R4");
+  EXPECT_EQ(v[3].frame.dlc, 8);
+  EXPECT_EQ(to_compact_string(v[3].frame), "321#R8");
+  EXPECT_EQ(to_compact_string(v[4].frame), "321#R8_F");
+}
+
+TEST(CanCandumpLog, ReadsCanFdFramesWithTheirFlags) {
+  const auto v = read_file("fd_frames.log");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_TRUE(v[0].frame.fd);
+  EXPECT_EQ(v[0].frame.fd_flags, kFdFlagBrs);
+  EXPECT_EQ(v[0].frame.dlc, 12);
+  EXPECT_EQ(v[2].frame.fd_flags, kFdFlagBrs | kFdFlagEsi);
+  EXPECT_EQ(v[3].frame.dlc, 64);
+  EXPECT_TRUE(v[3].frame.extended);
+  EXPECT_EQ(to_compact_string(v[0].frame), "456##1000102030405060708090A0B");
+}
+
+TEST(CanCandumpLog, ReadsNanosecondAndRelativeStamps) {
+  const auto v = read_file("nanoseconds.log");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].stamp_us, 1436509052249713);
+  EXPECT_EQ(v[0].stamp_sub_us_ns, 123);
+  EXPECT_EQ(format_candump_line(v[0]), "(1436509052.249713123) can0 123#DEADBEEF");
+  const auto z = read_file("zero_relative.log");
+  ASSERT_EQ(z.size(), 2u);
+  EXPECT_EQ(z[1].stamp_us, 10012);
+}
+
+// Regression: the plain `candump can0` output was refused with no hint of the format.
+TEST(CanCandumpLog, ReadsThePlainCandumpOutput) {
+  const auto v = read_file("plain.txt");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(to_compact_string(v[0].frame), "123#DEADBEEF");
+  EXPECT_EQ(to_compact_string(v[1].frame), "12345678#0011");
+  EXPECT_EQ(to_compact_string(v[2].frame), "123#R4");
+  const auto x = read_file("plain_ta_x_fd.txt");
+  ASSERT_EQ(x.size(), 3u);
+  EXPECT_EQ(x[0].stamp_us, 1436509052249713);
+  EXPECT_EQ(x[1].direction, 'T');
+  EXPECT_EQ(to_compact_string(x[2].frame), "456##1000102030405060708090A0B");
+  const auto d = read_file("plain_date_ascii_error.txt");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].stamp_us, 1436509052249713);  // -t A date, read as UTC
+  EXPECT_TRUE(d[1].frame.error_frame);
+}
+
+// Regression: one bad line meant no output at all.
+TEST(CanCandumpLog, ReportsBadLinesWithTheirNumberAndGoesOn) {
+  std::istringstream in("(1.000000) can0 123#00\nnonsense here\n(2.000000) can0 123#0G\n"
+                        "(3.000000) can0 123#01\n");
+  std::vector<std::string> bad;
+  std::vector<LogEntry> got;
+  const CandumpReadStats s = read_candump(
+      in, "x.log", {}, [&](const LogEntry& e) { got.push_back(e); },
+      [&](const std::string& m) { bad.push_back(m); });
+  EXPECT_EQ(got.size(), 2u);
+  EXPECT_EQ(s.bad_lines, 2u);
+  ASSERT_EQ(bad.size(), 2u);
+  EXPECT_EQ(bad[0].rfind("x.log:2: ", 0), 0u) << bad[0];
+  EXPECT_EQ(bad[1], "x.log:3: bad hex digit 'G' in data");
+  std::istringstream again("(1.000000) can0 123#00\nnonsense here\n(3.000000) can0 123#01\n");
+  try {
+    (void)read_candump(again, "x.log", {.strict = true}, [](const LogEntry&) {});
+    FAIL() << "strict read went on";
+  } catch (const CandumpError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("x.log:2: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(CanCandumpLog, OverlongLineIsReportedNotStored) {
+  std::istringstream in("(1.000000) can0 123#" + std::string(1u << 20, '0') + "\n(2.000000) can0 123#01\n");
+  std::vector<std::string> bad;
+  int frames = 0;
+  (void)read_candump(in, "x.log", {}, [&](const LogEntry&) { ++frames; },
+                     [&](const std::string& m) { bad.push_back(m); });
+  EXPECT_EQ(frames, 1);
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0], "x.log:1: line longer than 4096 bytes");
+}
+
+// A stream that makes `lines` log lines on the fly, so the test holds no log in memory.
+class GeneratedLog : public std::streambuf {
+ public:
+  explicit GeneratedLog(std::uint64_t lines) : left_(lines) {}
+
+ protected:
+  int_type underflow() override {
+    if (left_ == 0) return traits_type::eof();
+    --left_;
+    std::snprintf(line_, sizeof line_, "(%010llu.%06llu) can0 123#%016llX\n",
+                  static_cast<unsigned long long>(left_ / 1000),
+                  static_cast<unsigned long long>(left_ % 1000) * 1000,
+                  static_cast<unsigned long long>(left_ * 0x9E3779B97F4A7C15ull));
+    setg(line_, line_, line_ + std::strlen(line_));
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  std::uint64_t left_;
+  char line_[96];
+};
+
+// Regression: memory was ~2.7x the log size. Streaming keeps one line: a 60 MB log is read
+// with a peak heap growth bounded by a few kB (counted by the operator new below).
+TEST(CanCandumpLog, StreamsALargeLogInConstantMemory) {
+  constexpr std::uint64_t kLines = 1'000'000;  // 46 bytes each: ~46 MB
+  GeneratedLog buf(kLines);
+  std::istream in(&buf);
+  const std::int64_t before = g_live_bytes.load();
+  std::int64_t peak = 0;
+  std::uint64_t frames = 0;
+  const CandumpReadStats s = read_candump(in, "big.log", {}, [&](const LogEntry& e) {
+    ++frames;
+    if (e.frame.dlc != 8) ADD_FAILURE() << "dlc";
+    peak = std::max(peak, g_live_bytes.load() - before);
+  });
+  EXPECT_EQ(frames, kLines);
+  EXPECT_EQ(s.bad_lines, 0u);
+  EXPECT_LT(peak, 64 * 1024) << "heap grew by " << peak << " bytes while streaming";
 }
 
 }  // namespace
