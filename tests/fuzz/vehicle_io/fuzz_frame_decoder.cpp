@@ -37,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     f.extended = flags & 1;
     f.rtr = flags & 2;
     f.error_frame = flags & 4;
+    f.fd = flags & 8;  // FD frames: payload up to 64 bytes, the rest stays zero
     f.dlc = data[off + 5];  // may be > 8: must be refused, not read past the array
     for (int i = 0; i < 8; ++i)
       f.data[static_cast<std::size_t>(i)] = data[off + 6 + static_cast<std::size_t>(i)];

@@ -324,5 +324,47 @@ TEST(CanCandumpLog, StreamsALargeLogInConstantMemory) {
   EXPECT_LT(peak, 64 * 1024) << "heap grew by " << peak << " bytes while streaming";
 }
 
+// What the writer writes for every frame kind stays readable by log2asc (and by canplayer
+// where a vcan0 interface exists to play it to).
+TEST(CanCandumpLog, Log2ascAndCanplayerReadEveryFrameKindWeWrite) {
+  if (std::system("command -v log2asc >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "log2asc (can-utils) not installed";
+  }
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sp_can_kinds_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto log_path = dir / "kinds.log";
+  std::size_t written = 0;
+  {
+    std::ofstream out(log_path);
+    CandumpWriter w(out);
+    for (const char* f : {"len8_dlc_and_remote.log", "fd_frames.log", "lx_direction.log"}) {
+      for (LogEntry e : read_file(f)) {
+        e.interface = "vcan0";
+        w.write(e);
+        ++written;
+      }
+    }
+  }
+  const auto asc_path = dir / "kinds.asc";
+  const std::string cmd = "log2asc -I " + log_path.string() + " -O " + asc_path.string() + " vcan0";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream asc(asc_path);
+  const std::string text((std::istreambuf_iterator<char>(asc)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("321             Rx   r 8"), std::string::npos) << text;
+  EXPECT_NE(text.find("CANFD   1 Rx        456"), std::string::npos) << text;
+  EXPECT_NE(text.find("321             Tx   d 8 01 02 03 04 05 06 07 08"), std::string::npos) << text;
+  if (std::filesystem::exists("/sys/class/net/vcan0") &&
+      std::system("command -v canplayer >/dev/null 2>&1") == 0) {
+    const std::string play = "canplayer -t -I " + log_path.string() + " vcan0=vcan0";
+    EXPECT_EQ(std::system(play.c_str()), 0) << play;
+  } else {
+    std::printf("canplayer check skipped: no vcan0 interface (modprobe vcan; ip link add vcan0 "
+                "type vcan) or no canplayer\n");
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(written, 12u);
+}
+
 }  // namespace
 }  // namespace sp::can

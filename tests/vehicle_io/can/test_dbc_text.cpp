@@ -1,6 +1,7 @@
 // `can dump` and `can decode` text: what a user reads must carry every field.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -132,6 +133,38 @@ TEST(CanDbcText, DumpColumnsStayAlignedWithLongNames) {
     EXPECT_NE(row1[c], ' ') << col << "\n" << header << "\n" << row1;
     EXPECT_NE(row2[c], ' ') << col << "\n" << header << "\n" << row2;
   }
+}
+
+// Every candump corpus file decodes with the corpus DBC; remote frames are not decoded (issue
+// 15: "123#R8" was decoded as all-zero signals), FD frames decode FD messages.
+TEST(CanDbcText, DecodesEveryCandumpCorpusFile) {
+  const Database db = load_dbc_file("tests/data/candump/sample.dbc", {.strict = true});
+  std::string all;
+  for (const char* f : {"l_padded_interfaces.log", "lx_direction.log", "dropcount.log",
+                        "len8_dlc_and_remote.log", "fd_frames.log", "nanoseconds.log",
+                        "zero_relative.log", "plain.txt", "plain_ta_x_fd.txt",
+                        "plain_date_ascii_error.txt"}) {
+    std::ifstream in(std::string("tests/data/candump/") + f);
+    ASSERT_TRUE(in) << f;
+    std::ostringstream out;
+    std::vector<std::string> bad;
+    const DecodeLogStats s =
+        decode_log(db, in, out, f, {}, [&](const std::string& m) { bad.push_back(m); });
+    EXPECT_TRUE(bad.empty()) << f << ": " << bad.front();
+    EXPECT_GT(s.frames, 0u) << f;
+    all += out.str();
+  }
+  EXPECT_NE(all.find("123#DEADBEEF :: STATUS(SPEED: 11127.5 km/h, TEMP: -28.125 degC, MODE: 239)"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("321#R8 :: WHEELS remote request (dlc 8)"), std::string::npos) << all;
+  EXPECT_EQ(all.find("321#R8 :: WHEELS("), std::string::npos) << all;
+  EXPECT_NE(all.find("456##1000102030405060708090A0B :: FD_DATA(COUNTER: 0, TAIL: 11)"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find(":: FD_BIG(LAST: 255)"), std::string::npos) << all;
+  EXPECT_NE(all.find("12345678#0011 :: EXT_STATUS(VALUE: 69.06624 V)"), std::string::npos)
+      << all;
 }
 
 }  // namespace
