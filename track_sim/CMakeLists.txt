@@ -4,7 +4,8 @@ target_link_libraries(speedpilot_vehicle_model PUBLIC sp::common PRIVATE speedpi
 add_library(sp::vehicle_model ALIAS speedpilot_vehicle_model)
 
 add_library(speedpilot_track_sim
-  path.cpp track.cpp track_loader.cpp world.cpp scenario.cpp lap_validator.cpp sim_session.cpp
+  path.cpp track.cpp track_loader.cpp track_shape.cpp track_writer.cpp track_reverse.cpp
+  track_generator.cpp world.cpp scenario.cpp lap_validator.cpp sim_session.cpp
   expert_driver.cpp expert_run.cpp run_summary.cpp map_renderer.cpp
   appearance.cpp camera_model.cpp camera_ground.cpp camera_scene.cpp camera_renderer.cpp)
 target_link_libraries(speedpilot_track_sim

@@ -5,24 +5,18 @@
 
 #include "common/units.h"
 #include "track_sim/track_loader.h"
+#include "track_sim/track_shape.h"
 
 namespace sp::sim {
 namespace {
 
 constexpr double kSampleStep_m = 0.25;
-constexpr double kClosureTolerance_m = 0.05;
 constexpr double kConeClearance_m = 0.35;  ///< cones stand this far outside the driven lane
-
-/// Quintic "smootherstep" taper 0 -> 1 over [0, 1]: C2-continuous, so the driven lane's
-/// curvature is continuous too (a raised cosine would make it jump at the ramp ends).
-double taper(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
-}
 
 }  // namespace
 
 Track::Track(TrackSpec spec) : spec_(std::move(spec)) {
+  validate_track_spec(spec_);  // bounds, closure and overlap before any geometry is built
   build_centreline();
   place_objects();
 }
@@ -55,7 +49,7 @@ void Track::build_centreline() {
   }
   const double gap = (pts.back() - pts.front()).norm();
   const double dh = std::abs(std::remainder(h - spec_.start_heading_rad, 2 * kPi));
-  if (gap > kClosureTolerance_m || dh > deg_to_rad(0.5)) {
+  if (gap > kClosureTolerance_m || dh > deg_to_rad(kClosureTolerance_deg)) {
     throw TrackFileError(spec_.source, spec_.segments.back().line, "segments",
                          "segments do not close the loop: the end is " + std::to_string(gap) +
                              " m and " + std::to_string(rad_to_deg(dh)) +
@@ -78,16 +72,7 @@ void Track::build_centreline() {
 }
 
 double Track::lane_offset_m(double s_m) const {
-  const double s = centre_.wrap(s_m);
-  double off = 0.0;
-  for (const ChicaneSpec& c : spec_.chicanes) {
-    const double x = s - c.s_m;
-    if (x < 0 || x > c.length_m) continue;
-    const double in = taper(x / c.ramp_m);
-    const double out = taper((c.length_m - x) / c.ramp_m);
-    off += c.shift_m * std::min(in, out);
-  }
-  return off;
+  return chicane_offset_m(spec_.chicanes, centre_.wrap(s_m));
 }
 
 Eigen::Vector2d Track::point_at(double s_m, double lateral_m) const {

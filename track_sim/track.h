@@ -1,8 +1,9 @@
 // A built track: the centreline from the spec's segments, the driven lane (the centreline moved
 // sideways by the chicanes), the asphalt's extent, and the static objects placed on it.
 //
-// Contract: constructing a Track from a spec whose segments do not close into a loop throws
-// TrackFileError naming the last segment's line. All s_m arguments are wrapped onto the lap.
+// Contract: constructing a Track runs validate_track_spec() first, so a spec from any source
+// (a file, the generator, a reversal) that is out of bounds, does not close or overlaps itself
+// throws TrackFileError before any geometry is built. All s_m arguments are wrapped onto the lap.
 #pragma once
 
 #include <Eigen/Core>

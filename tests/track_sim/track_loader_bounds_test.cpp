@@ -1,0 +1,271 @@
+// The loader's refusals of what no real track can be, and its upper bounds: each reproducer of
+// issues 12 and 15 is refused fast (well under a second) with FILE:LINE: FIELD: reason.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/test_tracks.h"
+#include "track_sim/track.h"
+#include "track_sim/track_loader.h"
+
+namespace sp::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Refusal {
+  TrackFileError error{"", 0, "", ""};
+  double seconds = 0.0;
+};
+
+// Parses `yaml` and builds the geometry; returns the error it must raise and how long it took.
+Refusal refused(const std::string& yaml) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    Track t(parse_track_spec(yaml, "bad.yaml"));
+  } catch (const TrackFileError& e) {
+    return {e, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  }
+  ADD_FAILURE() << "track was accepted:\n" << yaml.substr(0, 2000);
+  return {};
+}
+
+std::string oval_with(const std::string& top, const std::string& features = "") {
+  return "name: t\n" + top + R"(segments:
+  - straight: {length_m: 60.0}
+  - arc: {radius_m: 8.0, angle_deg: 180}
+  - straight: {length_m: 60.0}
+  - arc: {radius_m: 8.0, angle_deg: 180}
+features:
+)" + (features.empty() ? std::string("  []\n") : features);
+}
+
+// --- what no real track can be ---------------------------------------------------------------
+
+TEST(TrackLoaderBounds, FigureEightCentrelineIsRefusedAsSelfIntersecting) {
+  // Two 270-degree loops of opposite hand joined by straights cross in the middle.
+  const auto r = refused(R"(name: eight
+segments:
+  - straight: {length_m: 20}
+  - arc: {radius_m: 10, angle_deg: 270}
+  - straight: {length_m: 20}
+  - arc: {radius_m: 10, angle_deg: -270}
+)");
+  EXPECT_THAT(r.error.what(), HasSubstr("the road overlaps itself"));
+  EXPECT_THAT(r.error.field(), HasSubstr("segments["));
+  EXPECT_GT(r.error.line(), 2);
+}
+
+TEST(TrackLoaderBounds, LoopThatWindsTwiceIsRefusedAsSelfOverlapping) {
+  // Closed, heading and position, but turning 720 deg: the two circles share the start.
+  const auto r = refused(R"(name: t
+segments:
+  - arc: {radius_m: 10, angle_deg: 360}
+  - arc: {radius_m: 12, angle_deg: 360}
+)");
+  EXPECT_EQ(r.error.field(), "segments[0]");  // the first circle ends where it began
+  EXPECT_THAT(r.error.what(), HasSubstr("the road overlaps itself"));
+}
+
+TEST(TrackLoaderBounds, ChicaneWideningIntoAnotherPartOfTheRoadIsRefused) {
+  // Straights 6 m apart: clear with a 4 m lane (the asphalt edges 2 m apart), overlapping once a
+  // chicane shifts the lane 3 m towards the other straight.
+  const std::string loop = R"(segments:
+  - straight: {length_m: 80}
+  - arc: {radius_m: 3, angle_deg: 180}
+  - straight: {length_m: 80}
+  - arc: {radius_m: 3, angle_deg: 180}
+features:
+)";
+  EXPECT_NO_THROW(Track(parse_track_spec("name: ok\n" + loop + "  []\n", "ok.yaml")));
+  const auto r = refused("name: t\n" + loop +
+                         "  - {type: chicane, s_m: 20, length_m: 40, shift_m: 3.0, ramp_m: 12}\n");
+  EXPECT_THAT(r.error.what(), HasSubstr("the road overlaps itself"));
+}
+
+TEST(TrackLoaderBounds, TurnRadiusBelowTheLaneHalfWidthIsRefused) {
+  const auto r = refused(R"(name: t
+lane_width_m: 4.0
+segments:
+  - straight: {length_m: 40}
+  - arc: {radius_m: 1.5, angle_deg: 180}
+  - straight: {length_m: 40}
+  - arc: {radius_m: 1.5, angle_deg: 180}
+)");
+  EXPECT_EQ(r.error.line(), 5);
+  EXPECT_EQ(r.error.field(), "segments[1].arc.radius_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("below the lane half-width 2 m"));
+}
+
+TEST(TrackLoaderBounds, NonIntegerCheckpointsAreRefused) {
+  for (const char* v : {"8.5", "8.0", "1e3", "eight", "0x10"}) {
+    const auto r = refused(oval_with(std::string("checkpoints: ") + v + "\n"));
+    EXPECT_EQ(r.error.line(), 2) << v;
+    EXPECT_EQ(r.error.field(), "checkpoints") << v;
+    EXPECT_THAT(r.error.what(), HasSubstr("expected an integer")) << v;
+  }
+}
+
+TEST(TrackLoaderBounds, OverflowingIntegerIsRefused) {
+  auto r = refused(oval_with("checkpoints: 99999999999999999999999\n"));
+  EXPECT_EQ(r.error.field(), "checkpoints");
+  EXPECT_THAT(r.error.what(), HasSubstr("overflows"));
+  r = refused(oval_with("checkpoints: 4294967298\n"));  // would wrap to 2 as a 32-bit int
+  EXPECT_THAT(r.error.what(), HasSubstr("must be in [2, 1000]"));
+}
+
+TEST(TrackLoaderBounds, TwoBillionCheckpointsAreRefusedByTrackCheck) {
+  const auto r = refused(oval_with("checkpoints: 2000000000\n"));
+  EXPECT_EQ(r.error.line(), 2);
+  EXPECT_EQ(r.error.field(), "checkpoints");
+  EXPECT_THAT(r.error.what(), HasSubstr("must be in [2, 1000]"));
+}
+
+TEST(TrackLoaderBounds, DuplicateKeysAreRefusedAtTheSecondOne) {
+  auto r = refused(oval_with("lane_width_m: 4.0\nlane_width_m: 9.0\n"));
+  EXPECT_EQ(r.error.line(), 3);
+  EXPECT_EQ(r.error.field(), "lane_width_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("duplicate key (first given at line 2)"));
+  r = refused(oval_with("", "  - {type: triangle, s_m: 20, s_m: 30}\n"));
+  EXPECT_EQ(r.error.field(), "features[0].s_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("duplicate key"));
+}
+
+// --- upper bounds, before any geometry ------------------------------------------------------
+
+TEST(TrackLoaderBounds, HundredThousandSegmentsAreRefusedInMilliseconds) {
+  // Issue 12's reproducer: 32 s and 4.6 GB before the refusal for not closing.
+  std::string yaml = "name: t\nsegments:\n";
+  for (int i = 0; i < 100000; ++i) yaml += "  - straight: {length_m: 1}\n";
+  ASSERT_GT(yaml.size(), kMaxFileBytes);
+  auto r = refused(yaml);
+  EXPECT_THAT(r.error.what(), HasSubstr("at most 262144"));
+  EXPECT_LT(r.seconds, 0.5);
+  // Compact, under the size bound: refused by the segment count before any item is read (the
+  // time is yaml-cpp's parse of 200 kB, about 0.1 s on an idle core).
+  yaml = "name: t\nsegments: [";
+  for (int i = 0; i < 8000; ++i) yaml += "{straight: {length_m: 1}},";
+  yaml += "]\n";
+  ASSERT_LT(yaml.size(), kMaxFileBytes);
+  r = refused(yaml);
+  EXPECT_EQ(r.error.field(), "segments");
+  EXPECT_THAT(r.error.what(), HasSubstr("8000 items, at most 1000"));
+  EXPECT_LT(r.seconds, 2.0);
+}
+
+TEST(TrackLoaderBounds, HundredThousandChicanesAreRefusedInMilliseconds) {
+  std::string feats;
+  for (int i = 0; i < 100000; ++i) feats += "  - {type: chicane, s_m: 1}\n";
+  auto r = refused(oval_with("", feats));
+  EXPECT_LT(r.seconds, 0.5);
+  std::string compact = "[";
+  for (int i = 0; i < 8000; ++i) compact += "{type: chicane, s_m: 1},";
+  r = refused(oval_with("", "  " + compact + "]\n"));
+  EXPECT_EQ(r.error.field(), "features");
+  EXPECT_THAT(r.error.what(), HasSubstr("at most 1000"));
+  EXPECT_LT(r.seconds, 2.0);
+}
+
+TEST(TrackLoaderBounds, TooManyChicanesAreRefusedByCount) {
+  std::string feats;
+  for (int i = 0; i < 101; ++i) feats += "  - {type: chicane, s_m: 1, length_m: 1, ramp_m: 0.5}\n";
+  const auto r = refused(oval_with("", feats));
+  EXPECT_THAT(r.error.what(), HasSubstr("101 chicanes, at most 100"));
+}
+
+TEST(TrackLoaderBounds, LongLapIsRefusedAtTheSegmentThatExceedsIt) {
+  const auto r = refused(R"(name: t
+segments:
+  - straight: {length_m: 4000}
+  - straight: {length_m: 4000}
+  - straight: {length_m: 4000}
+  - arc: {radius_m: 8, angle_deg: 360}
+)");
+  EXPECT_EQ(r.error.line(), 5);
+  EXPECT_EQ(r.error.field(), "segments[2]");
+  EXPECT_THAT(r.error.what(), HasSubstr("at most 10000 m"));
+}
+
+TEST(TrackLoaderBounds, FiftyMillionMetreStraightIsRefusedInMilliseconds) {
+  const auto r = refused(R"(name: t
+segments:
+  - straight: {length_m: 5e7}
+  - arc: {radius_m: 8, angle_deg: 180}
+  - straight: {length_m: 5e7}
+  - arc: {radius_m: 8, angle_deg: 180}
+)");
+  EXPECT_EQ(r.error.line(), 3);
+  EXPECT_EQ(r.error.field(), "segments[0].straight.length_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("must be in [0, 5000]"));
+  EXPECT_LT(r.seconds, 0.1);
+}
+
+TEST(TrackLoaderBounds, TinyConeSpacingIsRefusedInsteadOfLoopingForever) {
+  const auto r = refused(oval_with("", "  - {type: chicane, s_m: 10, length_m: 30, shift_m: -3, cone_spacing_m: 1e-20}\n"));
+  EXPECT_EQ(r.error.line(), 8);
+  EXPECT_EQ(r.error.field(), "chicane.cone_spacing_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("must be >= 0.5 m"));
+  EXPECT_LT(r.seconds, 0.1);
+}
+
+TEST(TrackLoaderBounds, GigametreJerseysAndGrassAreRefusedInMilliseconds) {
+  auto r = refused(oval_with("", "  - {type: jersey_barriers, s_m: 10, length_m: 1e9}\n"));
+  EXPECT_EQ(r.error.field(), "jersey_barriers.length_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("longer than the lap"));
+  EXPECT_LT(r.seconds, 0.1);
+  r = refused(oval_with("", "  - {type: grass, s_m: 10, length_m: 1e9}\n"));
+  EXPECT_EQ(r.error.field(), "area.length_m");
+  EXPECT_LT(r.seconds, 0.1);
+  r = refused(oval_with("", "  - {type: parking, s_m: 10, depth_m: 1e9}\n"));
+  EXPECT_EQ(r.error.field(), "area.depth_m");
+}
+
+TEST(TrackLoaderBounds, OpenLoopIsRefusedBeforeAnyGeometry) {
+  // 9 km that do not close: refused by the analytic end pose, not by sampling 9 km at 5 cm.
+  const auto r = refused(R"(name: t
+segments:
+  - straight: {length_m: 4500}
+  - arc: {radius_m: 8, angle_deg: 180}
+  - straight: {length_m: 4400}
+  - arc: {radius_m: 8, angle_deg: 180}
+)");
+  EXPECT_EQ(r.error.line(), 6);
+  EXPECT_THAT(r.error.what(), HasSubstr("do not close the loop: the end is 100.0000"));
+  EXPECT_LT(r.seconds, 0.05);
+}
+
+TEST(TrackLoaderBounds, OverlappingChicanesAreRefused) {
+  const auto r = refused(oval_with("", "  - {type: chicane, s_m: 5, length_m: 30, shift_m: 2}\n"
+                                       "  - {type: chicane, s_m: 20, length_m: 30, shift_m: 2}\n"));
+  EXPECT_EQ(r.error.line(), 9);
+  EXPECT_THAT(r.error.what(), HasSubstr("overlaps the chicane at line 8"));
+}
+
+TEST(TrackLoaderBounds, HugeFileAndDevZeroAreRefusedWithoutReadingThem) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    load_track_spec("/dev/zero");
+    ADD_FAILURE() << "/dev/zero was accepted";
+  } catch (const TrackFileError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/dev/zero:0: <file>: larger than 262144 bytes"));
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
+}
+
+TEST(TrackLoaderBounds, LongTokensAreCutInMessages) {
+  const auto r = refused(oval_with("lane_width_m: " + std::string(100000, 'x') + "\n"));
+  EXPECT_LT(std::string(r.error.what()).size(), 200u);
+  EXPECT_THAT(r.error.what(), HasSubstr("xxx...'"));
+}
+
+TEST(TrackLoaderBounds, TheShippedTrackIsInsideEveryBound) {
+  EXPECT_NO_THROW(Track::load(test::kDefaultTrack));
+}
+
+}  // namespace
+}  // namespace sp::sim
