@@ -63,9 +63,11 @@ RC_GTEST_PROP(TrackGenerator, OutputAlwaysLoadsClosesAndNeverOverlaps, ()) {
   (void)right;
 }
 
-RC_GTEST_PROP(TrackGenerator, SameSeedSameTrack, ()) {
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-  RC_ASSERT(track_yaml(generate_track(seed)) == track_yaml(generate_track(seed)));
+TEST(TrackGenerator, SameSeedSameTrackOtherSeedOtherTrack) {
+  for (std::uint64_t seed : {0u, 7u, 9001u}) {
+    EXPECT_EQ(track_yaml(generate_track(seed)), track_yaml(generate_track(seed)));
+    EXPECT_NE(track_yaml(generate_track(seed)), track_yaml(generate_track(seed + 1)));
+  }
 }
 
 RC_GTEST_PROP(TrackReverse, ReversedGeneratedTrackLoadsAndReversesBack, ()) {
