@@ -80,7 +80,8 @@ RC_GTEST_PROP(TrackReverse, ReversedGeneratedTrackLoadsAndReversesBack, ()) {
   RC_ASSERT(twice.chicanes.size() == spec.chicanes.size());
   for (std::size_t i = 0; i < spec.chicanes.size(); ++i) {
     RC_ASSERT(std::abs(twice.chicanes[i].s_m - spec.chicanes[i].s_m) < 1e-6);
-    RC_ASSERT(twice.chicanes[i].shift_m == spec.chicanes[i].shift_m);
+    // The writer rounds to 1e-6 (track_writer.h): 3.3000000000000003 comes back as 3.3.
+    RC_ASSERT(std::abs(twice.chicanes[i].shift_m - spec.chicanes[i].shift_m) < 1e-6);
   }
 }
 
