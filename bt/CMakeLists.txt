@@ -15,17 +15,24 @@ add_library(speedpilot_bt
   controls/parallel_node.cpp
   controls/if_then_else_node.cpp
   controls/while_do_else_node.cpp
+  controls/try_catch_node.cpp
+  controls/parallel_all_node.cpp
+  controls/switch_node.cpp
   decorators/retry_node.cpp
   decorators/repeat_node.cpp
   decorators/timeout_node.cpp
   decorators/delay_node.cpp
   actions/sleep_node.cpp
   actions/set_blackboard_node.cpp
+  actions/entry_updated_nodes.cpp
+  actions/script_nodes.cpp
+  script.cpp
   tree.cpp
   xml_loader.cpp
   tree_builder.cpp
   factory.cpp
   tree_nodes_model.cpp
+  tree_xml_writer.cpp
   introspection.cpp
 )
 add_library(sp::bt ALIAS speedpilot_bt)

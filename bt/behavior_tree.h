@@ -4,8 +4,8 @@
 // core written for this project that follows BehaviorTree.CPP v4's semantics, API names and XML
 // format (`<root BTCPP_format="4">`, TreeNodesModel) closely enough that trees and node models
 // round-trip through Groot2 and the BT.CPP documentation applies. Differences, all deliberate:
-//   - no scripting language: scripting attributes (_skipIf, _post, ...) and Script nodes are
-//     load errors;
+//   - BT.CPP v4 scripting (bt/script.h: Script, ScriptCondition, Precondition, _skipIf, _post,
+//     ...) is parsed at load time; the few BT.CPP nodes not implemented are load errors;
 //   - time comes from an injected sp::Clock (Timeout, Delay, Sleep), there are no threads and no
 //     asynchronous actions; the caller advances the clock between ticks;
 //   - Repeat / RetryUntilSuccessful with -1 do one cycle per tick (a tick always terminates);
@@ -23,4 +23,6 @@
 #include "bt/subtree_node.h"
 #include "bt/tree.h"
 #include "bt/tree_node.h"
+#include "bt/script.h"
 #include "bt/tree_nodes_model.h"
+#include "bt/tree_xml_writer.h"

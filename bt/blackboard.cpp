@@ -41,6 +41,14 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntry(const std::string& ke
   return entry;
 }
 
+bool Blackboard::unset(const std::string& key) {
+  if (!key.empty() && key[0] == '@') return root().unset(key.substr(1));
+  if (entries_.erase(key) > 0) return true;
+  if (!forwardsToParent(key)) return false;
+  const auto remap = internal_to_external_.find(key);
+  return parent_->unset(remap != internal_to_external_.end() ? remap->second : key);
+}
+
 Result Blackboard::copyEntry(const std::string& source, const std::string& destination) {
   const std::shared_ptr<Entry> from = getEntry(source);
   if (!from || !from->value.has_value()) {
@@ -53,7 +61,9 @@ Result Blackboard::copyEntry(const std::string& source, const std::string& desti
     return unexpected("blackboard entry '" + destination + "' holds " + to->type_name +
                       ", cannot copy " + from->type_name + " from '" + source + "'");
   }
+  const std::uint64_t sequence = to->sequence_id;
   *to = *from;
+  to->sequence_id = sequence + 1;
   return {};
 }
 

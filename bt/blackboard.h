@@ -14,18 +14,59 @@
 #pragma once
 
 #include <any>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <limits>
 #include <typeindex>
+#include <utility>
 #include <vector>
 
 #include "bt/expected.h"
 #include "bt/string_conversion.h"
 
 namespace sp::bt {
+
+namespace detail {
+
+/// The value of an arithmetic std::any as T when it is exactly representable; nullopt otherwise
+/// (not a number, fraction into an integer, out of range, bool other than 0/1).
+template <typename T>
+std::optional<T> convertNumber(const std::any& value) {
+  const auto fits = [](auto x) -> std::optional<T> {
+    using S = decltype(x);
+    if constexpr (std::is_same_v<T, bool>) {
+      if (x == S(0) || x == S(1)) return x != S(0);
+      return std::nullopt;
+    } else if constexpr (std::is_floating_point_v<T>) {
+      return static_cast<T>(x);
+    } else if constexpr (std::is_floating_point_v<S>) {
+      if (std::trunc(x) != x || x < static_cast<S>(std::numeric_limits<T>::lowest()) ||
+          x >= static_cast<S>(std::numeric_limits<T>::max()) + S(1)) {
+        return std::nullopt;  // a fraction, NaN or out of range
+      }
+      return static_cast<T>(x);
+    } else {
+      if (!std::in_range<T>(x)) return std::nullopt;
+      return static_cast<T>(x);
+    }
+  };
+  if (const auto* x = std::any_cast<int>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<long>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<long long>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<unsigned>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<unsigned long>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<double>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<float>(&value)) return fits(*x);
+  if (const auto* x = std::any_cast<bool>(&value)) return fits(static_cast<int>(*x));
+  return std::nullopt;
+}
+
+}  // namespace detail
 
 class Blackboard {
  public:
@@ -37,6 +78,7 @@ class Blackboard {
     std::string type_name;
     std::function<std::string(const std::any&)> to_text;          ///< printable form
     std::function<std::any(std::string_view)> from_text;           ///< text -> typed value
+    std::uint64_t sequence_id = 0;  ///< incremented by every write (WasEntryUpdated)
   };
 
   static Ptr create(Ptr parent = nullptr) { return Ptr(new Blackboard(std::move(parent))); }
@@ -61,6 +103,10 @@ class Blackboard {
 
   template <typename T>
   [[nodiscard]] Expected<T> get(const std::string& key) const;
+
+  /// Removes the entry visible under `key` (here, or in the parent it is remapped to);
+  /// false if there was none (BT.CPP's unset).
+  bool unset(const std::string& key);
 
   /// Copies entry `source` (value and type) into entry `destination`; error if the source is
   /// missing or the destination already holds another type.
@@ -89,6 +135,7 @@ Result Blackboard::set(const std::string& key, const T& value) {
         return unexpected("blackboard entry '" + key + "' holds " + entry->type_name + ": " +
                           e.what());
       }
+      ++entry->sequence_id;
       return {};
     }
   } else {
@@ -106,6 +153,7 @@ Result Blackboard::set(const std::string& key, const T& value) {
   } else {
     entry->to_text = [](const std::any&) { return "<" + typeName<T>() + ">"; };
   }
+  ++entry->sequence_id;
   return {};
 }
 
@@ -116,6 +164,16 @@ Expected<T> Blackboard::get(const std::string& key) const {
     return unexpected("blackboard entry '" + key + "' not found");
   }
   if (const T* held = std::any_cast<T>(&entry->value)) return *held;
+  if constexpr (std::is_arithmetic_v<T>) {
+    // Numbers convert between arithmetic types when the value is representable (BT.CPP's Any).
+    if (const auto converted = detail::convertNumber<T>(entry->value)) return *converted;
+  }
+  if constexpr (std::is_same_v<T, std::string>) {
+    // A number read as text ("3", "0.5"): Switch compares a numeric entry with its cases.
+    if (detail::convertNumber<double>(entry->value) && entry->to_text) {
+      return entry->to_text(entry->value);
+    }
+  }
   if (const auto* text = std::any_cast<std::string>(&entry->value)) {
     try {
       return convertFromString<T>(*text);

@@ -10,11 +10,20 @@
 //     bad literals, scripting attributes, wrong child counts, malformed XML are LoadError with
 //     file, line and node path. `<TreeNodesModel>` declarations are checked against the
 //     registered nodes; `<include path="..."/>` loads another file (relative to this one).
+//     Includes are followed once per file (a file included twice is read once); a file that
+//     includes itself, directly or through others, is a LoadError naming the chain. Files must
+//     be regular files of at most kMaxTreeFileBytes; XML nesting is bounded by tinyxml2 (100).
+//   - A document with a single <BehaviorTree> may omit its ID (BT.CPP): it is registered as
+//     "BehaviorTree_N" (N counts such trees from 0) and is the main tree when it is the only one.
+//   - registerScriptingEnum("NAME", value) makes NAME a number in scripts and Switch cases.
 //   - createTree("ID") builds an independent Tree (SubTree IDs resolved here, with the line of
-//     the SubTree element on error); createMainTree() uses main_tree_to_execute, or the only tree.
+//     the SubTree element on error); createMainTree() uses main_tree_to_execute of the first
+//     top-level document loaded (includes do not set it), or the only tree; the error names the
+//     file.
 //   - Every tree reads time from the clock given to the constructor (it must outlive the trees).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -29,6 +38,7 @@
 #include "bt/condition_node.h"
 #include "bt/control_node.h"
 #include "bt/decorator_node.h"
+#include "bt/script.h"
 #include "bt/tree.h"
 
 namespace tinyxml2 {
@@ -37,6 +47,10 @@ class XMLElement;
 }  // namespace tinyxml2
 
 namespace sp::bt {
+
+inline constexpr std::uintmax_t kMaxTreeFileBytes = 8u << 20;  ///< 8 MiB per tree file
+inline constexpr int kMaxIncludeDepth = 32;     ///< nested <include> levels
+inline constexpr std::size_t kMaxIncludedFiles = 1024;
 
 /// What the factory knows about a node ID (what TreeNodesModel writes).
 struct TreeNodeManifest {
@@ -89,8 +103,17 @@ class BehaviorTreeFactory {
   void registerBehaviorTreeFromFile(const std::string& path);
   void clearRegisteredBehaviorTrees();
 
+  /// Makes `name` a number in scripts (BT.CPP's registerScriptingEnum). LogicError when `name`
+  /// is not an identifier or is registered with another value.
+  void registerScriptingEnum(const std::string& name, int value);
+  [[nodiscard]] const ScriptingEnums& scriptingEnums() const { return enums_; }
+
   [[nodiscard]] std::vector<std::string> registeredBehaviorTrees() const;
   [[nodiscard]] const std::string& mainTreeToExecute() const { return main_tree_to_execute_; }
+  /// Overrides main_tree_to_execute (`tree check --main ID`); LoadError if ID is not registered.
+  void setMainTreeToExecute(const std::string& tree_id);
+  /// The BehaviorTree elements registered so far, by ID (what TreeXmlWriter reads).
+  [[nodiscard]] const std::map<std::string, TreeSource>& treeSources() const { return trees_; }
 
   Tree createTree(const std::string& tree_id, Blackboard::Ptr blackboard = nullptr) const;
   Tree createMainTree(Blackboard::Ptr blackboard = nullptr) const;
@@ -108,6 +131,8 @@ class BehaviorTreeFactory {
     return model_declarations_;
   }
   [[nodiscard]] const sp::Clock& clock() const { return *clock_; }
+  /// What the loader accepted but found questionable ("FILE:LINE: reason"), in load order.
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   friend class XmlLoader;
@@ -115,6 +140,8 @@ class BehaviorTreeFactory {
 
   void registerBuiltins();
   void loadDocument(std::string_view xml_text, const std::string& file);
+  /// Reads a tree file (regular, bounded) and loads it; include_line > 0 for an <include>.
+  void loadFile(const std::string& path, const std::string& includer, int include_line);
 
   const sp::Clock* clock_;
   std::map<std::string, TreeNodeManifest> manifests_;
@@ -123,6 +150,14 @@ class BehaviorTreeFactory {
   std::map<std::string, TreeSource> trees_;
   std::map<std::string, TreeNodeManifest> model_declarations_;
   std::string main_tree_to_execute_;
+  std::string first_file_;                  ///< first top-level document ("" for text)
+  bool loaded_any_document_ = false;
+  ScriptingEnums enums_;
+  std::vector<std::string> include_stack_;  ///< canonical paths being loaded (cycle check)
+  std::set<std::string> loaded_files_;      ///< canonical paths fully loaded
+  int include_depth_ = 0;                   ///< > 0 while loading an included file
+  int unnamed_trees_ = 0;
+  std::vector<std::string> warnings_;
 };
 
 template <typename T, typename... ExtraArgs>

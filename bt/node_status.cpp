@@ -26,3 +26,16 @@ std::string_view toStr(NodeType type) {
 }
 
 }  // namespace sp::bt
+
+namespace sp::bt {
+
+template <> NodeStatus convertFromString<NodeStatus>(std::string_view text) {
+  for (const NodeStatus status : {NodeStatus::IDLE, NodeStatus::RUNNING, NodeStatus::SUCCESS,
+                                  NodeStatus::FAILURE, NodeStatus::SKIPPED}) {
+    if (text == toStr(status)) return status;
+  }
+  throw RuntimeError("cannot convert \"" + std::string(text) +
+                     "\" to NodeStatus (SUCCESS, FAILURE, SKIPPED, RUNNING or IDLE)");
+}
+
+}  // namespace sp::bt

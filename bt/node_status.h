@@ -10,6 +10,8 @@
 
 #include <string_view>
 
+#include "bt/string_conversion.h"
+
 namespace sp::bt {
 
 enum class NodeStatus { IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED };
@@ -20,6 +22,9 @@ enum class NodeType { Undefined, Action, Condition, Control, Decorator, SubTree 
 std::string_view toStr(NodeStatus status);
 /// "Action", "Condition", "Control", "Decorator", "SubTree" (the XML tag names).
 std::string_view toStr(NodeType type);
+
+/// "SUCCESS", "FAILURE", "SKIPPED", "RUNNING", "IDLE" (port literals such as if_empty, else).
+template <> NodeStatus convertFromString<NodeStatus>(std::string_view text);
 
 /// SUCCESS, FAILURE or SKIPPED: the node finished this tick.
 inline bool isStatusCompleted(NodeStatus status) {

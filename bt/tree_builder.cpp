@@ -69,6 +69,7 @@ class Builder {
     config.path = parent_path + "/" + name;
     config.xml_line = element.GetLineNum();
     config.context = context_;
+    parseConditionAttributes(element, config);
 
     if (tag_type == NodeType::SubTree) return buildSubTree(element, id, name, config, file);
 
@@ -87,7 +88,14 @@ class Builder {
     }
     const int line = config.xml_line;
     const std::string path = config.path;
-    std::unique_ptr<TreeNode> owned = builder->second(name, config);
+    std::unique_ptr<TreeNode> owned;
+    try {
+      owned = builder->second(name, config);
+    } catch (const LoadError&) {
+      throw;
+    } catch (const std::exception& e) {  // a node's constructor refusing its ports
+      throw LoadError(file, line, path, e.what());
+    }
     if (!owned) throw LogicError(path + ": the builder of '" + id + "' returned no node");
     TreeNode* node = owned.get();
     nodes_.push_back(std::move(owned));
@@ -111,7 +119,7 @@ class Builder {
     Blackboard::Ptr child_board = Blackboard::create(config.blackboard);
     for (const XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
       const std::string attribute = a->Name();
-      if (attribute == "ID" || attribute == "name") continue;
+      if (attribute == "ID" || attribute == "name" || isScriptingAttribute(attribute)) continue;
       if (attribute == "_autoremap") {
         child_board->enableAutoRemapping(convertFromString<bool>(a->Value()));
       } else if (const auto pointer = blackboardPointer(a->Value())) {
@@ -145,10 +153,11 @@ Tree TreeBuilder::build(const BehaviorTreeFactory& factory, const std::string& t
                         Blackboard::Ptr blackboard) {
   Tree tree;
   tree.context_->clock = &factory.clock();
+  tree.context_->enums = &factory.scriptingEnums();
   if (!blackboard) blackboard = Blackboard::create();
   Builder builder(factory, factory.trees_, factory.builders_, tree.context_.get(),
                   tree.nodes_, tree.subtrees_);
-  tree.root_ = builder.buildTree(tree_id, blackboard, tree_id, Origin{});
+  tree.root_ = builder.buildTree(tree_id, blackboard, tree_id, Origin{factory.first_file_, 0, ""});
   return tree;
 }
 

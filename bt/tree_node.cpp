@@ -10,23 +10,87 @@ TreeNode::TreeNode(std::string name, NodeConfig config)
 }
 
 NodeStatus TreeNode::executeTick() {
-  const NodeStatus result = tick();
-  if (result == NodeStatus::IDLE) {
-    throw LogicError(fullPath() + " (" + registrationName() + "): tick() returned IDLE");
+  const std::optional<NodeStatus> precondition = checkPreConditions();
+  NodeStatus result = NodeStatus::IDLE;
+  if (precondition) {
+    result = *precondition;
+  } else {
+    result = tick();
+    if (result == NodeStatus::IDLE) {
+      throw LogicError(fullPath() + " (" + registrationName() + "): tick() returned IDLE");
+    }
+    if (result == NodeStatus::RUNNING && !mayReturnRunning()) {
+      throw LogicError(fullPath() + " (" + registrationName() + "): a " +
+                       std::string(toStr(type())) +
+                       " that must finish in one tick returned RUNNING");
+    }
   }
-  if (result == NodeStatus::RUNNING && !mayReturnRunning()) {
-    throw LogicError(fullPath() + " (" + registrationName() + "): a " +
-                     std::string(toStr(type())) + " that must finish in one tick returned RUNNING");
-  }
-  status_ = result;
+  if (isStatusCompleted(result)) checkPostConditions(result);
+  // A node skipped by a pre-condition stays IDLE (BT.CPP); parents see SKIPPED.
+  if (!(precondition && result == NodeStatus::SKIPPED)) status_ = result;
   last_tick_status_ = result;
   if (config_.context != nullptr) last_tick_seq_ = ++config_.context->tick_seq;
   return result;
 }
 
 void TreeNode::haltNode() {
-  if (status_ == NodeStatus::RUNNING) halt();
+  if (status_ == NodeStatus::RUNNING) {
+    halt();
+    status_ = NodeStatus::IDLE;
+    runCondition(config_.post_conditions[static_cast<std::size_t>(PostCond::ON_HALTED)],
+                 kPostCondAttributes[static_cast<std::size_t>(PostCond::ON_HALTED)]);
+  }
   status_ = NodeStatus::IDLE;
+}
+
+bool TreeNode::evaluateCondition(const Script& script, std::string_view attribute) {
+  try {
+    return script.evaluate(*config_.blackboard, scriptingEnums()).toBool();
+  } catch (const RuntimeError& e) {
+    throw RuntimeError(fullPath() + ": " + std::string(attribute) + ": " + e.what());
+  }
+}
+
+void TreeNode::runCondition(const std::optional<Script>& script, std::string_view attribute) {
+  if (!script) return;
+  try {
+    static_cast<void>(script->evaluate(*config_.blackboard, scriptingEnums()));
+  } catch (const RuntimeError& e) {
+    throw RuntimeError(fullPath() + ": " + std::string(attribute) + ": " + e.what());
+  }
+}
+
+std::optional<NodeStatus> TreeNode::checkPreConditions() {
+  for (std::size_t index = 0; index < static_cast<std::size_t>(PreCond::COUNT_); ++index) {
+    const std::optional<Script>& script = config_.pre_conditions[index];
+    if (!script) continue;
+    const auto which = static_cast<PreCond>(index);
+    const std::string_view attribute = kPreCondAttributes[index];
+    if (status_ == NodeStatus::IDLE || status_ == NodeStatus::SKIPPED) {
+      if (evaluateCondition(*script, attribute)) {
+        if (which == PreCond::FAILURE_IF) return NodeStatus::FAILURE;
+        if (which == PreCond::SUCCESS_IF) return NodeStatus::SUCCESS;
+        if (which == PreCond::SKIP_IF) return NodeStatus::SKIPPED;
+      } else if (which == PreCond::WHILE_TRUE) {
+        return NodeStatus::SKIPPED;
+      }
+    } else if (status_ == NodeStatus::RUNNING && which == PreCond::WHILE_TRUE &&
+               !evaluateCondition(*script, attribute)) {
+      haltNode();
+      return NodeStatus::SKIPPED;
+    }
+  }
+  return std::nullopt;
+}
+
+void TreeNode::checkPostConditions(NodeStatus status) {
+  const auto run = [this](PostCond which) {
+    const auto index = static_cast<std::size_t>(which);
+    runCondition(config_.post_conditions[index], kPostCondAttributes[index]);
+  };
+  if (status == NodeStatus::SUCCESS) run(PostCond::ON_SUCCESS);
+  if (status == NodeStatus::FAILURE) run(PostCond::ON_FAILURE);
+  run(PostCond::ALWAYS);
 }
 
 const sp::Clock& TreeNode::clock() const {

@@ -3,6 +3,13 @@
 // Status contract:
 //   - executeTick() calls tick() once and records its result; a tick never returns IDLE
 //     (LogicError).
+//   - Pre-conditions (BT.CPP v4, scripts from the XML attributes), checked before tick() in the
+//     order _failureIf, _successIf, _skipIf, _while: while the node is IDLE a true _failureIf /
+//     _successIf / _skipIf returns FAILURE / SUCCESS / SKIPPED without ticking, a false _while
+//     returns SKIPPED; while RUNNING only _while is checked, and a false one halts the node and
+//     returns SKIPPED. A node skipped by a pre-condition stays IDLE.
+//   - Post-conditions run when the node completes: _onSuccess (SUCCESS), _onFailure (FAILURE),
+//     then _post (any completed status); _onHalted runs when a RUNNING node is halted.
 //   - haltNode() calls halt() only when the node is RUNNING, then sets the node to IDLE; a node in
 //     any other state is just reset to IDLE. Parents use it both to interrupt and to reset.
 //   - getInput<T>(port) resolves the port's XML attribute or declared default: a literal is
@@ -11,14 +18,17 @@
 // Time comes from the injected clock (clock()), never from the wall clock.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bt/blackboard.h"
 #include "bt/expected.h"
 #include "bt/node_status.h"
 #include "bt/ports.h"
+#include "bt/script.h"
 #include "common/clock.h"
 
 namespace sp::bt {
@@ -28,7 +38,17 @@ struct TreeContext {
   const sp::Clock* clock = nullptr;
   std::uint64_t tick_seq = 0;        ///< incremented at each node's executeTick()
   std::uint64_t tree_tick_start = 0; ///< tick_seq when the current Tree::tickOnce() began
+  const ScriptingEnums* enums = nullptr;  ///< the factory's scripting enums
 };
+
+/// BT.CPP v4's pre-conditions, in the order they are checked (attribute names in XML).
+enum class PreCond { FAILURE_IF, SUCCESS_IF, SKIP_IF, WHILE_TRUE, COUNT_ };
+/// BT.CPP v4's post-conditions.
+enum class PostCond { ON_HALTED, ON_FAILURE, ON_SUCCESS, ALWAYS, COUNT_ };
+inline constexpr std::array<std::string_view, 4> kPreCondAttributes = {"_failureIf", "_successIf",
+                                                                      "_skipIf", "_while"};
+inline constexpr std::array<std::string_view, 4> kPostCondAttributes = {"_onHalted", "_onFailure",
+                                                                       "_onSuccess", "_post"};
 
 struct NodeConfig {
   Blackboard::Ptr blackboard;
@@ -39,6 +59,10 @@ struct NodeConfig {
   std::string path;             ///< "MainTree/root/approach" (for errors and introspection)
   int xml_line = 0;
   TreeContext* context = nullptr;
+  /// Scripts of the _failureIf/_successIf/_skipIf/_while and _onHalted/_onFailure/_onSuccess/
+  /// _post attributes (parsed at load time), indexed by PreCond / PostCond.
+  std::array<std::optional<Script>, 4> pre_conditions;
+  std::array<std::optional<Script>, 4> post_conditions;
 };
 
 class TreeNode {
@@ -62,6 +86,10 @@ class TreeNode {
   [[nodiscard]] const std::string& fullPath() const { return config_.path; }
   [[nodiscard]] const NodeConfig& config() const { return config_; }
   [[nodiscard]] const sp::Clock& clock() const;
+  /// The scripting enums registered with the factory (nullptr outside a factory-built tree).
+  [[nodiscard]] const ScriptingEnums* scriptingEnums() const {
+    return config_.context != nullptr ? config_.context->enums : nullptr;
+  }
 
   [[nodiscard]] virtual std::size_t childrenCount() const { return 0; }
   [[nodiscard]] virtual const TreeNode* childAt(std::size_t /*index*/) const { return nullptr; }
@@ -92,11 +120,17 @@ class TreeNode {
   [[nodiscard]] virtual bool mayReturnRunning() const { return true; }
   void setStatus(NodeStatus status) { status_ = status; }
   void resetStatus() { status_ = NodeStatus::IDLE; }
+
   [[nodiscard]] const Blackboard::Ptr& blackboard() const { return config_.blackboard; }
   /// Blackboard key named by a "{...}" pointer found on `port` ("=" resolved to the port name).
   [[nodiscard]] static std::string resolveKey(const std::string& pointer, const std::string& port);
 
  private:
+  std::optional<NodeStatus> checkPreConditions();
+  void checkPostConditions(NodeStatus status);
+  void runCondition(const std::optional<Script>& script, std::string_view attribute);
+  bool evaluateCondition(const Script& script, std::string_view attribute);
+
   std::string name_;
   NodeConfig config_;
   NodeStatus status_ = NodeStatus::IDLE;

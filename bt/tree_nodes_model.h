@@ -15,8 +15,10 @@
 
 namespace sp::bt {
 
+/// `include_subtrees`: also a <SubTree ID> model (with its ports, see subtreeModels in
+/// bt/tree_xml_writer.h) for every registered BehaviorTree.
 std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory,
-                                   bool include_builtin = false);
+                                   bool include_builtin = false, bool include_subtrees = false);
 
 std::map<std::string, TreeNodeManifest> parseTreeNodesModelXML(std::string_view xml_text);
 

@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <set>
@@ -13,11 +14,6 @@ namespace {
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 
-constexpr std::array<std::string_view, 8> kScriptingAttributes = {
-    "_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure", "_onHalted",
-    "_post"};
-constexpr std::array<std::string_view, 4> kScriptingNodes = {"Script", "ScriptCondition",
-                                                             "Precondition", "SetBlackboardIf"};
 
 std::string text(const char* c_string) { return c_string != nullptr ? c_string : ""; }
 
@@ -66,7 +62,7 @@ class Validator {
                                       std::string(a->Value()) + "\"");
           }
         } else if (!attribute.empty() && attribute[0] == '_') {
-          checkSpecialAttribute(attribute, a->GetLineNum(), fail);
+          checkSpecialAttribute(*a, fail);
         }
       }
       if (childElementCount(element) != 0) fail(line, "<SubTree> must not have children");
@@ -75,11 +71,10 @@ class Validator {
 
     const TreeNodeManifest* manifest = factory_.manifest(id);
     if (manifest == nullptr) {
-      for (const std::string_view scripting : kScriptingNodes) {
-        if (id == scripting) {
-          fail(line, "<" + id + "> is a scripting node; scripting is not supported "
-                     "(this core has no scripting language)");
-        }
+      if (id == "SetBlackboardIf" || id == "PopFromQueue" || id == "ConsumeQueue" ||
+          id == "ManualSelector") {
+        fail(line, "'" + id + "' is not supported by this core (BT.CPP nodes outside its v4 "
+                   "built-ins, or needing threads or a terminal)");
       }
       if (tree_ids_.count(id) > 0) {
         fail(line, "unknown node '" + id + "': to run the tree '" + id + "' write <SubTree ID=\"" +
@@ -97,7 +92,8 @@ class Validator {
       if (attribute == "name" || (is_explicit && attribute == "ID")) continue;
       if (attribute[0] == '_') {
         if (attribute == "_autoremap") fail(a->GetLineNum(), "_autoremap is only valid on <SubTree>");
-        checkSpecialAttribute(attribute, a->GetLineNum(), fail);
+        checkSpecialAttribute(*a, fail);
+        continue;
       }
       const auto port = manifest->ports.find(attribute);
       if (port == manifest->ports.end()) {
@@ -138,12 +134,15 @@ class Validator {
 
  private:
   template <typename Fail>
-  static void checkSpecialAttribute(const std::string& attribute, int line, const Fail& fail) {
-    if (isScriptingAttribute(attribute)) {
-      fail(line, "scripting attributes are not supported: '" + attribute +
-                     "' (this core has no scripting language)");
+  static void checkSpecialAttribute(const XMLAttribute& a, const Fail& fail) {
+    const std::string attribute = a.Name();
+    if (!isScriptingAttribute(attribute)) {
+      fail(a.GetLineNum(), "unknown special attribute '" + attribute +
+                               "' (known: _autoremap on <SubTree>, _failureIf, _successIf, "
+                               "_skipIf, _while, _onSuccess, _onFailure, _onHalted, _post)");
     }
-    fail(line, "unknown special attribute '" + attribute + "'");
+    const Expected<Script> script = Script::parse(a.Value());
+    if (!script) fail(a.GetLineNum(), attribute + ": script error at " + script.error());
   }
 
   const BehaviorTreeFactory& factory_;
@@ -163,10 +162,25 @@ NodeType explicitTagType(std::string_view tag) {
 }
 
 bool isScriptingAttribute(std::string_view attribute) {
-  for (const std::string_view scripting : kScriptingAttributes) {
-    if (attribute == scripting) return true;
+  return std::find(kPreCondAttributes.begin(), kPreCondAttributes.end(), attribute) !=
+             kPreCondAttributes.end() ||
+         std::find(kPostCondAttributes.begin(), kPostCondAttributes.end(), attribute) !=
+             kPostCondAttributes.end();
+}
+
+void parseConditionAttributes(const XMLElement& element, NodeConfig& config) {
+  for (std::size_t i = 0; i < kPreCondAttributes.size(); ++i) {
+    if (const char* text = element.Attribute(kPreCondAttributes[i].data())) {
+      Expected<Script> script = Script::parse(text);
+      if (script) config.pre_conditions[i] = std::move(script).value();
+    }
   }
-  return false;
+  for (std::size_t i = 0; i < kPostCondAttributes.size(); ++i) {
+    if (const char* text = element.Attribute(kPostCondAttributes[i].data())) {
+      Expected<Script> script = Script::parse(text);
+      if (script) config.post_conditions[i] = std::move(script).value();
+    }
+  }
 }
 
 std::map<std::string, TreeNodeManifest> XmlLoader::parseModel(const XMLElement& model,
@@ -222,7 +236,7 @@ std::map<std::string, TreeNodeManifest> XmlLoader::parseModel(const XMLElement& 
 }
 
 void XmlLoader::load(BehaviorTreeFactory& factory, std::string_view xml_text,
-                     const std::string& file) {
+                     const std::string& file, bool top_level) {
   auto document = std::make_shared<tinyxml2::XMLDocument>();
   if (document->Parse(xml_text.data(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
     throw LoadError(file, document->ErrorLineNum(), "",
@@ -237,13 +251,20 @@ void XmlLoader::load(BehaviorTreeFactory& factory, std::string_view xml_text,
   }
   const char* format = root->Attribute("BTCPP_format");
   if (format == nullptr) {
-    throw LoadError(file, root->GetLineNum(), "", "<root> needs BTCPP_format=\"4\"");
-  }
-  if (std::string_view(format) != "4") {
+    // BT.CPP v4 reads such a file as format 4 with a warning; so do we.
+    factory.warnings_.push_back(LoadError(file, root->GetLineNum(), "",
+                                          "<root> has no BTCPP_format attribute: read as "
+                                          "BTCPP_format=\"4\"").what());
+  } else if (std::string_view(format) != "4") {
     throw LoadError(file, root->GetLineNum(), "",
                     "BTCPP_format=\"" + std::string(format) + "\" is not supported (only 4)");
   }
 
+  int tree_elements = 0;
+  for (const XMLElement* child = root->FirstChildElement("BehaviorTree"); child != nullptr;
+       child = child->NextSiblingElement("BehaviorTree")) {
+    ++tree_elements;
+  }
   std::map<std::string, const XMLElement*> trees;
   std::map<std::string, TreeNodeManifest> model;
   std::map<std::string, int> model_lines;
@@ -254,16 +275,30 @@ void XmlLoader::load(BehaviorTreeFactory& factory, std::string_view xml_text,
     if (tag == "include") {
       const std::string include = text(child->Attribute("path"));
       if (include.empty()) throw LoadError(file, line, "", "<include> needs a path attribute");
+      if (child->Attribute("ros_pkg") != nullptr) {
+        throw LoadError(file, line, "", "<include ros_pkg=...> is not supported (no ROS here): "
+                                        "give a path relative to this file");
+      }
       std::filesystem::path resolved(include);
       if (resolved.is_relative() && !file.empty()) {
         resolved = std::filesystem::path(file).parent_path() / resolved;
       }
-      factory.registerBehaviorTreeFromFile(resolved.string());
+      factory.loadFile(resolved.string(), file, line);
     } else if (tag == "TreeNodesModel") {
       for (auto& [id, manifest] : parseModel(*child, file, &model_lines)) model[id] = std::move(manifest);
     } else if (tag == "BehaviorTree") {
-      const std::string id = text(child->Attribute("ID"));
-      if (id.empty()) throw LoadError(file, line, "", "<BehaviorTree> needs an ID attribute");
+      std::string id = text(child->Attribute("ID"));
+      if (id.empty()) {
+        if (tree_elements > 1) {
+          throw LoadError(file, line, "", "<BehaviorTree> needs an ID attribute (the file holds " +
+                                              std::to_string(tree_elements) + " trees)");
+        }
+        id = "BehaviorTree_" + std::to_string(factory.unnamed_trees_++);
+      }
+      if (factory.manifest(id) != nullptr) {
+        throw LoadError(file, line, id, "BehaviorTree ID '" + id +
+                                            "' is the name of a registered node");
+      }
       if (trees.count(id) > 0 || factory.trees_.count(id) > 0) {
         throw LoadError(file, line, id, "BehaviorTree ID '" + id + "' is already registered");
       }
@@ -310,7 +345,7 @@ void XmlLoader::load(BehaviorTreeFactory& factory, std::string_view xml_text,
 
   for (const auto& [id, element] : trees) factory.trees_[id] = TreeSource{element, file, document};
   for (auto& [id, manifest] : model) factory.model_declarations_[id] = std::move(manifest);
-  if (const char* main = root->Attribute("main_tree_to_execute")) {
+  if (const char* main = root->Attribute("main_tree_to_execute"); main != nullptr && top_level) {
     factory.main_tree_to_execute_ = main;
   }
 }

@@ -6,6 +6,8 @@
 //   - SUCCESS: all children are reset, index 0, SUCCESS.
 //   - All children failed: reset, index 0, FAILURE (SKIPPED when every child was SKIPPED).
 //   - halt(): halts the running child, resets the index.
+// AsyncFallback (async = true): after a child that went from IDLE to FAILURE in one tick it
+// returns RUNNING and tries the next child on the next tick.
 #pragma once
 
 #include "bt/control_node.h"
@@ -14,7 +16,8 @@ namespace sp::bt {
 
 class FallbackNode : public ControlNode {
  public:
-  using ControlNode::ControlNode;
+  FallbackNode(const std::string& name, const NodeConfig& config, bool async = false)
+      : ControlNode(name, config), async_(async) {}
 
  protected:
   NodeStatus tick() override;
@@ -23,6 +26,7 @@ class FallbackNode : public ControlNode {
  private:
   std::size_t current_child_ = 0;
   bool all_skipped_ = true;
+  bool async_ = false;
 };
 
 }  // namespace sp::bt

@@ -7,7 +7,9 @@ NodeStatus SequenceNode::tick() {
   setStatus(NodeStatus::RUNNING);
 
   while (current_child_ < childrenCount()) {
-    const NodeStatus child_status = children()[current_child_]->executeTick();
+    TreeNode* child = children()[current_child_];
+    const NodeStatus previous = child->status();
+    const NodeStatus child_status = child->executeTick();
     all_skipped_ = all_skipped_ && child_status == NodeStatus::SKIPPED;
     switch (child_status) {
       case NodeStatus::RUNNING:
@@ -17,6 +19,12 @@ NodeStatus SequenceNode::tick() {
         current_child_ = 0;
         return NodeStatus::FAILURE;
       case NodeStatus::SUCCESS:
+        ++current_child_;
+        // AsyncSequence: yield (RUNNING) after a child that finished in the tick it started
+        if (async_ && previous == NodeStatus::IDLE && current_child_ < childrenCount()) {
+          return NodeStatus::RUNNING;
+        }
+        break;
       case NodeStatus::SKIPPED:
       case NodeStatus::IDLE:  // executeTick() never returns IDLE
         ++current_child_;

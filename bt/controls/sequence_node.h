@@ -7,6 +7,9 @@
 //   - FAILURE: all children are reset, the index goes back to 0, the Sequence returns FAILURE.
 //   - All children done: reset, index 0, SUCCESS (SKIPPED when every child was SKIPPED).
 //   - halt(): halts the running child, resets the index.
+// AsyncSequence (async = true): the same, but after a child that went from IDLE to SUCCESS in
+// one tick it returns RUNNING and continues with the next child on the next tick (BT.CPP yields
+// there to let other branches run).
 #pragma once
 
 #include "bt/control_node.h"
@@ -15,7 +18,8 @@ namespace sp::bt {
 
 class SequenceNode : public ControlNode {
  public:
-  using ControlNode::ControlNode;
+  SequenceNode(const std::string& name, const NodeConfig& config, bool async = false)
+      : ControlNode(name, config), async_(async) {}
 
  protected:
   NodeStatus tick() override;
@@ -24,6 +28,7 @@ class SequenceNode : public ControlNode {
  private:
   std::size_t current_child_ = 0;
   bool all_skipped_ = true;
+  bool async_ = false;
 };
 
 }  // namespace sp::bt

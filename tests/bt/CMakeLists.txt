@@ -13,4 +13,9 @@ sp_add_test(bt_tests
     gtest_tree_nodes_model.cpp
     gtest_introspection.cpp
     gtest_properties.cpp
+    gtest_script.cpp
+    gtest_builtins_v4.cpp
+    gtest_loading.cpp
+    gtest_xml_writer.cpp
+    gtest_corpus.cpp
   LIBS sp::bt rapidcheck rapidcheck_gtest)

@@ -45,21 +45,25 @@ TEST_F(BtFactoryErrors, UnknownPortListsTheDeclaredOnes) {
               4, "MainTree/nap", "unknown port 'milliseconds' for node 'Sleep' (declared ports: msec)");
 }
 
-TEST_F(BtFactoryErrors, ScriptingAttributesAreRefused) {
+TEST_F(BtFactoryErrors, ScriptErrorsNameTheAttributeAndLine) {
   for (const char* attribute : {"_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess",
                                 "_onFailure", "_onHalted", "_post"}) {
     BehaviorTreeFactory fresh(clock);
     const std::string xml = std::string(R"(<root BTCPP_format="4">
   <BehaviorTree ID="MainTree">
-    <AlwaysSuccess )") + attribute + R"(="x == 1"/>
+    <AlwaysSuccess )") + attribute + R"(="x == == 1"/>
   </BehaviorTree>
 </root>)";
     expectError(loadError(fresh, xml), 3, "MainTree/AlwaysSuccess",
-                "scripting attributes are not supported: '" + std::string(attribute) + "'");
+                std::string(attribute) + ": script error at position 5: expected an operand (got '==')");
   }
   expectError(loadError(factory, R"(<root BTCPP_format="4">
-  <BehaviorTree ID="MainTree"><Script code="x:=1"/></BehaviorTree></root>)"),
-              2, "MainTree/Script", "scripting is not supported");
+  <BehaviorTree ID="MainTree"><Script code="x:=(1"/></BehaviorTree></root>)"),
+              2, "MainTree/Script", "port 'code': script error at position 5: expected ')' (got end of script)");
+  BehaviorTreeFactory second(clock);
+  expectError(loadError(second, R"(<root BTCPP_format="4">
+  <BehaviorTree ID="MainTree"><AlwaysSuccess _skipWhen="x"/></BehaviorTree></root>)"),
+              2, "MainTree/AlwaysSuccess", "unknown special attribute '_skipWhen'");
 }
 
 TEST_F(BtFactoryErrors, ChildCounts) {
@@ -85,8 +89,12 @@ TEST_F(BtFactoryErrors, ChildCounts) {
 TEST_F(BtFactoryErrors, FormatVersion) {
   expectError(loadError(factory, R"(<root BTCPP_format="3"><BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree></root>)"),
               1, "", "BTCPP_format=\"3\" is not supported");
-  expectError(loadError(factory, R"(<root><BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree></root>)"),
-              1, "", "needs BTCPP_format=\"4\"");
+  // A <root> without BTCPP_format is read as format 4 with a warning, as BT.CPP v4 does.
+  BehaviorTreeFactory fresh(clock);
+  fresh.registerBehaviorTreeFromText(R"(<root><BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree></root>)");
+  ASSERT_EQ(fresh.warnings().size(), 1u);
+  EXPECT_EQ(fresh.warnings()[0], "<text>:1: <root> has no BTCPP_format attribute: read as BTCPP_format=\"4\"");
+  EXPECT_EQ(fresh.createMainTree().tickOnce(), NodeStatus::SUCCESS);
 }
 
 TEST_F(BtFactoryErrors, MalformedXmlReportsTinyxmlLine) {

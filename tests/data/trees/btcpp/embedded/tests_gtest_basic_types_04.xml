@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <Sequence>
+            <AlwaysSuccess/>
+            <AlwaysSuccess/>
+          </Sequence>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_basic_types.cpp:349 -->

@@ -1,0 +1,8 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <IfThenElse>
+            <AlwaysSuccess/>
+          </IfThenElse>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_if_then_else.cpp:208 -->

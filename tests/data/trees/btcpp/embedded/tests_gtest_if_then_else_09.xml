@@ -1,0 +1,11 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <IfThenElse>
+            <AlwaysSuccess/>
+            <TestA/>
+            <TestB/>
+            <TestC/>
+          </IfThenElse>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_if_then_else.cpp:225 -->

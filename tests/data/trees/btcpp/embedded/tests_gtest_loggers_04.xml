@@ -1,0 +1,6 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <AlwaysSuccess/>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_loggers.cpp:463 -->

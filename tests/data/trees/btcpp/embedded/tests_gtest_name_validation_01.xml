@@ -1,0 +1,6 @@
+<root BTCPP_format="4">
+      <BehaviorTree ID="MainTree">
+        <AlwaysSuccess/>
+      </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_name_validation.cpp:133 -->

@@ -1,0 +1,6 @@
+<root BTCPP_format="4">
+      <BehaviorTree ID="Root">
+        <AlwaysSuccess/>
+      </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_name_validation.cpp:155 -->

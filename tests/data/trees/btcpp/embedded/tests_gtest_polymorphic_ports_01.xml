@@ -1,0 +1,10 @@
+<root BTCPP_format="4" >
+    <BehaviorTree ID="Main">
+      <Sequence>
+        <CreateCat out_cat="{pet}" />
+        <PrintCatName in_cat="{pet}" />
+        <PrintAnimalName in_animal="{pet}" />
+      </Sequence>
+    </BehaviorTree>
+  </root>
+<!-- from BehaviorTree.CPP tests/gtest_polymorphic_ports.cpp:348 -->

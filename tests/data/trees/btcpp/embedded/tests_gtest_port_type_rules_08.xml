@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+      <BehaviorTree>
+        <Sequence>
+          <SetBlackboard value="3.14" output_key="value"/>
+          <NodeWithDoublePorts input="{value}" output="{result}"/>
+        </Sequence>
+      </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_port_type_rules.cpp:436 -->

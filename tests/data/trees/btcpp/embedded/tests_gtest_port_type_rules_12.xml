@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+      <BehaviorTree>
+        <Sequence>
+          <NodeWithIntPorts input="42" output="{value}"/>
+          <NodeWithStringPorts input="{value}" output="{result}"/>
+        </Sequence>
+      </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_port_type_rules.cpp:602 -->

@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <TryCatch>
+            <AlwaysFailure/>  <!-- try fails -->
+            <AlwaysFailure/>  <!-- catch also fails -->
+          </TryCatch>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_try_catch.cpp:99 -->

@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <TryCatch>
+            <RunningThenSuccess/>
+            <TestA/>  <!-- catch -->
+          </TryCatch>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_try_catch.cpp:146 -->

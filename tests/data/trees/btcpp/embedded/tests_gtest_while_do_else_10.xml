@@ -1,0 +1,11 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <WhileDoElse>
+            <AlwaysSuccess/>
+            <TestA/>
+            <TestB/>
+            <TestC/>
+          </WhileDoElse>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_while_do_else.cpp:244 -->

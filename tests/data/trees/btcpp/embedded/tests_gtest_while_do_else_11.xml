@@ -1,0 +1,10 @@
+<root BTCPP_format="4">
+       <BehaviorTree>
+          <WhileDoElse>
+            <RunningThenSuccess/>
+            <TestA/>
+            <TestB/>
+          </WhileDoElse>
+       </BehaviorTree>
+    </root>
+<!-- from BehaviorTree.CPP tests/gtest_while_do_else.cpp:274 -->

@@ -1,0 +1,3 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Shared"><AlwaysSuccess/></BehaviorTree>
+</root>
