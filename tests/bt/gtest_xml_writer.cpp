@@ -2,6 +2,7 @@
 // tree saved from the output of writeTreeNodesModelXML (what `speedpilot tree model` prints) and
 // on assets/trees/demo.xml.
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "bt/tree_xml_writer.h"
@@ -30,6 +31,11 @@ void registerModelNodes(BehaviorTreeFactory& factory, const std::string& xml) {
   }
 }
 
+/// describe() without the XML lines (the written document has its own line numbers).
+std::string structure(const Tree& tree) {
+  return std::regex_replace(describe(tree), std::regex(", line [0-9]+"), "");
+}
+
 /// load(text) -> write -> load -> write: both writes equal, both trees describe() the same.
 void expectRoundTrip(const std::string& text, const std::function<void(BehaviorTreeFactory&)>& setup) {
   SimClock clock;
@@ -43,7 +49,9 @@ void expectRoundTrip(const std::string& text, const std::function<void(BehaviorT
   second.registerBehaviorTreeFromText(written);
   EXPECT_EQ(writeTreeXML(second), written);
   EXPECT_EQ(second.registeredBehaviorTrees(), first.registeredBehaviorTrees());
-  EXPECT_EQ(describe(second.createMainTree()), describe(first.createMainTree()));
+  const std::string original = structure(first.createMainTree());
+  EXPECT_FALSE(original.empty());
+  EXPECT_EQ(structure(second.createMainTree()), original);
 }
 
 TEST(BtXmlWriter, TreeSavedFromTheNodesModelRoundTrips) {
