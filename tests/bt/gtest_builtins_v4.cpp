@@ -61,6 +61,7 @@ TEST_F(BtBuiltinsV4, ParallelAllWaitsForEveryChild) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);  // c failed (2 failures), b still running
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);  // all done, 2 >= max_failures
   EXPECT_EQ(counters["a"].starts, 1);  // a completed child is not ticked again
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree one_failure = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <ParallelAll max_failures="2"><Busy name="x" ticks="0" succeed="false"/><AlwaysSuccess/></ParallelAll>
     </BehaviorTree></root>)");
@@ -129,6 +130,7 @@ TEST_F(BtBuiltinsV4, LoopStopsOnFailureAndHonoursIfEmpty) {
     </BehaviorTree></root>)");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree empty = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <LoopString queue="{names}" if_empty="SKIPPED" value="{n}"><AlwaysSuccess/></LoopString>
     </BehaviorTree></root>)");
@@ -188,6 +190,7 @@ TEST_F(BtBuiltinsV4, AsyncSequenceYieldsBetweenSynchronousChildren) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(counters["c"].starts, 1);
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree fallback = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <AsyncFallback><AlwaysFailure/><AlwaysSuccess/></AsyncFallback></BehaviorTree></root>)");
   EXPECT_EQ(fallback.tickOnce(), NodeStatus::RUNNING);
@@ -211,6 +214,7 @@ TEST_F(BtBuiltinsV4, SkipUnlessUpdatedAndWaitValueUpdate) {
   ASSERT_TRUE(skip.rootBlackboard()->set<int>("x", 1));
   EXPECT_EQ(skip.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(skip.tickOnce(), NodeStatus::SKIPPED);
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree wait = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <WaitValueUpdate entry="{y}"><Busy name="w" ticks="0"/></WaitValueUpdate></BehaviorTree></root>)");
   EXPECT_EQ(wait.tickOnce(), NodeStatus::RUNNING);

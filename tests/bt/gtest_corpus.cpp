@@ -4,6 +4,7 @@
 // (unknown here) or trees BT.CPP's tests expect to fail. Regenerate after a deliberate change:
 //   SP_UPDATE_TREE_CORPUS=1 build/bin/bt_tests --gtest_filter='BtCorpus.*'
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>

@@ -156,6 +156,7 @@ TEST_F(BtScriptNodes, PreconditionNode) {
     </Sequence></BehaviorTree></root>)");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);  // the Script succeeded, the rest skipped
   EXPECT_EQ(counters["work"].starts, 0);
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree second = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <Precondition if="1 == 1"><Busy name="job" ticks="1"/></Precondition></BehaviorTree></root>)");
   EXPECT_EQ(second.tickOnce(), NodeStatus::RUNNING);
@@ -176,6 +177,7 @@ TEST_F(BtScriptNodes, FailureSuccessAndSkipIf) {
   EXPECT_EQ(counters["forced"].starts, 0);
   EXPECT_EQ(counters["ran"].starts, 1);
 
+  factory.clearRegisteredBehaviorTrees();  // load() builds the only tree
   Tree failing = load(R"(<root BTCPP_format="4"><BehaviorTree ID="U">
     <Sequence><Script code="a := 2"/><Busy name="never" ticks="0" _failureIf="a == 2"/></Sequence>
     </BehaviorTree></root>)");
