@@ -3,11 +3,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "nets/dataset/augment_crop.h"
 #include "nets/dataset/augment_filter.h"
+#include "nets/dataset/augment_flip.h"
 #include "nets/dataset/augment_zero_cap.h"
 #include "nets/dataset/augment_zoom_stop.h"
 
@@ -116,6 +118,31 @@ int main(int argc, char** argv) {
       v.push_back(caption(ds.frame(i, k), t));
     }
     if (!v.empty()) cv::imwrite(out + "/augment_lateral.png", hrow(v));
+  }
+  // 6. horizontal flip: the drive frame in the sharpest turn, as recorded and mirrored.
+  {
+    std::size_t best_s = 0, best_k = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < ds.size(); ++i) {
+      if (ds.info(i).kind != "drive") continue;
+      const auto& l = ds.labels(i);
+      for (std::size_t k = 0; k < l.size(); ++k)
+        if (l[k].speed_mps > 2.0 && std::abs(l[k].curvature_1pm) > best) best = std::abs(l[k].curvature_1pm), best_s = i, best_k = k;
+    }
+    if (best >= 0.0) {
+      const cv::Mat f = ds.frame(best_s, best_k);
+      const FrameLabel& l = ds.labels(best_s)[best_k];
+      const FrameLabel m = flip_label(l);
+      char a[128], b[128];
+      std::snprintf(a, sizeof a, "recorded: k %+.3f 1/m  lat %+.2f m  %.0f kph", l.curvature_1pm, l.lateral_m,
+                    l.label_speed_mps * 3.6);
+      std::snprintf(b, sizeof b, "flipped:  k %+.3f 1/m  lat %+.2f m  %.0f kph", m.curvature_1pm, m.lateral_m,
+                    m.label_speed_mps * 3.6);
+      cv::Mat pad(f.rows + 18, 6, CV_8UC3, cv::Scalar(255, 255, 255));
+      cv::Mat r;
+      cv::hconcat(std::vector<cv::Mat>{caption(f, a), pad, caption(flip_frame(f), b)}, r);
+      cv::imwrite(out + "/augment_flip.png", r);
+    }
   }
   std::printf("augmentation pictures written to %s\n", out.c_str());
   return 0;

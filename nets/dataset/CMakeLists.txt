@@ -2,7 +2,7 @@
 # the recorder and tests build without it; the trainer links it.
 add_library(speedpilot_dataset
   types.cpp labels_csv.cpp metadata_json.cpp dataset_writer.cpp dataset.cpp sequence.cpp
-  augment_config.cpp augment_zoom_stop.cpp augment_zero_cap.cpp augment_crop.cpp augment_filter.cpp)
+  augment_config.cpp augment_zoom_stop.cpp augment_zero_cap.cpp augment_crop.cpp augment_flip.cpp augment_filter.cpp)
 target_link_libraries(speedpilot_dataset
   PUBLIC sp::common ${OpenCV_LIBS}
   PRIVATE nlohmann_json::nlohmann_json speedpilot_warnings)

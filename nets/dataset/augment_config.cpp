@@ -9,6 +9,7 @@ std::string AugmentConfig::validate() const {
   if (!(zoom_stop.max_zoom >= 1.0 && zoom_stop.max_zoom <= 4.0)) return "zoom_stop.max_zoom must be in [1, 4]";
   if (zero_cap.max_frames < 1) return "zero_cap.max_frames must be >= 1";
   if (!(zero_cap.stopped_mps > 0.0 && std::isfinite(zero_cap.stopped_mps))) return "zero_cap.stopped_mps must be > 0";
+  if (!(flip.probability >= 0.0 && flip.probability <= 1.0)) return "flip.probability must be in [0, 1]";
   if (sub_crop.out_width_px < 16) return "sub_crop.out_width_px must be >= 16";
   if (!(filter.hfov_deg > 1.0 && filter.hfov_deg < 179.0)) return "filter.hfov_deg must be in (1, 179)";
   if (!(filter.vfov_deg > 1.0 && filter.vfov_deg < 179.0)) return "filter.vfov_deg must be in (1, 179)";

@@ -26,6 +26,12 @@ struct SubCropConfig {
   std::uint64_t seed = 1;
 };
 
+/// Horizontal flip (augment_flip.h): image mirrored, signed lateral labels negated.
+struct FlipConfig {
+  bool enabled = true;
+  double probability = 0.5;     ///< share of samples (frames, windows) that are mirrored
+};
+
 /// Camera and scene geometry used to decide whether a stop's cause is still in view.
 struct FilterConfig {
   bool drop_hidden_restarts = true;
@@ -45,6 +51,7 @@ struct AugmentConfig {
   ZoomStopConfig zoom_stop;
   ZeroCapConfig zero_cap;
   SubCropConfig sub_crop;
+  FlipConfig flip;
   FilterConfig filter;
   bool use_lateral_aug = true;  ///< train LateralNet on the recorded lateral_aug sequences
 

@@ -3,23 +3,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "nets/dataset/seed_mix.h"
+
 namespace sp::data {
-namespace {
-
-// SplitMix64 (the same finaliser as sp::sim::mix_seed); the dataset library does not link the
-// simulator.
-std::uint64_t splitmix(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
 
 int crop_offset(std::uint64_t seed, int epoch, std::size_t seq, int max_offset_px) {
   if (max_offset_px < 0) throw std::invalid_argument("crop_offset: max_offset_px < 0");
-  const std::uint64_t h = splitmix(splitmix(splitmix(seed) ^ static_cast<std::uint64_t>(epoch)) ^ seq);
+  const std::uint64_t h = mix3(seed, static_cast<std::uint64_t>(epoch), seq);
   return static_cast<int>(h % static_cast<std::uint64_t>(max_offset_px + 1));
 }
 
