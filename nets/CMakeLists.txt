@@ -27,6 +27,12 @@ add_library(speedpilot_nets
   sequence_predict.cpp
   training_set.cpp
   train_log.cpp
+  frame_cache.cpp
+  window_sampler.cpp
+  train_run.cpp
+  phase_frames.cpp
+  phase_head.cpp
+  phase_e2e.cpp
   trainer.cpp
   evaluator.cpp)
 target_link_libraries(speedpilot_nets

@@ -21,8 +21,22 @@ struct Acc {
   ErrorStats stats() const { return {mae.count(), mae.mean(), accel.mean(), f2f.mean()}; }
 };
 
-std::vector<std::string> situations_of(const data::FrameLabel& l, const EvalOptions& opt) {
+// Standing start: a sequence whose first frame is at rest; its frames from the first one moving
+// (speed >= 0.1 m/s) to start_s later.
+std::vector<bool> start_frames(const std::vector<data::FrameLabel>& labels, double start_s) {
+  std::vector<bool> out(labels.size(), false);
+  if (labels.empty() || labels.front().speed_mps >= 0.1) return out;
+  std::size_t k = 0;
+  while (k < labels.size() && labels[k].speed_mps < 0.1) ++k;
+  if (k == labels.size()) return out;
+  const double t0 = labels[k].t_s;
+  for (; k < labels.size() && labels[k].t_s - t0 <= start_s; ++k) out[k] = true;
+  return out;
+}
+
+std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, const EvalOptions& opt) {
   std::vector<std::string> s{"all"};
+  if (start) s.emplace_back("start");
   if (l.stop_cause == "barrier" && std::isfinite(l.stop_dist_m) && l.stop_dist_m >= 0.0 &&
       l.stop_dist_m <= opt.approach_barrier_m && l.speed_mps >= 0.1)
     s.emplace_back("approach_barrier");
@@ -61,8 +75,9 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
         std::vector<double> ap, al, fp, fl;
         if (speed) ap = central_accel(pred, dt_s), al = central_accel(label, dt_s), fp = frame_accel(pred, dt_s),
                    fl = frame_accel(label, dt_s);
+        const std::vector<bool> start = start_frames(labels, opt.start_s);
         for (std::size_t k = 0; k < labels.size(); ++k)
-          for (const auto& sit : situations_of(labels[k], opt))
+          for (const auto& sit : situations_of(labels[k], start[k], opt))
             for (Acc* a : {&acc[ds.id()][sit], &acc["*"][sit]}) {
               a->mae.add(pred[k] * (speed ? kMpsToKph : 1.0), label[k] * (speed ? kMpsToKph : 1.0));
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
@@ -78,7 +93,7 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
 }
 
 std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem) {
-  const std::vector<std::string> sits{"all", "approach_barrier", "stopped", "turn", "chicane"};
+  const std::vector<std::string> sits{"all", "approach_barrier", "stopped", "start", "turn", "chicane"};
   std::string md = "| model | situation | frames | speed MAE [kph] | accel MAE 1 s [m/s²] | accel MAE frame-to-frame [m/s²] |\n"
                    "|---|---|---:|---:|---:|---:|\n";
   std::string csv = "model,arch,situation,frames,speed_mae_kph,accel_mae_mps2,accel_f2f_mae_mps2\n";

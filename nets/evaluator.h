@@ -8,6 +8,8 @@
 // Situations of a frame (a frame can be in several; "all" holds every frame):
 //   approach_barrier  stop_cause == barrier, 0 <= stop_dist_m <= 40, speed >= 0.1 m/s
 //   stopped           speed_mps < 0.1
+//   start             standing start: in a sequence whose first frame is at rest, the frames
+//                     from the first one moving (speed >= 0.1 m/s) to start_s (3 s) later
 //   turn              |track curvature at s| > 0.05 1/m (label curvature when no track is given)
 //   chicane           s inside a chicane's [s_m, s_m + length_m]
 //
@@ -41,6 +43,7 @@ struct EvalOptions {
   std::vector<std::pair<double, double>> chicane_s_m;           ///< [start, end] arc-length ranges
   std::function<double(double)> track_curvature_1pm;            ///< of s; empty: use the label's curvature
   double approach_barrier_m = 40.0;
+  double start_s = 3.0;                                         ///< length of the "start" situation
   int threads = 2;
   /// Optional per-sequence hook with (model index, dataset id, sequence name, label, prediction) in SI.
   std::function<void(std::size_t, const std::string&, const std::string&, const std::vector<double>&,

@@ -65,7 +65,7 @@ void write_train_log(const std::string& model, const std::vector<EpochLog>& epoc
     ep.push_back(e.epoch);
     mae.push_back(e.val_mae);
   }
-  fig.panel(1, 0).title("validation").xlabel("epoch (frame phase, then head rounds)").ylabel(speed ? "speed MAE [kph]" : "curvature MAE [1/m]")
+  fig.panel(1, 0).title("validation").xlabel("epoch (frame phase, then head, then e2e rounds)").ylabel(speed ? "speed MAE [kph]" : "curvature MAE [1/m]")
       .line(ep, mae, "val MAE", report::kOrange);
   fig.save(model_stem(model) + ".train.png");
 }

@@ -1,28 +1,32 @@
 // The training loop behind `speedpilot train`. Torch-free interface.
 //
-//   Two phases, both seeded (torch::manual_seed + std::mt19937_64 for every draw):
+//   Up to three phases, all seeded (torch::manual_seed + std::mt19937_64 for every draw), one
+//   file each (the exact draws and losses are in their headers):
 //
-//   1. frames  — the per-frame network learns from independent random frames: each step draws
-//      `frame_batch` frames uniformly over the training set (sub-crop offset
-//      crop_offset(seed, epoch, seq)), MSE + lambda_reg L2, Adam with the cosine/step schedule,
-//      `epochs` epochs of train_frames / frame_batch steps. For vanilla and LateralNet this is
-//      the whole training. For lstm / lstm_lp it trains the vanilla net (same trunk, fc1, fc2),
-//      saved as OUT.frames, whose per-frame part the recurrent net then takes over; with
-//      `init_from` a trained vanilla model is taken instead and this phase is skipped.
-//   2. temporal head (lstm, lstm_lp) — the per-frame part is frozen; its fc2 features of every
-//      training sequence are computed once (`crop_copies` sub-crop offsets per sequence) and
-//      the LSTM + output layer train on them by truncated BPTT: each step draws `batch`
-//      windows (a sequence with probability proportional to its length, a start uniformly),
-//      `burn_in` frames that only warm the state up (masked out of the loss) then `window`
-//      frames that count, from a zero state; a window that would begin before the sequence
-//      does starts at frame 0 and counts every frame (a zero state is then the true state).
-//      Loss MSE + lambda_p Lp + lambda_reg L2 over `head_steps` steps, validated `head_rounds`
-//      times by streaming the validation sequences through the head.
+//   1. frames (nets/phase_frames.h) — the per-frame network learns from independent random
+//      frames, MSE + lambda_reg L2. For vanilla and LateralNet this is the whole training. For
+//      lstm / lstm_lp it trains the vanilla net (same trunk, fc1, fc2), saved as OUT.frames,
+//      whose per-frame part the recurrent net then takes over; with `init_from` a trained
+//      vanilla model is taken instead and this phase is skipped.
+//   2. temporal head (nets/phase_head.h; lstm, lstm_lp) — the per-frame part is frozen; the
+//      LSTM + output layer train by truncated BPTT on its cached fc2 features (windows of
+//      burn_in + window frames, the burn-in masked out of the loss), MSE + lambda_p Lp +
+//      lambda_reg L2 over `head_steps` steps.
+//   3. end to end (nets/phase_e2e.h; lstm, lstm_lp; only with e2e_steps > 0) — trunk and LSTM
+//      together by truncated BPTT over short frame windows after a gradient-free burn-in, so the
+//      per-frame features can carry motion; starts from the best head (or from `e2e_from`, a
+//      trained lstm / lstm_lp model, skipping phases 1 and 2).
 //
-//   Why not end to end on frame windows: 16 consecutive frames are nearly one sample, so a
-//   batch of 8 windows is ~8 samples; Adam chased the batch mean and the net never left the
-//   mean speed (val MAE 6.2 kph after an epoch). Independent frames learn the scene, and the
-//   cheap feature sequences let the LSTM see long windows and thousands of steps.
+//   Why not end to end from scratch: 16 consecutive frames are nearly one sample, so a batch of
+//   8 windows is ~8 samples; Adam chased the batch mean and the net never left the mean speed
+//   (val MAE 6.2 kph after an epoch). Independent frames learn the scene, the cheap feature
+//   sequences let the LSTM see long windows and thousands of steps, and the end-to-end phase
+//   then fine-tunes both at a small learning rate.
+//
+//   Data: training_set.h plans the frames; `style` picks one driver style (a mix of styles is
+//   refused unless `mix_styles`); the horizontal flip (nets/dataset/augment_flip.h) mirrors a
+//   share `flip_probability` of the samples of every phase. Shared helpers: frame_cache.h
+//   (decoded frames, sample building), window_sampler.h, train_run.h (schedule, validation).
 //
 //   Validation streams whole validation sequences (speed MAE kph, accel MAE; LateralNet:
 //   curvature MAE). After each epoch / round: checkpoint OUT.last.{pt,json}, OUT.{pt,json}
@@ -56,6 +60,18 @@ struct TrainConfig {
   int burn_in = 32;               ///< head: state warm-up frames before each window
   int batch = 32;                 ///< head: windows per step
   int crop_copies = 2;            ///< head: sub-crop feature copies per training sequence
+  int e2e_steps = 0;              ///< end to end: Adam steps (0: the phase is off)
+  int e2e_rounds = 3;             ///< end to end: validations
+  double e2e_lr = 1e-4;           ///< end to end: Adam learning rate
+  int e2e_window = 8;             ///< end to end: frames per window with gradient (and in the loss)
+  int e2e_burn_in = 24;           ///< end to end: gradient-free state warm-up frames before each window
+  int e2e_batch = 4;              ///< end to end: windows per micro-batch
+  int e2e_accum = 2;              ///< end to end: micro-batches per Adam step
+  std::string e2e_from;           ///< lstm / lstm_lp model: run only the end-to-end phase from it
+  bool flip = true;               ///< horizontal-flip augmentation
+  double flip_probability = 0.5;  ///< share of samples mirrored
+  std::string style;              ///< driver style to train on ("": the datasets must hold one)
+  bool mix_styles = false;        ///< allow several driver styles in one training set
   std::string schedule = "cosine";  ///< cosine | step (halve every third of the run)
   std::uint64_t seed = 1;
   int threads = 2;
@@ -74,11 +90,11 @@ struct TrainConfig {
 
 struct EpochLog {
   int epoch = 0;               ///< running index over both phases
-  std::string phase = "frames";  ///< "frames" or "head"
+  std::string phase = "frames";  ///< "frames", "head" or "e2e"
   double train_loss = 0.0, train_mse = 0.0, train_lp = 0.0;
   double val_mae = 0.0;        ///< kph (speed) or 1/m (lateral)
   double val_accel_mae = 0.0;  ///< m/s^2, 1 s central difference (speed only)
-  double lr = 0.0, frames_per_s = 0.0, seconds = 0.0;
+  double lr = 0.0, frames_per_s = 0.0, seconds = 0.0;  ///< e2e: frames/s counts the window frames
 };
 
 struct TrainReport {
@@ -86,6 +102,7 @@ struct TrainReport {
   int best_epoch = 0;
   double best_val_mae = 0.0;
   bool early_stopped = false;
+  double e2e_start_val_mae = -1.0;  ///< validation MAE before the first end-to-end step (< 0: no e2e)
 };
 
 TrainReport train(const TrainConfig& cfg, std::ostream& progress);

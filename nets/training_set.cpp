@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include "nets/dataset/augment_filter.h"
@@ -54,11 +55,33 @@ TrainingSet build_training_set(const std::vector<std::string>& dirs, const Train
   TrainingSet set;
   for (const auto& dir : dirs) set.datasets.push_back(data::Dataset::open(dir));
 
+  // One style unless a mix is asked for.
+  std::set<std::string> present;
+  for (const auto& ds : set.datasets)
+    for (std::uint32_t s = 0; s < ds.size(); ++s)
+      if (ds.info(s).kind == "drive") present.insert(ds.info(s).style);
+  auto list = [](const std::set<std::string>& v) {
+    std::string out;
+    for (const auto& s : v) out += (out.empty() ? "" : ", ") + (s.empty() ? std::string("(none)") : s);
+    return out;
+  };
+  if (!opt.style.empty() && present.count(opt.style) == 0)
+    throw std::invalid_argument("--style " + opt.style + ": no drive sequence of that style (the datasets hold " +
+                                list(present) + ")");
+  if (opt.style.empty() && !opt.mix_styles && present.size() > 1)
+    throw std::invalid_argument("the datasets hold the driver styles " + list(present) +
+                                ": train on one with --style NAME, or on the mix with --mix-styles");
+  auto style_ok = [&](const data::SequenceInfo& info) { return opt.style.empty() || info.style == opt.style; };
+  if (opt.style.empty())
+    set.styles.assign(present.begin(), present.end());
+  else
+    set.styles = {opt.style};
+
   // Seeded validation draw over all drive sequences of all datasets.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> drives;
   for (std::uint32_t d = 0; d < set.datasets.size(); ++d)
     for (std::uint32_t s = 0; s < set.datasets[d].size(); ++s)
-      if (set.datasets[d].info(s).kind == "drive") drives.emplace_back(d, s);
+      if (set.datasets[d].info(s).kind == "drive" && style_ok(set.datasets[d].info(s))) drives.emplace_back(d, s);
   std::mt19937_64 rng(opt.seed);
   std::shuffle(drives.begin(), drives.end(), rng);
   const auto n_val = std::max<std::size_t>(1, static_cast<std::size_t>(opt.val_fraction * drives.size() + 0.5));
@@ -74,6 +97,7 @@ TrainingSet build_training_set(const std::vector<std::string>& dirs, const Train
     if (filter_speed) keep_seq = data::keep_sequences(ds, opt.augment.filter);
     for (std::uint32_t s = 0; s < ds.size(); ++s) {
       const data::SequenceInfo& info = ds.info(s);
+      if (!style_ok(info)) continue;
       const auto& labels = ds.labels(s);
       std::vector<std::size_t> all(labels.size());
       std::iota(all.begin(), all.end(), std::size_t{0});

@@ -10,11 +10,16 @@
 //     zero cap    zero_cap_keep() cuts long runs of stopped frames;
 //     zoom-stop   a qualifying sequence gets a copy with K zoomed repeats of its last frame,
 //                 labelled 0 (zoom 1 -> max_zoom, as make_zoom_stop());
-//   the sub-crop offset is not stored: the trainer draws crop_offset(seed, epoch, seq).
+//   the sub-crop offset and the flip are not stored: the trainer draws crop_offset(seed, epoch,
+//   seq) and flip_drawn(seed, epoch, item) (nets/dataset/augment_flip.h) per sample.
+// One expert style: with `style` set only that style's sequences are used (train and
+// validation); with it empty the datasets must hold one style, unless `mix_styles` (the paper
+// imitates one driver: a mix makes the speed label ambiguous).
 // LateralNet: training = drive + "lateral_aug" sequences (zero cap only), validation = drive.
 //
 // Contract: throws sp::data::DatasetError for an unreadable dataset and std::invalid_argument
-// for an invalid AugmentConfig or a plan with no training or no validation sequence.
+// for an invalid AugmentConfig, a style mix that was not asked for, an unknown style, or a plan
+// with no training or no validation sequence.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -45,6 +50,8 @@ struct TrainingSetOptions {
   bool filtering = true;         ///< both rules of augment_filter.h
   double val_fraction = 0.15;
   std::uint64_t seed = 1;
+  std::string style;             ///< keep only this driver style ("" = the one style present)
+  bool mix_styles = false;       ///< allow several styles in one training set
 };
 
 struct TrainingSet {
@@ -53,11 +60,17 @@ struct TrainingSet {
   std::size_t dropped_sequences = 0;  ///< by the restart filter
   std::size_t dropped_frames = 0;     ///< by the zero cap and the acceleration filter
   std::size_t zoom_stop_sequences = 0;
+  std::vector<std::string> styles;    ///< the driver styles of the drive sequences used, sorted
   [[nodiscard]] std::size_t train_frames() const;
   [[nodiscard]] std::vector<std::string> ids() const;
 };
 
 TrainingSet build_training_set(const std::vector<std::string>& dirs, const TrainingSetOptions& opt);
+/// The label a sample learns: ref.label, negated when mirrored for LateralNet (curvature,
+/// data::flip_label()), unchanged for SpeedNet (speed).
+[[nodiscard]] inline float learned_label(const FrameRef& ref, bool speed, bool flipped) {
+  return flipped && !speed ? -ref.label : ref.label;
+}
 /// Decodes the frame and applies its zoom: BGR, camera size.
 cv::Mat load_frame(const TrainingSet& set, const FrameRef& ref);
 

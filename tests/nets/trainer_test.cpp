@@ -1,6 +1,8 @@
-// The two-phase trainer end to end on a small synthetic dataset whose frame brightness encodes
-// the speed label: files written, the frame phase is seeded-deterministic, the recurrent net takes
-// over the vanilla net's per-frame part exactly and its head phase lowers the validation error.
+// The trainer's phases on a small synthetic dataset whose frame brightness encodes the speed
+// label: files written, the frame phase is seeded-deterministic, the recurrent net takes over the
+// vanilla net's per-frame part exactly and its head phase lowers the validation error, the
+// end-to-end phase lowers the loss and moves the trunk; the shared helpers (flipped samples,
+// burn-in windows, the one-style rule) on hand-built cases.
 #include "nets/trainer.h"
 
 #include <gtest/gtest.h>
@@ -12,8 +14,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include <random>
+
+#include "nets/dataset/augment_flip.h"
 #include "nets/dataset/dataset_writer.h"
+#include "nets/frame_cache.h"
 #include "nets/model_io.h"
+#include "nets/preprocess.h"
+#include "nets/training_set.h"
+#include "nets/window_sampler.h"
 
 namespace sp::nets {
 namespace {
@@ -129,6 +138,157 @@ TEST_F(TrainerTest, InitFromMustBeAVanillaModel) {
   TrainConfig c = config("vanilla", "v");
   c.init_from = (root_ / "missing").string();
   EXPECT_THROW(train(c, sink), std::invalid_argument);  // only lstm / lstm_lp take --init-from
+}
+
+TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
+  std::ostringstream sink;
+  // A deliberately short start (2 x 4 frame steps, 10 head steps) so that there is loss left.
+  TrainConfig v = config("vanilla", "v");
+  v.max_steps_per_epoch = 4;
+  train(v, sink);
+  TrainConfig h = config("lstm_lp", "h");
+  h.init_from = (root_ / "v").string();
+  h.head_steps = 10;
+  h.head_rounds = 1;
+  train(h, sink);
+
+  TrainConfig c = config("lstm_lp", "e");
+  c.e2e_from = (root_ / "h").string();
+  c.e2e_steps = 24;
+  c.e2e_rounds = 2;
+  c.e2e_lr = 1e-3;
+  c.e2e_window = 4;
+  c.e2e_burn_in = 6;
+  c.e2e_batch = 3;
+  c.e2e_accum = 2;
+  const TrainReport r = train(c, sink);
+  ASSERT_EQ(r.epochs.size(), 2u);
+  for (const auto& e : r.epochs) EXPECT_EQ(e.phase, "e2e");
+  // Measured here: train MSE 0.0209 -> 0.0019 over the rounds, validation MAE 6.06 -> 2.21 kph
+  // (start 7.72 kph).
+  EXPECT_LT(r.epochs.back().train_mse, 0.5 * r.epochs.front().train_mse) << "the loss goes down";
+  EXPECT_GT(r.epochs.front().train_lp, 0.0) << "Lp is in the loss and logged";
+  ASSERT_GE(r.e2e_start_val_mae, 0.0);
+  EXPECT_LT(r.best_val_mae, r.e2e_start_val_mae) << "and the held-out sequence improves";
+  EXPECT_GT(r.epochs.back().frames_per_s, 0.0);
+
+  // The trunk was trained (unlike the head phase), and the saved model is the improved one.
+  LoadedModel start = load_model((root_ / "h").string());
+  LoadedModel end = load_model((root_ / "e").string());
+  EXPECT_EQ(end.card.training.at("phases"), "e2e (e2e_from)");
+  EXPECT_EQ(end.card.label_scale, start.card.label_scale);
+  auto ep = end.net.module()->named_parameters();
+  int changed = 0;
+  for (const auto& p : start.net.module()->named_parameters())
+    if (p.key().rfind("trunk.", 0) == 0 && !torch::equal(*ep.find(p.key()), p.value())) ++changed;
+  EXPECT_EQ(changed, 2 * 7) << "every conv weight and bias moved";
+  EXPECT_NEAR(end.card.metrics.at("val_speed_mae_kph").get<double>(), r.best_val_mae, 1e-9);
+}
+
+TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
+  std::ostringstream sink;
+  TrainConfig c = config("vanilla", "x");
+  c.e2e_steps = 4;
+  EXPECT_THROW(train(c, sink), std::invalid_argument);  // vanilla has no LSTM
+  c = config("lstm", "x");
+  c.e2e_from = (root_ / "none").string();
+  EXPECT_THROW(c.validate(), std::invalid_argument);  // --e2e-from without --e2e-steps
+  c.e2e_steps = 4;
+  c.e2e_window = 1;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = config("lstm", "x");
+  c.style = "calm";
+  c.mix_styles = true;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
+  TrainingSetOptions so;
+  so.speed = false;  // LateralNet: the label is the curvature
+  so.val_fraction = 0.2;
+  TrainingSet set = build_training_set({data_}, so);
+  FrameCache cache(set, 1u << 20);
+  InputSpec in;
+  in.frame_w = 320;
+  in.frame_h = 240;
+  FrameRef ref = set.train.front().frames.at(5);
+  ref.label = 0.04F;  // a left turn
+  const int max_offset = in.frame_w - in.crop_w;
+  for (int crop_x : {0, 7, max_offset}) {
+    const Sample plain = cache.sample(ref, in, 0.1, max_offset - crop_x, false, false);
+    const Sample flipped = cache.sample(ref, in, 0.1, crop_x, true, false);
+    // Mirror then crop at x == crop at (max - x) then mirror: the columns reversed.
+    EXPECT_TRUE(torch::allclose(flipped.x, plain.x.flip({2}))) << "crop " << crop_x;
+    EXPECT_FLOAT_EQ(plain.label, 0.4F);
+    EXPECT_FLOAT_EQ(flipped.label, -0.4F);
+  }
+  // SpeedNet: the same frame mirrored keeps its speed label.
+  EXPECT_FLOAT_EQ(cache.sample(ref, in, 0.1, 3, true, true).label, 0.4F);
+  EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/false, /*flipped=*/true), -0.04F);
+}
+
+TEST(BurnInSampler, WindowsStayInsideAndBurnInIsClippedAtTheSequenceStart) {
+  const std::vector<std::size_t> lengths{3, 20, 9};  // the first is shorter than a window
+  const BurnInSampler s(lengths, 5, 6);
+  ASSERT_FALSE(s.empty());
+  std::mt19937_64 rng(3);
+  std::vector<int> per_seq(3, 0);
+  bool saw_clipped = false, saw_full = false;
+  for (int i = 0; i < 2000; ++i) {
+    const BurnInWindow w = s.draw(rng);
+    ASSERT_NE(w.seq, 0u);
+    ASSERT_LE(w.start + 5, lengths[w.seq]);
+    ASSERT_EQ(w.burn, std::min<std::size_t>(6, w.start));
+    saw_clipped = saw_clipped || w.burn < 6;
+    saw_full = saw_full || w.burn == 6;
+    ++per_seq[w.seq];
+  }
+  EXPECT_TRUE(saw_clipped && saw_full);
+  // 16 starts in the 20-frame sequence against 5 in the 9-frame one.
+  EXPECT_NEAR(per_seq[1] / 2000.0, 16.0 / 21.0, 0.04);
+  EXPECT_TRUE(BurnInSampler({3, 4}, 5, 0).empty());
+}
+
+TEST_F(TrainerTest, OneDriverStylePerTrainingSetUnlessAMixIsAskedFor) {
+  const std::string mixed = (root_ / "mixed").string();
+  {
+    data::DatasetMeta meta;
+    meta.id = "synthetic-styles";
+    data::DatasetWriter w(mixed, meta);
+    for (int s = 0; s < 6; ++s) {
+      data::SequenceInfo info;
+      info.style = s % 2 == 0 ? "calm" : "sporty";
+      info.lap = s + 1;
+      w.begin_sequence(info);
+      for (int k = 0; k < 4; ++k) {
+        data::FrameLabel l;
+        l.frame = k;
+        l.speed_mps = l.label_speed_mps = 2.0 + s;
+        w.add_frame(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(40 + 10 * s)), l);
+      }
+      w.end_sequence(false, "");
+    }
+  }
+  TrainingSetOptions so;
+  so.val_fraction = 0.34;
+  try {
+    build_training_set({mixed}, so);
+    ADD_FAILURE() << "a style mix must be refused by default";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("calm, sporty"), std::string::npos) << e.what();
+  }
+  so.style = "sporty";
+  const TrainingSet sporty = build_training_set({mixed}, so);
+  EXPECT_EQ(sporty.train.size() + sporty.val.size(), 3u);
+  for (const auto* part : {&sporty.train, &sporty.val})
+    for (const auto& seq : *part) EXPECT_EQ(static_cast<int>(seq.frames.front().label) % 2, 1) << "sporty laps only";
+  so.style = "wild";
+  EXPECT_THROW(build_training_set({mixed}, so), std::invalid_argument);
+  so.style.clear();
+  so.mix_styles = true;
+  const TrainingSet all = build_training_set({mixed}, so);
+  EXPECT_EQ(all.train.size() + all.val.size(), 6u);
+  EXPECT_EQ(all.styles, (std::vector<std::string>{"calm", "sporty"}));
 }
 
 }  // namespace

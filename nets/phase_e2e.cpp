@@ -1,0 +1,178 @@
+#include "nets/phase_e2e.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "nets/dataset/augment_flip.h"
+#include "nets/model_io.h"
+#include "nets/preprocess.h"
+#include "nets/train_log.h"
+#include "nets/window_sampler.h"
+
+namespace sp::nets {
+namespace {
+
+struct MicroBatch {
+  torch::Tensor x, y;  ///< window frames [B,W,3,H,W], normalized labels [B,W]
+  LstmState state;     ///< after each window's burn-in, [1,B,hidden]
+  std::size_t burn_frames = 0;
+};
+
+MicroBatch draw_micro_batch(Run& run, SpeedNet& sn, const ModelCard& card, const BurnInSampler& sampler,
+                            std::uint64_t first_window) {
+  const TrainConfig& cfg = run.cfg;
+  const int max_offset = card.input.frame_w - card.input.crop_w;
+  const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
+  const auto B = static_cast<int64_t>(cfg.e2e_batch), W = static_cast<int64_t>(sampler.window());
+  MicroBatch mb;
+  mb.x = torch::empty({B, W, 3, card.input.crop_h, card.input.crop_w});
+  mb.y = torch::empty({B, W});
+  std::vector<BurnInWindow> windows;
+  std::vector<int> crops;
+  std::vector<bool> flips;
+  for (int64_t b = 0; b < B; ++b) {
+    const BurnInWindow w = sampler.draw(run.rng);
+    const int crop_x = cfg.sub_crop ? std::uniform_int_distribution<int>(0, max_offset)(run.rng) : max_offset / 2;
+    const bool flip = data::flip_drawn(cfg.seed, 3000, first_window + static_cast<std::uint64_t>(b), flip_p);
+    const TrainSequence& seq = run.set.train[w.seq];
+    for (int64_t k = 0; k < W; ++k) {
+      const Sample s = run.cache.sample(seq.frames[w.start + static_cast<std::size_t>(k)], card.input, card.label_scale,
+                                        crop_x, flip, true);
+      mb.x[b][k].copy_(s.x);
+      mb.y[b][k] = s.label;
+    }
+    windows.push_back(w), crops.push_back(crop_x), flips.push_back(flip);
+    mb.burn_frames += w.burn;
+  }
+  // Burn-in: no gradient, one trunk call over every burn-in frame, the LSTM per window.
+  std::vector<int64_t> counts;
+  for (const auto& w : windows) counts.push_back(static_cast<int64_t>(w.burn));
+  auto xb = torch::empty({static_cast<int64_t>(mb.burn_frames), 3, card.input.crop_h, card.input.crop_w});
+  int64_t at = 0;
+  for (std::size_t b = 0; b < windows.size(); ++b) {
+    const TrainSequence& seq = run.set.train[windows[b].seq];
+    for (std::size_t k = windows[b].start - windows[b].burn; k < windows[b].start; ++k)
+      xb[at++].copy_(run.cache.sample(seq.frames[k], card.input, card.label_scale, crops[b], flips[b], true).x);
+  }
+  mb.state = burn_in_state(sn, xb, counts);
+  return mb;
+}
+
+}  // namespace
+
+LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts) {
+  torch::NoGradGuard no_grad;
+  const auto B = static_cast<int64_t>(counts.size());
+  const int64_t hidden = sn->spec().temporal;
+  auto h = torch::zeros({1, B, hidden}), c = torch::zeros({1, B, hidden});
+  if (burn.defined() && burn.size(0) > 0) {
+    const torch::Tensor f = sn->features(burn);
+    int64_t at = 0;
+    for (int64_t b = 0; b < B; ++b) {
+      const int64_t n = counts[static_cast<std::size_t>(b)];
+      if (n == 0) continue;  // the window starts at frame 0: the zero state is exact
+      const LstmState s = sn->head(f.narrow(0, at, n).unsqueeze(0)).second;
+      h.narrow(1, b, 1).copy_(s.h);
+      c.narrow(1, b, 1).copy_(s.c);
+      at += n;
+    }
+  }
+  return {h, c};
+}
+
+LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y, const LstmState& state,
+                       const LossWeights& weights, int accum) {
+  auto pred = net.forward(x, state.detach()).first;
+  LossTerms loss = speed_loss(pred, y, *net.module(), weights);
+  (loss.total / static_cast<double>(accum)).backward();
+  return loss;
+}
+
+void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) {
+  const TrainConfig& cfg = run.cfg;
+  SpeedNet& sn = net.speed();
+  for (auto& p : sn->parameters()) p.set_requires_grad(true);
+  std::vector<std::size_t> lengths;
+  for (const auto& s : run.set.train) lengths.push_back(s.frames.size());
+  const BurnInSampler sampler(lengths, static_cast<std::size_t>(cfg.e2e_window), static_cast<std::size_t>(cfg.e2e_burn_in));
+  if (sampler.empty())
+    throw std::invalid_argument("train: no training sequence has --e2e-window = " + std::to_string(cfg.e2e_window) + " frames");
+
+  const Validation start = validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s);
+  run.report.e2e_start_val_mae = start.mae;
+  run.progress << "end to end: start from validation MAE " << start.mae << " kph, accel MAE " << start.accel_mae
+               << " m/s^2\n";
+  double best = start.mae;
+  if (run.report.epochs.empty()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
+    run.report.best_val_mae = start.mae, run.report.best_epoch = 0;
+    card.metrics = {{"epoch", 0}, {"val_speed_mae_kph", start.mae}, {"val_accel_mae_mps2", start.accel_mae}};
+    save_model(cfg.out, net, card);
+  }
+
+  torch::optim::Adam opt(sn->parameters(), torch::optim::AdamOptions(cfg.e2e_lr));
+  const long per_round = std::max<long>(1, cfg.e2e_steps / cfg.e2e_rounds);
+  const long total_steps = per_round * cfg.e2e_rounds;
+  const double counted_per_step = static_cast<double>(cfg.e2e_batch) * cfg.e2e_window * cfg.e2e_accum;
+  long global_step = 0;
+  std::uint64_t window_index = 0;
+  for (int round = 1; round <= cfg.e2e_rounds; ++round) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EpochLog log;
+    log.epoch = static_cast<int>(run.report.epochs.size()) + 1;
+    log.phase = "e2e";
+    ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
+                    "e2e " + std::to_string(round) + "/" + std::to_string(cfg.e2e_rounds));
+    std::size_t burn_frames = 0;
+    for (long step = 0; step < per_round; ++step) {
+      const double lr = lr_at(cfg.e2e_lr, cfg.schedule, global_step++, total_steps);
+      set_lr(opt, lr);
+      sn->train();
+      opt.zero_grad();
+      double total = 0.0, mse = 0.0, lp = 0.0;
+      for (int a = 0; a < cfg.e2e_accum; ++a) {
+        MicroBatch mb = draw_micro_batch(run, sn, card, sampler, window_index);
+        window_index += static_cast<std::uint64_t>(cfg.e2e_batch);
+        burn_frames += mb.burn_frames;
+        const LossTerms loss = e2e_backward(net, mb.x, mb.y, mb.state, weights, cfg.e2e_accum);
+        total += loss.total.item<double>() / cfg.e2e_accum;
+        mse += loss.mse.item<double>() / cfg.e2e_accum;
+        lp += loss.lp.item<double>() / cfg.e2e_accum;
+      }
+      opt.step();
+      if (!std::isfinite(total)) throw std::runtime_error("train: loss became non-finite in e2e round " + std::to_string(round));
+      run.step_loss.push_back(total);
+      log.train_loss += total, log.train_mse += mse, log.train_lp += lp, log.lr = lr;
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char extra[96];
+      std::snprintf(extra, sizeof extra, "loss %.5f  %.0f frames/s", total,
+                    static_cast<double>(step + 1) * counted_per_step / secs);
+      bar.update(static_cast<std::size_t>(step + 1), extra);
+    }
+    const double train_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    log.train_loss /= double(per_round), log.train_mse /= double(per_round), log.train_lp /= double(per_round);
+    log.frames_per_s = static_cast<double>(per_round) * counted_per_step / train_secs;  // counted frames
+    const Validation v = validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s);
+    log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
+    log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "loss %.5f  val MAE %.4f kph  accel MAE %.4f m/s^2  %.1f frames/s (+%zu burn-in)",
+                  log.train_loss, log.val_mae, log.val_accel_mae, log.frames_per_s, burn_frames);
+    bar.finish(extra);
+    run.report.epochs.push_back(log);
+    card.metrics = {{"epoch", log.epoch}, {"e2e_round", round}, {"val_speed_mae_kph", log.val_mae},
+                    {"val_accel_mae_mps2", log.val_accel_mae}, {"e2e_start_val_speed_mae_kph", start.mae},
+                    {"train_frames_per_s", log.frames_per_s}};
+    save_model(cfg.out + ".last", net, card);
+    if (log.val_mae < best) {
+      best = log.val_mae;
+      run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
+      save_model(cfg.out, net, card);
+    }
+    write_train_log(cfg.out, run.report.epochs, run.step_loss, true);
+  }
+}
+
+}  // namespace sp::nets

@@ -1,0 +1,97 @@
+#include "nets/phase_frames.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "nets/dataset/augment_crop.h"
+#include "nets/dataset/augment_flip.h"
+#include "nets/model_io.h"
+#include "nets/train_log.h"
+#include "nets/train_step.h"
+
+namespace sp::nets {
+
+void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, const LossWeights& weights) {
+  const TrainConfig& cfg = run.cfg;
+  const TrainingSet& set = run.set;
+  std::vector<std::size_t> cumulative;
+  std::size_t total = 0;
+  for (const auto& s : set.train) cumulative.push_back(total += s.frames.size());
+  long steps_per_epoch = std::max<long>(1, static_cast<long>(total) / cfg.frame_batch);
+  if (cfg.max_steps_per_epoch > 0) steps_per_epoch = std::min<long>(steps_per_epoch, cfg.max_steps_per_epoch);
+  const long total_steps = steps_per_epoch * cfg.epochs;
+  torch::optim::Adam opt(net.module()->parameters(), torch::optim::AdamOptions(cfg.lr));
+  const int max_offset = card.input.frame_w - card.input.crop_w;
+  const int first_epoch = static_cast<int>(run.report.epochs.size()) + 1;
+  const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
+  int since_best = 0;
+  double best = 0.0;
+  long global_step = 0;
+  for (int epoch = 1; epoch <= cfg.epochs; ++epoch) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EpochLog log;
+    log.epoch = first_epoch + epoch - 1;
+    log.phase = "frames";
+    ProgressBar bar(run.progress, static_cast<std::size_t>(steps_per_epoch),
+                    "frames " + std::to_string(epoch) + "/" + std::to_string(cfg.epochs));
+    for (long step = 0; step < steps_per_epoch; ++step) {
+      auto x = torch::empty({cfg.frame_batch, 1, 3, card.input.crop_h, card.input.crop_w});
+      std::vector<float> labels(static_cast<std::size_t>(cfg.frame_batch));
+      for (int64_t b = 0; b < cfg.frame_batch; ++b) {
+        const std::size_t r = std::uniform_int_distribution<std::size_t>(0, total - 1)(run.rng);
+        const auto seq = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
+        const FrameRef& f = set.train[seq].frames[r - (seq == 0 ? 0 : cumulative[seq - 1])];
+        const int crop_x = cfg.sub_crop ? data::crop_offset(cfg.seed, epoch, seq, max_offset) : max_offset / 2;
+        const bool flip = data::flip_drawn(cfg.seed, static_cast<std::uint64_t>(epoch),
+                                           static_cast<std::uint64_t>(step * cfg.frame_batch + b), flip_p);
+        const Sample s = run.cache.sample(f, card.input, card.label_scale, crop_x, flip, run.speed);
+        x[b][0].copy_(s.x);
+        labels[static_cast<std::size_t>(b)] = s.label;
+      }
+      auto y = torch::from_blob(labels.data(), {cfg.frame_batch, 1}, torch::kFloat32).clone();
+      const double lr = lr_at(cfg.lr, cfg.schedule, global_step++, total_steps);
+      set_lr(opt, lr);
+      LstmState none;
+      const StepResult r = train_step(net, opt, x, y, none, weights);
+      if (!std::isfinite(r.total)) throw std::runtime_error("train: loss became non-finite in frame epoch " + std::to_string(epoch));
+      run.step_loss.push_back(r.total);
+      log.train_loss += r.total, log.train_mse += r.mse, log.lr = lr;
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char extra[96];
+      std::snprintf(extra, sizeof extra, "loss %.5f  %.0f frames/s", r.total,
+                    static_cast<double>((step + 1) * cfg.frame_batch) / secs);
+      bar.update(static_cast<std::size_t>(step + 1), extra);
+    }
+    const double train_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    log.train_loss /= double(steps_per_epoch), log.train_mse /= double(steps_per_epoch);
+    log.frames_per_s = static_cast<double>(steps_per_epoch * cfg.frame_batch) / train_secs;
+    const Validation v = validate_stream(net, card, set, run.cache, cfg.val_max_frames, run.dt_s);
+    log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
+    log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char extra[128];
+    std::snprintf(extra, sizeof extra, "loss %.5f  val MAE %.4f %s  %.0f frames/s", log.train_loss, log.val_mae,
+                  run.speed ? "kph" : "1/m", log.frames_per_s);
+    bar.finish(extra);
+    run.report.epochs.push_back(log);
+    card.metrics = {{"epoch", log.epoch}, {run.speed ? "val_speed_mae_kph" : "val_curvature_mae_1pm", log.val_mae},
+                    {"train_frames_per_s", log.frames_per_s}};
+    if (run.speed) card.metrics["val_accel_mae_mps2"] = log.val_accel_mae;
+    save_model(out + ".last", net, card);
+    bool stop = false;
+    if (epoch == 1 || log.val_mae < best) {
+      best = log.val_mae, since_best = 0;
+      run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
+      save_model(out, net, card);
+    } else if (++since_best >= cfg.patience) {
+      run.report.early_stopped = stop = true;
+      run.progress << "early stop: no validation improvement for " << cfg.patience << " epochs\n";
+    }
+    write_train_log(out, run.report.epochs, run.step_loss, run.speed);
+    if (stop) break;
+  }
+}
+
+}  // namespace sp::nets

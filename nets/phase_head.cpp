@@ -1,0 +1,160 @@
+#include "nets/phase_head.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "nets/dataset/augment_crop.h"
+#include "nets/dataset/augment_flip.h"
+#include "nets/metrics.h"
+#include "nets/model_io.h"
+#include "nets/preprocess.h"
+#include "nets/train_log.h"
+#include "nets/window_sampler.h"
+
+namespace sp::nets {
+namespace {
+
+// fc2 features of one sequence at one crop offset, [n, F].
+torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache& cache, const TrainSequence& seq,
+                                int crop_x, bool flip) {
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> chunks;
+  constexpr std::size_t kChunk = 64;
+  for (std::size_t start = 0; start < seq.frames.size(); start += kChunk) {
+    const std::size_t len = std::min(kChunk, seq.frames.size() - start);
+    auto x = torch::empty({static_cast<int64_t>(len), 3, card.input.crop_h, card.input.crop_w});
+    for (std::size_t k = 0; k < len; ++k)
+      x[static_cast<int64_t>(k)].copy_(cache.sample(seq.frames[start + k], card.input, card.label_scale, crop_x, flip, true).x);
+    chunks.push_back(net->features(x));
+  }
+  return torch::cat(chunks);
+}
+
+torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
+  std::vector<float> v;
+  for (const auto& f : seq.frames) v.push_back(f.label / static_cast<float>(scale));
+  return torch::from_blob(v.data(), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
+}
+
+}  // namespace
+
+void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) {
+  const TrainConfig& cfg = run.cfg;
+  SpeedNet& sn = net.speed();
+  sn->eval();
+  for (auto& p : sn->frame_parameters()) p.set_requires_grad(false);
+  const int max_offset = card.input.frame_w - card.input.crop_w;
+  const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
+
+  // Feature sequences: crop_copies offsets per training sequence; validation at the centre.
+  const auto t_feat = std::chrono::steady_clock::now();
+  std::vector<torch::Tensor> feats, labels;
+  std::vector<std::size_t> lengths;
+  const int copies = cfg.sub_crop ? cfg.crop_copies : 1;
+  {
+    ProgressBar bar(run.progress, run.set.train.size(), "features");
+    for (std::size_t s = 0; s < run.set.train.size(); ++s) {
+      for (int k = 0; k < copies; ++k) {
+        const int crop_x = cfg.sub_crop ? data::crop_offset(cfg.seed, 1000 + k, s, max_offset) : max_offset / 2;
+        const bool flip = data::flip_drawn(cfg.seed, static_cast<std::uint64_t>(1000 + k), s, flip_p);
+        feats.push_back(sequence_features(sn, card, run.cache, run.set.train[s], crop_x, flip));
+        labels.push_back(sequence_labels(run.set.train[s], card.label_scale));
+        lengths.push_back(run.set.train[s].frames.size());
+      }
+      bar.update(s + 1, "");
+    }
+    bar.finish("");
+  }
+  std::vector<torch::Tensor> val_feats;
+  std::vector<std::vector<double>> val_labels;
+  std::size_t val_used = 0;
+  for (const auto& seq : run.set.val) {
+    if (cfg.val_max_frames > 0 && val_used >= static_cast<std::size_t>(cfg.val_max_frames)) break;
+    val_feats.push_back(sequence_features(sn, card, run.cache, seq, centre_crop_x(card.input), false));
+    val_labels.emplace_back();
+    for (const auto& f : seq.frames) val_labels.back().push_back(f.label);
+    val_used += seq.frames.size();
+  }
+  run.progress << "features: " << feats.size() << " training and " << val_feats.size() << " validation sequences in "
+               << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_feat).count() << " s\n";
+
+  const WindowSampler sampler(lengths, static_cast<std::size_t>(cfg.window), static_cast<std::size_t>(cfg.burn_in));
+  if (sampler.empty())
+    throw std::invalid_argument("train: no training sequence has window + burn-in = " + std::to_string(sampler.length()) + " frames");
+  const auto T = static_cast<int64_t>(sampler.length());
+  torch::optim::Adam opt(sn->head_parameters(), torch::optim::AdamOptions(cfg.head_lr));
+  const long per_round = std::max<long>(1, cfg.head_steps / cfg.head_rounds);
+  long global_step = 0;
+  double best = 0.0;
+  for (int round = 1; round <= cfg.head_rounds; ++round) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EpochLog log;
+    log.epoch = static_cast<int>(run.report.epochs.size()) + 1;
+    log.phase = "head";
+    ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
+                    "head " + std::to_string(round) + "/" + std::to_string(cfg.head_rounds));
+    sn->train();
+    for (long step = 0; step < per_round; ++step) {
+      std::vector<torch::Tensor> xs, ys, ms;
+      for (int b = 0; b < cfg.batch; ++b) {
+        const Window w = sampler.draw(run.rng);
+        xs.push_back(feats[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
+        ys.push_back(labels[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
+        auto m = torch::zeros({T});
+        m.narrow(0, T - static_cast<int64_t>(w.counted), static_cast<int64_t>(w.counted)).fill_(1.0F);
+        ms.push_back(m);
+      }
+      auto x = torch::stack(xs), y = torch::stack(ys), mask = torch::stack(ms);
+      const double lr = lr_at(cfg.head_lr, cfg.schedule, global_step++, per_round * cfg.head_rounds);
+      set_lr(opt, lr);
+      opt.zero_grad();
+      auto pred = sn->head(x).first;
+      LossTerms loss = speed_loss(pred, y, *sn, weights, mask);
+      loss.total.backward();
+      opt.step();
+      const double total = loss.total.item<double>();
+      if (!std::isfinite(total)) throw std::runtime_error("train: loss became non-finite in head round " + std::to_string(round));
+      run.step_loss.push_back(total);
+      log.train_loss += total, log.train_mse += loss.mse.item<double>(), log.train_lp += loss.lp.item<double>(), log.lr = lr;
+      char extra[64];
+      std::snprintf(extra, sizeof extra, "loss %.5f", total);
+      bar.update(static_cast<std::size_t>(step + 1), extra);
+    }
+    log.train_loss /= double(per_round), log.train_mse /= double(per_round), log.train_lp /= double(per_round);
+    // Streaming validation through the head (the features are the frozen per-frame part's).
+    sn->eval();
+    MaeAccumulator mae, acc;
+    {
+      torch::NoGradGuard no_grad;
+      for (std::size_t i = 0; i < val_feats.size(); ++i) {
+        auto y = sn->head(val_feats[i].unsqueeze(0)).first.squeeze(0).contiguous();
+        std::vector<double> pred(static_cast<std::size_t>(y.size(0)));
+        for (std::size_t k = 0; k < pred.size(); ++k) pred[k] = y[static_cast<int64_t>(k)].item<double>() * card.label_scale;
+        for (std::size_t k = 0; k < pred.size(); ++k) mae.add(pred[k] * kMpsToKph, val_labels[i][k] * kMpsToKph);
+        auto ap = central_accel(pred, run.dt_s), al = central_accel(val_labels[i], run.dt_s);
+        for (std::size_t k = 0; k < ap.size(); ++k) acc.add(ap[k], al[k]);
+      }
+    }
+    log.val_mae = mae.mean(), log.val_accel_mae = acc.mean();
+    log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char extra[128];
+    std::snprintf(extra, sizeof extra, "loss %.5f  val MAE %.4f kph  accel MAE %.4f m/s^2", log.train_loss, log.val_mae,
+                  log.val_accel_mae);
+    bar.finish(extra);
+    run.report.epochs.push_back(log);
+    card.metrics = {{"epoch", log.epoch}, {"head_round", round}, {"val_speed_mae_kph", log.val_mae},
+                    {"val_accel_mae_mps2", log.val_accel_mae}};
+    save_model(cfg.out + ".last", net, card);
+    if (round == 1 || log.val_mae < best) {
+      best = log.val_mae;
+      run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
+      save_model(cfg.out, net, card);
+    }
+    write_train_log(cfg.out, run.report.epochs, run.step_loss, true);
+  }
+}
+
+}  // namespace sp::nets
