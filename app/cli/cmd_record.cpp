@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/recording/recorder.h"
@@ -12,8 +14,10 @@ namespace {
 struct RecordArgs {
   int laps = 20;
   unsigned long long seed = 1;
-  std::string track;
+  std::vector<std::string> tracks;
+  std::string style = "normal";
   std::string styles = "calm,normal,sporty";
+  bool mix_styles = false;
   bool no_appearance_random = false;
   bool no_lateral_aug = false;
   std::string out;
@@ -27,13 +31,13 @@ std::vector<std::string> split_csv(const std::string& s) {
   return out;
 }
 
-void run_record(const RecordArgs& a) {
-  const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
+rec::RecordSummary record_one(const RecordArgs& a, const std::string& track_file, std::uint64_t seed,
+                              const std::string& out, const std::string& styles) {
   const sim::Track track = sim::Track::load(track_file);
   rec::RecordOptions o;
   o.laps = a.laps;
-  o.seed = a.seed;
-  o.styles = split_csv(a.styles);
+  o.seed = seed;
+  o.styles = split_csv(styles);
   o.randomize_appearance = !a.no_appearance_random;
   o.lateral_aug = !a.no_lateral_aug;
   o.track_file = track_file;
@@ -50,12 +54,34 @@ void run_record(const RecordArgs& a) {
     if (p.lap == p.laps) std::fprintf(stderr, "\n");
   };
   std::printf("record: track %s, %d laps, seed %llu, styles %s, appearance %s, lateral aug %s -> %s\n",
-              track.name().c_str(), a.laps, a.seed, a.styles.c_str(), o.randomize_appearance ? "random" : "neutral",
-              o.lateral_aug ? "on" : "off", a.out.c_str());
-  const rec::RecordSummary s = rec::record_dataset(track, a.out, o);
+              track.name().c_str(), a.laps, static_cast<unsigned long long>(seed), styles.c_str(),
+              o.randomize_appearance ? "random" : "neutral", o.lateral_aug ? "on" : "off", out.c_str());
+  const rec::RecordSummary s = rec::record_dataset(track, out, o);
   std::printf("summary: id %s\n  %d/%d laps valid, %zu sequences, %zu frames (%zu lateral_aug), %.0f s simulated in %.1f s\n",
               s.id.c_str(), s.laps_valid, s.laps, s.sequences, s.frames, s.lateral_frames, s.sim_time_s, elapsed());
   for (const auto& [cause, n] : s.stops_by_cause) std::printf("  stops behind %s: %d\n", cause.c_str(), n);
+  return s;
+}
+
+void run_record(const RecordArgs& a) {
+  const std::vector<std::string> tracks =
+      a.tracks.empty() ? std::vector<std::string>{asset_path("assets/tracks/test_track.yaml")} : rec::track_files(a.tracks);
+  const std::string styles = a.mix_styles ? a.styles : a.style;
+  if (tracks.size() == 1) {
+    record_one(a, tracks.front(), a.seed, a.out, styles);
+    return;
+  }
+  // One dataset per track under OUT (train --data OUT takes them all).
+  std::size_t frames = 0, sequences = 0;
+  int laps = 0, valid = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const std::string name = sim::Track::load(tracks[i]).name();
+    const rec::RecordSummary s =
+        record_one(a, tracks[i], rec::track_seed(a.seed, i), rec::track_dataset_dir(a.out, i, name), styles);
+    frames += s.frames, sequences += s.sequences, laps += s.laps, valid += s.laps_valid;
+  }
+  std::printf("total: %zu tracks, %d/%d laps valid, %zu sequences, %zu frames -> %s\n", tracks.size(), valid, laps,
+              sequences, frames, a.out.c_str());
 }
 
 }  // namespace
@@ -65,8 +91,16 @@ void register_record(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("record", "Record a dataset: the expert drives randomized laps under the camera");
   cmd->add_option("--laps", args->laps, "Number of laps")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", args->seed, "Scenario and appearance seed")->capture_default_str();
-  cmd->add_option("--track", args->track, "Track file (default: assets/tracks/test_track.yaml)");
-  cmd->add_option("--styles", args->styles, "Driver styles, cycled per lap")->capture_default_str();
+  cmd->add_option("--track", args->tracks,
+                  "Track file, folder of *.yaml tracks, or list file (*.txt, one path a line); repeatable. "
+                  "Several tracks: one dataset per track in OUT/<index>_<name> (default: assets/tracks/test_track.yaml)")
+      ->take_all();
+  auto* style = cmd->add_option("--style", args->style, "The expert's driver style, for every lap (calm | normal | sporty)")
+                    ->capture_default_str();
+  auto* mix = cmd->add_flag("--mix-styles", args->mix_styles, "Cycle the --styles list per lap instead of one style");
+  cmd->add_option("--styles", args->styles, "With --mix-styles: the styles cycled per lap")
+      ->capture_default_str()->needs(mix);
+  style->excludes(mix);
   cmd->add_flag("--no-appearance-random", args->no_appearance_random, "Clear noon, no noise, no jitter");
   cmd->add_flag("--no-lateral-aug", args->no_lateral_aug, "Do not record lateral_aug frames");
   cmd->add_option("--out", args->out, "Output dataset directory (must not hold a dataset)")->required();

@@ -1,19 +1,47 @@
 // `speedpilot train`: train SpeedNet (vanilla / lstm / lstm_lp) or LateralNet on recorded
 // datasets and write MODEL.pt + MODEL.json (+ MODEL.log.csv, MODEL.train.png, MODEL.last.*).
+// Phases, options and the loss: docs/nets.md.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <iostream>
 
 #include "app/cli/commands.h"
 #include "nets/trainer.h"
 
 namespace sp::app {
+namespace {
+
+// A --data folder that holds no dataset.json but datasets one level down (what `record` writes
+// for several tracks) stands for those datasets, in name order.
+std::vector<std::string> expand_dataset_dirs(const std::vector<std::string>& dirs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const auto& d : dirs) {
+    if (fs::exists(fs::path(d) / "dataset.json") || !fs::is_directory(d)) {
+      out.push_back(d);
+      continue;
+    }
+    std::vector<std::string> inner;
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.is_directory() && fs::exists(e.path() / "dataset.json")) inner.push_back(e.path().string());
+    std::sort(inner.begin(), inner.end());
+    if (inner.empty()) out.push_back(d);  // the dataset loader names what is missing
+    out.insert(out.end(), inner.begin(), inner.end());
+  }
+  return out;
+}
+
+}  // namespace
 
 void register_train(CLI::App& app) {
   auto cfg = std::make_shared<nets::TrainConfig>();
   auto no_augment = std::make_shared<bool>(false);
   auto no_zoom = std::make_shared<bool>(false), no_cap = std::make_shared<bool>(false),
-       no_crop = std::make_shared<bool>(false), no_filter = std::make_shared<bool>(false);
+       no_crop = std::make_shared<bool>(false), no_filter = std::make_shared<bool>(false),
+       no_flip = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("train", "Train SpeedNet or LateralNet on recorded datasets");
   cmd->add_option("--data", cfg->data_dirs, "Dataset directories")->required()->expected(1, -1);
   cmd->add_option("--arch", cfg->arch, "vanilla | lstm | lstm_lp | lateral")
@@ -36,6 +64,25 @@ void register_train(CLI::App& app) {
   cmd->add_option("--batch", cfg->batch, "Temporal head: windows per step")->capture_default_str();
   cmd->add_option("--crop-copies", cfg->crop_copies, "Temporal head: sub-crop feature copies per sequence")
       ->capture_default_str();
+  cmd->add_option("--e2e-steps", cfg->e2e_steps,
+                  "End to end (lstm, lstm_lp): steps training trunk + LSTM together (0: off)")
+      ->capture_default_str();
+  cmd->add_option("--e2e-rounds", cfg->e2e_rounds, "End to end: validations")->capture_default_str();
+  cmd->add_option("--e2e-lr", cfg->e2e_lr, "End to end: Adam learning rate")->capture_default_str();
+  cmd->add_option("--e2e-window", cfg->e2e_window, "End to end: frames per window with gradient")
+      ->capture_default_str();
+  cmd->add_option("--e2e-burn-in", cfg->e2e_burn_in, "End to end: gradient-free warm-up frames before each window")
+      ->capture_default_str();
+  cmd->add_option("--e2e-batch", cfg->e2e_batch, "End to end: windows per micro-batch")->capture_default_str();
+  cmd->add_option("--e2e-accum", cfg->e2e_accum, "End to end: micro-batches per Adam step")->capture_default_str();
+  cmd->add_option("--e2e-from", cfg->e2e_from, "End to end only, from this trained lstm/lstm_lp model")
+      ->check(CLI::Validator([](std::string& p) {
+                return std::filesystem::exists(p + ".json") ? std::string{} : p + ": no such model";
+              }, "MODEL"));
+  cmd->add_option("--flip-probability", cfg->flip_probability, "Share of samples mirrored by the flip augmentation")
+      ->capture_default_str();
+  cmd->add_option("--style", cfg->style, "Train on this driver style only (calm | normal | sporty | ...)");
+  cmd->add_flag("--mix-styles", cfg->mix_styles, "Allow several driver styles in one training set");
   cmd->add_option("--schedule", cfg->schedule, "cosine | step")->capture_default_str();
   cmd->add_option("--seed", cfg->seed, "Seed (weights, order, sub-crop, split)")->capture_default_str();
   cmd->add_option("--threads", cfg->threads, "Torch intra-op threads")->capture_default_str();
@@ -54,11 +101,14 @@ void register_train(CLI::App& app) {
   cmd->add_flag("--no-zero-cap", *no_cap, "Turn the zero-speed cap off");
   cmd->add_flag("--no-sub-crop", *no_crop, "Use the centre crop only");
   cmd->add_flag("--no-filtering", *no_filter, "Keep hidden-cause restarts and uninferable frames");
+  cmd->add_flag("--no-flip", *no_flip, "Turn the horizontal-flip augmentation off");
   cmd->callback([=] {
     cfg->zoom_stop = !(*no_augment || *no_zoom);
     cfg->zero_cap = !(*no_augment || *no_cap);
     cfg->sub_crop = !(*no_augment || *no_crop);
     cfg->filtering = !(*no_augment || *no_filter);
+    cfg->flip = !(*no_augment || *no_flip);
+    cfg->data_dirs = expand_dataset_dirs(cfg->data_dirs);
     const nets::TrainReport r = nets::train(*cfg, std::cerr);
     std::printf("%s: best epoch %d of %zu, validation MAE %.4f %s%s\n", cfg->out.c_str(), r.best_epoch,
                 r.epochs.size(), r.best_val_mae, cfg->arch == "lateral" ? "1/m" : "kph",

@@ -1,10 +1,14 @@
 #include "app/recording/recorder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <stdexcept>
 
 #include "app/recording/stop_segmenter.h"
 #include "common/units.h"
@@ -47,6 +51,59 @@ std::string RecordOptions::validate() const {
   if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 100.0)) return "camera_rate_hz must be in (0, 100]";
   if (!(label_horizon_s * camera_rate_hz >= 1.0)) return "label_horizon_s must be at least one camera frame";
   return {};
+}
+
+std::vector<std::string> track_files(const std::vector<std::string>& args, std::size_t max_tracks) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  auto add = [&](const std::string& f) {
+    if (out.size() >= max_tracks)
+      throw std::invalid_argument("--track: more than " + std::to_string(max_tracks) + " tracks");
+    out.push_back(f);
+  };
+  auto is_track = [](const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; };
+  for (const auto& a : args) {
+    const fs::path p(a);
+    if (fs::is_directory(p)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(p))
+        if (e.is_regular_file() && is_track(e.path())) in_dir.push_back(e.path().string());
+      if (in_dir.empty()) throw std::invalid_argument("--track " + a + ": folder holds no *.yaml / *.yml track");
+      std::sort(in_dir.begin(), in_dir.end());
+      for (const auto& f : in_dir) add(f);
+    } else if (p.extension() == ".txt" || p.extension() == ".list") {
+      std::ifstream in(p);
+      if (!in) throw std::invalid_argument("--track " + a + ": cannot read the list");
+      std::size_t n = 0;
+      int line_no = 0;
+      for (std::string line; std::getline(in, line);) {
+        ++line_no;
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#') continue;
+        const fs::path t = fs::path(line.substr(first)).is_absolute() ? fs::path(line.substr(first))
+                                                                        : p.parent_path() / line.substr(first);
+        if (!fs::is_regular_file(t))
+          throw std::invalid_argument(a + ":" + std::to_string(line_no) + ": track: no such file " + t.string());
+        add(t.string());
+        ++n;
+      }
+      if (n == 0) throw std::invalid_argument("--track " + a + ": the list names no track");
+    } else {
+      if (!fs::is_regular_file(p)) throw std::invalid_argument("--track " + a + ": no such file or folder");
+      add(a);
+    }
+  }
+  return out;
+}
+
+std::string track_dataset_dir(const std::string& out_root, std::size_t index, const std::string& track_name) {
+  std::string name = track_name;
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
+  char prefix[16];
+  std::snprintf(prefix, sizeof prefix, "%03zu_", index % 1000);
+  return (std::filesystem::path(out_root) / (prefix + name)).string();
 }
 
 double lateral_correction_curvature(const sim::Track& track, const Pose2& pose, double s_m, double speed_mps) {

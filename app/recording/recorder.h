@@ -8,6 +8,12 @@
 // renders from the pose shifted by +-[0.5, 1] m and rotated by +-[3, 6] deg, labelled with the
 // pure-pursuit curvature that brings the car back to the lane from there (the expert's own
 // look-ahead law, lateral_correction_curvature()).
+//
+// Many tracks: track_files() turns the --track arguments (files, folders of *.yaml / *.yml
+// tracks, or list files *.txt / *.list with one track path per line, relative to the list)
+// into the ordered list of track files; record over N > 1 tracks writes one dataset per track
+// into OUT/<index>_<track name>/ with seed + index (track_dataset_dir(), track_seed()).
+// Styles: one per dataset by default (`styles` holds one name); several only when asked for.
 #pragma once
 
 #include <cstdint>
@@ -59,6 +65,15 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
 
 /// Pure pursuit from `pose` to the driven lane at the expert's look-ahead (2.5 + 0.35 v, 3..8 m).
 double lateral_correction_curvature(const sim::Track& track, const Pose2& pose, double s_m, double speed_mps);
+
+/// The track files named by `args`, in order (a folder's tracks in name order). Throws
+/// std::invalid_argument naming the argument that is missing, an empty folder or list, or more
+/// than max_tracks tracks.
+std::vector<std::string> track_files(const std::vector<std::string>& args, std::size_t max_tracks = 1000);
+/// OUT/<index as 3 digits>_<track name> (the name with anything but [A-Za-z0-9_-] as '_').
+std::string track_dataset_dir(const std::string& out_root, std::size_t index, const std::string& track_name);
+/// The scenario/appearance seed of the index-th track: seed + index.
+[[nodiscard]] inline std::uint64_t track_seed(std::uint64_t seed, std::size_t index) { return seed + index; }
 
 /// "sim-<track>-seed<S>-laps<N>-<8 hex of the options>".
 std::string dataset_id(const std::string& track_name, const RecordOptions& options);

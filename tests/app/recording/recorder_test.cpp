@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "nets/dataset/dataset.h"
 
@@ -60,6 +61,40 @@ TEST(Recorder, CorrectiveCurvatureTurnsBackToTheLane) {
   const Pose2 right{c.x() + std::sin(h) * 0.8, c.y() - std::cos(h) * 0.8, h};
   EXPECT_LT(lateral_correction_curvature(track, left, 5.0, 5.0), -0.01);  // shifted left: turn right
   EXPECT_GT(lateral_correction_curvature(track, right, 5.0, 5.0), 0.01);
+}
+
+TEST(RecordTracks, FilesFoldersAndListsExpandInOrder) {
+  const fs::path dir = fs::temp_directory_path() / "sp_record_tracks";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "gen");
+  for (const char* n : {"b.yaml", "a.yml", "notes.md"}) std::ofstream(dir / "gen" / n) << "x";
+  std::ofstream(dir / "one.yaml") << "x";
+  std::ofstream(dir / "list.txt") << "# generated suite\none.yaml\n\n  gen/b.yaml  \n";
+  const auto files = track_files({(dir / "one.yaml").string(), (dir / "gen").string(), (dir / "list.txt").string()});
+  ASSERT_EQ(files.size(), 5u);
+  EXPECT_EQ(files[0], (dir / "one.yaml").string());
+  EXPECT_EQ(fs::path(files[1]).filename(), "a.yml") << "a folder's tracks in name order, other files skipped";
+  EXPECT_EQ(fs::path(files[2]).filename(), "b.yaml");
+  EXPECT_EQ(files[3], (dir / "one.yaml").string()) << "list entries are relative to the list";
+  EXPECT_EQ(files[4], (dir / "gen/b.yaml").string());
+  EXPECT_THROW(track_files({(dir / "missing.yaml").string()}), std::invalid_argument);
+  std::ofstream(dir / "bad.txt") << "one.yaml\nnope.yaml\n";
+  try {
+    track_files({(dir / "bad.txt").string()});
+    ADD_FAILURE() << "a list naming a missing track must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.txt:2: track"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir / "empty");
+  EXPECT_THROW(track_files({(dir / "empty").string()}), std::invalid_argument);
+  EXPECT_THROW(track_files({(dir / "gen").string()}, /*max_tracks=*/1), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+TEST(RecordTracks, OneDatasetDirectoryAndSeedPerTrack) {
+  EXPECT_EQ(track_dataset_dir("out", 3, "gen 7/x"), (fs::path("out") / "003_gen_7_x").string());
+  EXPECT_EQ(track_seed(10, 0), 10u);
+  EXPECT_EQ(track_seed(10, 4), 14u);
 }
 
 }  // namespace
