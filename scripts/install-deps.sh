@@ -16,6 +16,10 @@ PACKAGES=(
   xvfb xauth
 )
 
+# Optional, for the C++-vs-PyTorch side-by-side only (bench/nets/compare.sh), never needed to
+# build or test: SPEEDPILOT_BENCH_PYTORCH=1 scripts/install-deps.sh
+[ "${SPEEDPILOT_BENCH_PYTORCH:-0}" = "1" ] && PACKAGES+=(python3-torch)
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

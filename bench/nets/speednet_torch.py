@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """The same SpeedNet (lstm_lp) and LateralNet as nets/net_spec.h default_spec(), in PyTorch,
 timed the same way as nets_bench: batch-1 streaming inference p50/p99 and one training step
-(Adam, MSE + lambda_p * Lp + lambda_reg * L2) on a [batch, window] window. Used by compare.sh.
+(Adam, MSE + lambda_p * Lp + lambda_reg * L2) on a [batch, window] window, and the end-to-end
+phase's step (nets/phase_e2e.h): e2e_accum micro-batches of e2e_batch windows, each a gradient-free
+burn-in of e2e_burn_in frames (one trunk call over all burn-in frames, the LSTM per window) then
+e2e_window frames with gradient from that state, one Adam step. Used by compare.sh.
 """
 import argparse
 import json
@@ -75,6 +78,11 @@ def main():
     ap.add_argument("--batch", type=int, default=32)
     ap.add_argument("--window", type=int, default=1)
     ap.add_argument("--train-arch", default="vanilla", choices=["vanilla", "lstm", "lstm_lp"])
+    ap.add_argument("--e2e-steps", type=int, default=10)
+    ap.add_argument("--e2e-window", type=int, default=8)
+    ap.add_argument("--e2e-burn-in", type=int, default=24)
+    ap.add_argument("--e2e-batch", type=int, default=4)
+    ap.add_argument("--e2e-accum", type=int, default=2)
     a = ap.parse_args()
     torch.set_num_threads(a.threads)
     torch.manual_seed(0)
@@ -125,10 +133,47 @@ def main():
     fps = a.steps * a.batch * a.window / s
     print(f"training ({a.train_arch}, batch {a.batch} x window {a.window}, {a.steps} steps): {fps:.0f} frames/s "
           f"({1e3 * s / a.steps:.1f} ms/step)")
+    e2e_fps = 0.0
+    if a.e2e_steps > 0:
+        e2e = SpeedNet().train()
+        eopt = torch.optim.Adam(e2e.parameters(), lr=1e-4)
+        burn = torch.randn(a.e2e_batch * a.e2e_burn_in, 3, 240, 300)
+        ex = torch.randn(a.e2e_batch, a.e2e_window, 3, 240, 300)
+        ey = torch.rand(a.e2e_batch, a.e2e_window)
+
+        def burn_in_state():
+            with torch.no_grad():
+                f = e2e.trunk(burn).flatten(1)
+                f = torch.relu(e2e.fc2(torch.relu(e2e.fc1(f))))
+                hs, cs = [], []
+                for b in range(a.e2e_batch):
+                    _, (h, c) = e2e.lstm(f[b * a.e2e_burn_in:(b + 1) * a.e2e_burn_in].unsqueeze(0))
+                    hs.append(h)
+                    cs.append(c)
+                return torch.cat(hs, 1), torch.cat(cs, 1)
+
+        def e2e_step():
+            eopt.zero_grad()
+            for _ in range(a.e2e_accum):
+                state = burn_in_state()
+                pred, _ = e2e(ex, state)
+                d = (ey[:, 1:] - ey[:, :-1]) - (pred[:, 1:] - pred[:, :-1])
+                l2 = sum((p ** 2).sum() for n, p in e2e.named_parameters() if n.rsplit(".", 1)[-1].startswith("weight"))
+                loss = nn.functional.mse_loss(pred, ey) + 5.0 * (d ** 2).mean() + 1e-6 * l2
+                (loss / a.e2e_accum).backward()
+            eopt.step()
+
+        e2e_step()
+        t0 = time.perf_counter()
+        for _ in range(a.e2e_steps):
+            e2e_step()
+        s = time.perf_counter() - t0
+        e2e_fps = a.e2e_steps * a.e2e_batch * a.e2e_window * a.e2e_accum / s
+        print(f"e2e training (lstm_lp, {a.e2e_accum} x {a.e2e_batch} windows of {a.e2e_window} frames after a "
+              f"{a.e2e_burn_in}-frame burn-in, {a.e2e_steps} steps): {e2e_fps:.1f} frames/s ({1e3 * s / a.e2e_steps:.1f} ms/step)")
     print(json.dumps({"speednet_p50_ms": round(pct(ts, .5), 3), "speednet_p99_ms": round(pct(ts, .99), 3),
                       "both_p50_ms": round(pct(both, .5), 3), "both_p99_ms": round(pct(both, .99), 3),
-                      "train_frames_per_s": round(fps, 1)}))
-
+                      "train_frames_per_s": round(fps, 1), "e2e_frames_per_s": round(e2e_fps, 1)}))
 
 if __name__ == "__main__":
     main()
