@@ -113,7 +113,8 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   ASSERT_EQ(r.epochs.size(), 2u);
   EXPECT_EQ(r.epochs.front().phase, "head");
   EXPECT_GT(r.epochs.front().train_lp, 0.0);  // lambda_p > 0 for lstm_lp and the term is logged
-  // Measured here: train MSE 0.0122 -> 0.0010, validation MAE 1.53 -> 0.38 kph over the 2 rounds.
+  // Measured here before the flip augmentation: train MSE 0.0122 -> 0.0010, validation MAE
+  // 1.53 -> 0.38 kph over the 2 rounds.
   EXPECT_LT(r.epochs.back().train_mse, 0.5 * r.epochs.front().train_mse) << "the head learns";
   EXPECT_LT(r.epochs.back().val_mae, r.epochs.front().val_mae) << "and generalizes to the held-out sequence";
 
@@ -164,8 +165,8 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   const TrainReport r = train(c, sink);
   ASSERT_EQ(r.epochs.size(), 2u);
   for (const auto& e : r.epochs) EXPECT_EQ(e.phase, "e2e");
-  // Measured here: train MSE 0.0209 -> 0.0019 over the rounds, validation MAE 6.06 -> 2.21 kph
-  // (start 7.72 kph).
+  // The bounds are the claim of the phase (the loss of the tiny set falls, the held-out error
+  // improves on the start), not measured figures.
   EXPECT_LT(r.epochs.back().train_mse, 0.5 * r.epochs.front().train_mse) << "the loss goes down";
   EXPECT_GT(r.epochs.front().train_lp, 0.0) << "Lp is in the loss and logged";
   ASSERT_GE(r.e2e_start_val_mae, 0.0);
