@@ -4,7 +4,6 @@
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,53 +13,6 @@
 #include "nets/dataset/dataset_writer.h"
 
 namespace sp::rec {
-namespace {
-
-double parse_number(const std::string& s, const std::string& path, int line, const char* what) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-    throw data::DatasetError(path, line, std::string(what) + ": '" + s + "' is not a finite number");
-  return v;
-}
-
-}  // namespace
-
-std::vector<SpeedSample> read_speed_log(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw data::DatasetError(path, 0, "cannot open speed log");
-  std::string line;
-  if (!std::getline(in, line)) throw data::DatasetError(path, 1, "empty speed log");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "t_s,speed_mps") throw data::DatasetError(path, 1, "header must be 't_s,speed_mps'");
-  std::vector<SpeedSample> out;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const auto comma = line.find(',');
-    if (comma == std::string::npos || line.find(',', comma + 1) != std::string::npos)
-      throw data::DatasetError(path, n, "expected 2 columns");
-    SpeedSample s{parse_number(line.substr(0, comma), path, n, "t_s"),
-                  parse_number(line.substr(comma + 1), path, n, "speed_mps")};
-    if (s.speed_mps < 0.0) throw data::DatasetError(path, n, "negative speed");
-    if (!out.empty() && s.t_s <= out.back().t_s) throw data::DatasetError(path, n, "t_s not strictly increasing");
-    out.push_back(s);
-  }
-  if (out.size() < 2) throw data::DatasetError(path, n, "needs at least 2 samples");
-  return out;
-}
-
-double speed_at(const std::vector<SpeedSample>& log, double t_s) {
-  if (t_s <= log.front().t_s) return log.front().speed_mps;
-  if (t_s >= log.back().t_s) return log.back().speed_mps;
-  const auto it = std::upper_bound(log.begin(), log.end(), t_s, [](double t, const SpeedSample& s) { return t < s.t_s; });
-  const SpeedSample& b = *it;
-  const SpeedSample& a = *(it - 1);
-  return a.speed_mps + (b.speed_mps - a.speed_mps) * (t_s - a.t_s) / (b.t_s - a.t_s);
-}
-
 ImportSummary import_video(const std::string& video, const std::string& speed_log, const std::string& out_dir,
                            const ImportOptions& o) {
   const std::vector<SpeedSample> log = read_speed_log(speed_log);

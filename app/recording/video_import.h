@@ -1,8 +1,8 @@
 // `speedpilot import`: a real car's recording (a video file + a timestamped speed log) in the
 // dataset format (source "import"), so real data trains exactly like simulated data.
 //
-// Speed log: CSV with the header `t_s,speed_mps`, strictly increasing t_s, any rate; it is
-// linearly interpolated to the frame times t = k / fps (+ time_offset_s). Frames outside the
+// Speed log (speed_log.h): CSV with the header `t_s,speed_mps`, strictly increasing t_s, any
+// rate, bounded; it is linearly interpolated to the frame times t = k / fps (+ time_offset_s). Frames outside the
 // log's time range are dropped. label_speed_mps is the logged speed at t + 0.5 s (held at the
 // end), accel_mps2 its central difference. Sequences are cut at stops as in `record`.
 #pragma once
@@ -10,17 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "app/recording/speed_log.h"
+
 namespace sp::rec {
-
-struct SpeedSample {
-  double t_s = 0.0;
-  double speed_mps = 0.0;
-};
-
-/// Throws data::DatasetError(file, line, reason).
-std::vector<SpeedSample> read_speed_log(const std::string& path);
-/// Linear interpolation, clamped to the ends.
-double speed_at(const std::vector<SpeedSample>& log, double t_s);
 
 struct ImportOptions {
   double fps = 0.0;            ///< 0: from the container

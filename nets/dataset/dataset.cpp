@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "nets/dataset/bounded_read.h"
 #include "nets/dataset/labels_csv.h"
 #include "nets/dataset/metadata_json.h"
 
@@ -23,19 +24,25 @@ Dataset Dataset::open(const std::string& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && e.path().extension() == ".partial") d.partial_.push_back(e.path().filename().string());
   std::sort(d.partial_.begin(), d.partial_.end());
+  std::size_t total = 0;
   for (const std::string& name : index.sequences) {
     const fs::path sdir = fs::path(dir) / name;
     if (!fs::is_directory(sdir))
       throw DatasetError(index_path, 0, "lists sequence '" + name + "' but " + sdir.string() + " does not exist");
     SequenceInfo info = parse_sequence_json((sdir / "sequence.json").string());
     if (info.name != name)
-      throw DatasetError((sdir / "sequence.json").string(), 0, "name '" + info.name + "' does not match its directory");
+      throw DatasetError((sdir / "sequence.json").string(), 0,
+                         "name: '" + clip(info.name) + "' does not match its directory");
     const std::string csv = (sdir / "labels.csv").string();
     std::vector<FrameLabel> labels = read_labels_csv(csv);
     if (static_cast<int>(labels.size()) != info.frames)
       throw DatasetError(csv, static_cast<int>(labels.size()) + 1,
                          "has " + std::to_string(labels.size()) + " rows but sequence.json says " +
                              std::to_string(info.frames) + " frames");
+    total += labels.size();
+    if (total > Limits::kMaxDatasetFrames)
+      throw DatasetError(index_path, 0, "more than " + std::to_string(Limits::kMaxDatasetFrames) +
+                                            " frames in all (refused)");
     d.infos_.push_back(std::move(info));
     d.labels_.push_back(std::move(labels));
     const std::size_t seq = d.infos_.size() - 1;

@@ -15,8 +15,15 @@ DatasetWriter::DatasetWriter(std::string dir, DatasetMeta meta, int jpeg_quality
     : dir_(std::move(dir)), meta_(std::move(meta)), jpeg_quality_(jpeg_quality) {
   if (meta_.source != "sim" && meta_.source != "import")
     throw std::invalid_argument("DatasetWriter: source must be 'sim' or 'import'");
+  // Refuse before touching anything: a dataset is never overwritten and a folder holding other
+  // files is never mixed with (or, by the renames below, stripped of) them.
   if (fs::exists(fs::path(dir_) / "dataset.json"))
     throw std::runtime_error(dir_ + ": already holds a dataset (dataset.json); choose another --out");
+  if (fs::exists(dir_) && !fs::is_directory(dir_))
+    throw std::runtime_error(dir_ + ": exists and is not a directory; choose another --out");
+  if (fs::is_directory(dir_) && !fs::is_empty(dir_))
+    throw std::runtime_error(dir_ + ": folder is not empty and holds no dataset; refusing to write into it "
+                             "(choose a new or empty --out)");
   fs::create_directories(dir_);
   write_index();
 }
@@ -36,7 +43,10 @@ void DatasetWriter::begin_sequence(SequenceInfo info) {
   current_.name = sequence_name(next_index_++);
   current_.frames = 0;
   partial_dir_ = (fs::path(dir_) / (current_.name + ".partial")).string();
-  fs::remove_all(partial_dir_);
+  // The folder was empty when the writer opened it and names are never reused: anything here is
+  // not ours, so it is refused, never removed.
+  if (fs::exists(partial_dir_) || fs::exists(fs::path(dir_) / current_.name))
+    throw std::runtime_error(partial_dir_ + ": already exists (another writer in " + dir_ + "?)");
   fs::create_directories(fs::path(partial_dir_) / "frames");
   labels_.open(fs::path(partial_dir_) / "labels.csv", std::ios::trunc);
   if (!labels_) throw std::runtime_error("cannot write " + partial_dir_ + "/labels.csv");
@@ -74,7 +84,7 @@ void DatasetWriter::end_sequence(bool ends_with_stop, const std::string& stop_ca
   current_.complete = true;
   write_file_atomic((fs::path(partial_dir_) / "sequence.json").string(), sequence_to_json(current_));
   const fs::path final_dir = fs::path(dir_) / current_.name;
-  fs::remove_all(final_dir);
+  if (fs::exists(final_dir)) throw std::runtime_error(final_dir.string() + ": already exists (another writer?)");
   fs::rename(partial_dir_, final_dir);
   finished_.push_back(current_.name);
   write_index();

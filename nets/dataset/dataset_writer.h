@@ -3,7 +3,9 @@
 // Contract: a sequence lives in seq_XXXXXX.partial/ until end_sequence() writes its
 // sequence.json, renames it to seq_XXXXXX/ and rewrites dataset.json atomically; so a crash at
 // any point leaves every finished sequence readable and the unfinished one marked .partial.
-// The output directory must not already hold a dataset (no silent overwrite).
+// The output directory must be new or empty: one that holds a dataset or any other file is
+// refused (std::runtime_error) before anything is written, and the writer never removes a
+// file or folder it did not create.
 #pragma once
 
 #include <fstream>

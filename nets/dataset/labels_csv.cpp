@@ -6,6 +6,8 @@
 #include <iomanip>
 #include <ostream>
 
+#include "nets/dataset/bounded_read.h"
+
 namespace sp::data {
 namespace {
 
@@ -42,7 +44,7 @@ class RowParser {
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-      throw DatasetError(file_, line_, std::string("column ") + name + ": '" + s + "' is not a finite number");
+      throw DatasetError(file_, line_, std::string("column ") + name + ": '" + clip(s) + "' is not a finite number");
     return v;
   }
   int integer(int col, const char* name) {
@@ -50,10 +52,16 @@ class RowParser {
     int v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec != std::errc() || end != s.data() + s.size())
-      throw DatasetError(file_, line_, std::string("column ") + name + ": '" + s + "' is not an integer");
+      throw DatasetError(file_, line_, std::string("column ") + name + ": '" + clip(s) + "' is not an integer");
     return v;
   }
-  const std::string& text(int col) const { return cells_[static_cast<std::size_t>(col)]; }
+  const std::string& text(int col, const char* name) const {
+    const std::string& s = cells_[static_cast<std::size_t>(col)];
+    if (s.size() > Limits::kMaxCsvTextChars)
+      throw DatasetError(file_, line_, std::string("column ") + name + ": '" + clip(s) + "' is longer than " +
+                                           std::to_string(Limits::kMaxCsvTextChars) + " characters");
+    return s;
+  }
 
  private:
   const std::string& file_;
@@ -83,18 +91,27 @@ void write_label_row(std::ostream& out, const FrameLabel& l) {
 }
 
 std::vector<FrameLabel> read_labels_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DatasetError(path, 0, "cannot open");
   std::string line;
-  if (!std::getline(in, line)) throw DatasetError(path, 1, "empty file (no header)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  auto next = [&](int line_no) {
+    const LineRead r = getline_bounded(in, line, Limits::kMaxCsvLineChars);
+    if (r == LineRead::kTooLong)
+      throw DatasetError(path, line_no, "line longer than " + std::to_string(Limits::kMaxCsvLineChars) +
+                                            " characters (refused)");
+    return r == LineRead::kOk;
+  };
+  if (!next(1)) throw DatasetError(path, 1, "empty file (no header)");
   if (line != labels_csv_header())
-    throw DatasetError(path, 1, "unexpected header (expected '" + labels_csv_header() + "')");
+    throw DatasetError(path, 1, "unexpected header '" + clip(line) + "' (expected '" + labels_csv_header() + "')");
   std::vector<FrameLabel> rows;
   int line_no = 1;
-  while (std::getline(in, line)) {
+  while (next(line_no + 1)) {
     ++line_no;
-    if (line.empty() || line == "\r") continue;
+    if (line.empty()) continue;
+    if (rows.size() >= static_cast<std::size_t>(Limits::kMaxFramesPerSequence))
+      throw DatasetError(path, line_no, "more than " + std::to_string(Limits::kMaxFramesPerSequence) +
+                                            " rows (refused)");
     const std::vector<std::string> cells = split(line);
     if (static_cast<int>(cells.size()) != kColumns)
       throw DatasetError(path, line_no, "expected " + std::to_string(kColumns) + " columns, found " +
@@ -114,10 +131,10 @@ std::vector<FrameLabel> read_labels_csv(const std::string& path) {
     l.heading_err_rad = p.number(10, "heading_err_rad");
     const double d = p.number(11, "stop_dist_m");
     l.stop_dist_m = d < 0.0 ? std::numeric_limits<double>::infinity() : d;
-    l.stop_cause = p.text(12);
-    l.barrier_state = p.text(13);
+    l.stop_cause = p.text(12, "stop_cause");
+    l.barrier_state = p.text(13, "barrier_state");
     l.lap = p.integer(14, "lap");
-    l.scenario_id = p.text(15);
+    l.scenario_id = p.text(15, "scenario_id");
     l.shift_m = p.number(16, "shift_m");
     l.yaw_offset_rad = p.number(17, "yaw_offset_rad");
     if (l.frame != static_cast<int>(rows.size()))
@@ -125,6 +142,11 @@ std::vector<FrameLabel> read_labels_csv(const std::string& path) {
                                             std::to_string(rows.size()) + ")");
     if (l.speed_mps < 0.0 || l.label_speed_mps < 0.0)
       throw DatasetError(path, line_no, "negative speed");
+    if (l.speed_mps > Limits::kMaxSpeedMps || l.label_speed_mps > Limits::kMaxSpeedMps ||
+        std::abs(l.target_speed_mps) > Limits::kMaxSpeedMps)
+      throw DatasetError(path, line_no, "speed above " + std::to_string(static_cast<int>(Limits::kMaxSpeedMps)) +
+                                            " m/s (refused)");
+    if (std::abs(l.t_s) > Limits::kMaxTimeS) throw DatasetError(path, line_no, "column t_s: beyond 1e9 s (refused)");
     rows.push_back(l);
   }
   return rows;

@@ -3,7 +3,9 @@
 //
 // Contract: read_labels_csv() accepts exactly what write_label_row() writes and throws
 // DatasetError(file, line, reason) on anything else: wrong header, wrong column count, a value
-// that is not a finite number, frame indices out of order.
+// that is not a finite number, frame indices out of order, a line over kMaxCsvLineChars (never
+// read whole), more than kMaxFramesPerSequence rows, a text cell over kMaxCsvTextChars, a speed
+// over kMaxSpeedMps. Offending cells are clipped in the message.
 #pragma once
 
 #include <iosfwd>

@@ -2,33 +2,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <set>
+
+#include "nets/dataset/bounded_read.h"
+#include "nets/dataset/json_doc.h"
 
 namespace sp::data {
 namespace {
 
 using nlohmann::json;
 
-json load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DatasetError(path, 0, "cannot open");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw DatasetError(path, 0, std::string("invalid JSON: ") + e.what());
-  }
-}
-
-template <typename T>
-T field(const json& j, const char* key, const std::string& path) {
-  if (!j.contains(key)) throw DatasetError(path, 0, std::string("missing field '") + key + "'");
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw DatasetError(path, 0, std::string("field '") + key + "' has the wrong type");
-  }
+// A sequence name is a directory name inside the dataset: no separators, no "." / "..".
+bool valid_sequence_name(const std::string& s) {
+  if (s.empty() || s.size() > Limits::kMaxNameChars || s.front() == '.') return false;
+  for (unsigned char c : s)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
 }
 
 }  // namespace
@@ -65,50 +57,59 @@ std::string sequence_to_json(const SequenceInfo& s) {
 }
 
 DatasetIndex parse_dataset_json(const std::string& path) {
-  const json j = load(path);
-  if (field<std::string>(j, "format", path) != kFormatName)
-    throw DatasetError(path, 0, std::string("not a dataset (format must be '") + kFormatName + "')");
-  const int version = field<int>(j, "version", path);
+  const JsonDoc doc = JsonDoc::load(path, Limits::kMaxIndexBytes, Limits::kMaxJsonDepth);
+  if (!doc.root().is_object()) doc.fail("", "not a JSON object");
+  if (doc.string("/format", Limits::kMaxTextChars) != kFormatName)
+    doc.fail("/format", std::string("not a dataset (must be '") + kFormatName + "')");
+  const auto version = doc.integer("/version", 0, 1 << 20);
   if (version != kFormatVersion)
-    throw DatasetError(path, 0, "unsupported version " + std::to_string(version) + " (this reader knows " +
-                                    std::to_string(kFormatVersion) + ")");
+    doc.fail("/version", "unsupported version " + std::to_string(version) + " (this reader knows " +
+                             std::to_string(kFormatVersion) + ")");
   DatasetIndex d;
-  d.meta.id = field<std::string>(j, "id", path);
-  d.meta.source = field<std::string>(j, "source", path);
+  d.meta.id = doc.string("/id", Limits::kMaxTextChars);
+  d.meta.source = doc.string("/source", Limits::kMaxTextChars);
   if (d.meta.source != "sim" && d.meta.source != "import")
-    throw DatasetError(path, 0, "source must be 'sim' or 'import', not '" + d.meta.source + "'");
-  d.meta.track = j.value("track", std::string());
-  d.meta.seed = j.value("seed", std::uint64_t{0});
-  const json cam = field<json>(j, "camera", path);
-  d.meta.camera.width = field<int>(cam, "width", path);
-  d.meta.camera.height = field<int>(cam, "height", path);
-  d.meta.camera.hfov_deg = field<double>(cam, "hfov_deg", path);
-  d.meta.camera.height_m = field<double>(cam, "height_m", path);
-  d.meta.camera.rate_hz = field<double>(cam, "rate_hz", path);
-  if (d.meta.camera.width <= 0 || d.meta.camera.height <= 0 || d.meta.camera.rate_hz <= 0.0)
-    throw DatasetError(path, 0, "camera width, height and rate_hz must be > 0");
-  d.sequences = field<std::vector<std::string>>(j, "sequences", path);
+    doc.fail("/source", "must be 'sim' or 'import', not '" + clip(d.meta.source) + "'");
+  d.meta.track = doc.opt_string("/track", Limits::kMaxTextChars, "");
+  d.meta.seed = doc.opt_uinteger("/seed", 0);
+  (void)doc.object("/camera");
+  d.meta.camera.width = static_cast<int>(doc.integer("/camera/width", 1, Limits::kMaxCameraPixels));
+  d.meta.camera.height = static_cast<int>(doc.integer("/camera/height", 1, Limits::kMaxCameraPixels));
+  d.meta.camera.hfov_deg = doc.number("/camera/hfov_deg", 1e-3, 179.0);
+  d.meta.camera.height_m = doc.number("/camera/height_m", -100.0, 100.0);
+  d.meta.camera.rate_hz = doc.number("/camera/rate_hz", 1e-3, 1000.0);
+  const std::size_t n = doc.array("/sequences", Limits::kMaxSequences);
+  std::set<std::string> seen;
+  d.sequences.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string ptr = "/sequences/" + std::to_string(i);
+    std::string name = doc.string(ptr, Limits::kMaxNameChars);
+    if (!valid_sequence_name(name))
+      doc.fail(ptr, "'" + clip(name) + "' is not a sequence directory name (letters, digits, '_', '-', '.')");
+    if (!seen.insert(name).second) doc.fail(ptr, "sequence '" + name + "' listed twice");
+    d.sequences.push_back(std::move(name));
+  }
   return d;
 }
 
 SequenceInfo parse_sequence_json(const std::string& path) {
-  const json j = load(path);
+  const JsonDoc doc = JsonDoc::load(path, Limits::kMaxSequenceJsonBytes, Limits::kMaxJsonDepth);
+  if (!doc.root().is_object()) doc.fail("", "not a JSON object");
   SequenceInfo s;
-  s.name = field<std::string>(j, "name", path);
-  s.lap = field<int>(j, "lap", path);
-  s.seed = j.value("seed", std::uint64_t{0});
-  s.style = j.value("style", std::string());
-  s.appearance_json = j.contains("appearance") ? j["appearance"].dump() : "{}";
-  s.kind = field<std::string>(j, "kind", path);
+  s.name = doc.string("/name", Limits::kMaxNameChars);
+  s.lap = static_cast<int>(doc.integer("/lap", 0, 10000000));
+  s.seed = doc.opt_uinteger("/seed", 0);
+  s.style = doc.opt_string("/style", Limits::kMaxTextChars, "");
+  s.appearance_json = doc.has("/appearance") ? doc.object("/appearance").dump() : "{}";
+  s.kind = doc.string("/kind", Limits::kMaxTextChars);
   if (s.kind != "drive" && s.kind != "zoom_stop" && s.kind != "lateral_aug")
-    throw DatasetError(path, 0, "kind must be drive, zoom_stop or lateral_aug, not '" + s.kind + "'");
-  s.ends_with_stop = field<bool>(j, "ends_with_stop", path);
-  s.stop_cause = field<std::string>(j, "stop_cause", path);
-  s.is_restart = field<bool>(j, "is_restart", path);
-  s.frames = field<int>(j, "frames", path);
-  s.complete = field<bool>(j, "complete", path);
-  if (!s.complete) throw DatasetError(path, 0, "sequence is not complete");
-  if (s.frames <= 0) throw DatasetError(path, 0, "frames must be > 0");
+    doc.fail("/kind", "must be drive, zoom_stop or lateral_aug, not '" + clip(s.kind) + "'");
+  s.ends_with_stop = doc.boolean("/ends_with_stop");
+  s.stop_cause = doc.string("/stop_cause", Limits::kMaxTextChars);
+  s.is_restart = doc.boolean("/is_restart");
+  s.frames = static_cast<int>(doc.integer("/frames", 1, Limits::kMaxFramesPerSequence));
+  s.complete = doc.boolean("/complete");
+  if (!s.complete) doc.fail("/complete", "sequence is not complete");
   return s;
 }
 

@@ -1,7 +1,10 @@
 // dataset.json and sequence.json: serialisation of DatasetMeta / SequenceInfo.
 //
-// Contract: the parse_* functions throw DatasetError(file, 0, reason) naming the missing or
-// mistyped field; they accept what the *_to_json functions write (extra fields are ignored).
+// Contract: the parse_* functions throw DatasetError(file, line, "field: reason") naming the
+// missing, mistyped or out-of-bounds field (JsonDoc; bounds in Limits): files over the size cap,
+// JSON nested deeper than kMaxJsonDepth, a sequence name that is not a plain directory name or is
+// listed twice, counts and sizes outside their range. They accept what the *_to_json functions
+// write (extra fields are ignored).
 #pragma once
 
 #include <string>

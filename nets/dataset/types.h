@@ -14,6 +14,26 @@ namespace sp::data {
 inline constexpr const char* kFormatName = "speedpilot-dataset";
 inline constexpr int kFormatVersion = 1;
 
+/// Bounds every reader checks before it allocates (docs/dataset_format.md, "Limits"). They are
+/// far above what `record` and `import` write (a 20-lap recording: ~300 sequences, ~2000 rows
+/// per sequence, ~250 bytes per row) and far below what would exhaust memory.
+struct Limits {
+  static constexpr std::size_t kMaxIndexBytes = 16u << 20;     ///< dataset.json
+  static constexpr std::size_t kMaxSequenceJsonBytes = 1u << 20;
+  static constexpr int kMaxJsonDepth = 64;                     ///< nesting of any JSON file
+  static constexpr std::size_t kMaxSequences = 100000;         ///< per dataset
+  static constexpr std::size_t kMaxNameChars = 64;             ///< sequence names (directory names)
+  static constexpr std::size_t kMaxTextChars = 256;            ///< id, track, style, causes
+  static constexpr int kMaxFramesPerSequence = 1000000;        ///< 14 h at 20 Hz
+  static constexpr std::size_t kMaxDatasetFrames = 10000000;   ///< all sequences together
+  static constexpr std::size_t kMaxCsvLineChars = 4096;        ///< labels.csv, speed log
+  static constexpr std::size_t kMaxCsvTextChars = 64;          ///< a text cell of labels.csv
+  static constexpr int kMaxCameraPixels = 8192;                ///< width, height
+  static constexpr std::size_t kMaxSpeedLogRows = 10000000;    ///< 28 h at 100 Hz
+  static constexpr double kMaxSpeedMps = 150.0;                ///< |speed| of any label or log row
+  static constexpr double kMaxTimeS = 1e9;                     ///< |t_s| (32 years)
+};
+
 /// One labels.csv row. stop_dist_m is +inf in memory when no stop point binds (-1 on disk).
 struct FrameLabel {
   int frame = 0;                  ///< index within the sequence, 0-based

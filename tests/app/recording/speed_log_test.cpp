@@ -1,0 +1,71 @@
+// The import speed log under hostile files (issue 15): bounded line length and row count,
+// finite and plausible values, clipped tokens, FILE:LINE in every refusal.
+#include "app/recording/speed_log.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "nets/dataset/types.h"
+
+namespace sp::rec {
+namespace {
+namespace fs = std::filesystem;
+
+class SpeedLogBounds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (fs::temp_directory_path() /
+             ("sp_speedlog_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".csv"))
+                .string();
+  }
+  void TearDown() override { fs::remove(path_); }
+  std::string refusal(const std::string& text, double* seconds = nullptr) {
+    std::ofstream(path_, std::ios::binary) << text;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      (void)read_speed_log(path_);
+    } catch (const data::DatasetError& e) {
+      if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted";
+    return {};
+  }
+  std::string path_;
+};
+
+TEST_F(SpeedLogBounds, AHugeLineIsRefusedAfterTheBoundNotReadWhole) {
+  double secs = 0;
+  EXPECT_EQ(refusal("t_s,speed_mps\n0,1\n" + std::string(64u << 20, '7') + "\n", &secs),
+            path_ + ":3: line longer than 4096 characters (refused)");
+  EXPECT_LT(secs, 0.5);
+}
+
+TEST_F(SpeedLogBounds, NonFiniteAndImplausibleValuesAreRefusedWithTheirLine) {
+  EXPECT_EQ(refusal("t_s,speed_mps\n0,1\n1,inf\n"), path_ + ":3: speed_mps: 'inf' is not a finite number");
+  EXPECT_EQ(refusal("t_s,speed_mps\n0,1\n1,1e300\n"), path_ + ":3: speed_mps: above 150 m/s (refused)");
+  EXPECT_EQ(refusal("t_s,speed_mps\n0,1\n1e300,1\n"), path_ + ":3: t_s: beyond 1e9 s (refused)");
+  EXPECT_EQ(refusal("t_s,speed_mps\r\n0,1\r\n1,-2\r\n"), path_ + ":3: speed_mps: negative speed");
+}
+
+TEST_F(SpeedLogBounds, OffendingTokensAreClipped) {
+  const std::string msg = refusal("t_s,speed_mps\n0," + std::string(4000, 'x') + "\n");
+  EXPECT_LT(msg.size(), path_.size() + 120) << msg;
+  EXPECT_NE(msg.find("(4000 bytes)"), std::string::npos) << msg;
+  const std::string header = refusal(std::string(3000, 'h') + "\n");
+  EXPECT_LT(header.size(), path_.size() + 160) << header;
+}
+
+TEST_F(SpeedLogBounds, AWellFormedLogReadsAsBefore) {
+  std::ofstream(path_) << "t_s,speed_mps\n0,0\n\n0.5,1.5\n1,3\n";
+  const auto log = read_speed_log(path_);
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_DOUBLE_EQ(speed_at(log, 0.75), 2.25);
+  EXPECT_DOUBLE_EQ(speed_at(log, 9.0), 3.0);
+}
+
+}  // namespace
+}  // namespace sp::rec
