@@ -69,9 +69,8 @@ add_subdirectory(track_sim)
 add_subdirectory(bt)
 add_subdirectory(vehicle_io)
 add_subdirectory(plot)
-if(SPEEDPILOT_BUILD_NETS)
-  add_subdirectory(nets)
-endif()
+# nets/ always: its torch-free part (sp::dataset, sp::model_card) builds without LibTorch.
+add_subdirectory(nets)
 add_subdirectory(app)
 
 include(CTest)

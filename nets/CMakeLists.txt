@@ -5,20 +5,31 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dataset/CMakeLists.txt)
   add_subdirectory(dataset)
 endif()
 
+# sp::model_card: the network shapes (NetSpec) and the model card, torch-free so that `eval`'s
+# loader is fuzzed in the torch-less fuzz build and tools read cards without LibTorch.
+add_library(speedpilot_model_card net_spec.cpp model_card.cpp)
+target_link_libraries(speedpilot_model_card
+  PUBLIC sp::common sp::dataset nlohmann_json::nlohmann_json
+  PRIVATE speedpilot_warnings)
+add_library(sp::model_card ALIAS speedpilot_model_card)
+
+# The rest needs LibTorch (SPEEDPILOT_BUILD_NETS=OFF: the fuzz and sanitizer builds).
+if(NOT SPEEDPILOT_BUILD_NETS)
+  return()
+endif()
+
 # GLOBAL: the tests and benchmarks link the imported torch targets from other directories.
 find_package(Torch REQUIRED GLOBAL)
 
 add_library(speedpilot_nets
   allocator.cpp
   init.cpp
-  net_spec.cpp
   conv_stack.cpp
   speed_net.cpp
   lateral_net.cpp
   net_factory.cpp
   preprocess.cpp
   loss.cpp
-  model_card.cpp
   model_io.cpp
   visual_backprop.cpp
   predictor.cpp
@@ -30,7 +41,7 @@ add_library(speedpilot_nets
   trainer.cpp
   evaluator.cpp)
 target_link_libraries(speedpilot_nets
-  PUBLIC sp::common sp::dataset ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
+  PUBLIC sp::common sp::dataset sp::model_card ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
   PRIVATE sp::plot speedpilot_warnings)
 target_include_directories(speedpilot_nets SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})
 add_library(sp::nets ALIAS speedpilot_nets)

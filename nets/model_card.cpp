@@ -1,14 +1,18 @@
 #include "nets/model_card.h"
 
-#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "nets/dataset/bounded_read.h"
+#include "nets/dataset/json_doc.h"
+#include "nets/dataset/types.h"
 
 namespace sp::nets {
 
 using nlohmann::json;
+
 
 void InputSpec::validate() const {
   if (frame_w < 1 || frame_h < 1) throw std::invalid_argument("input: frame size must be positive");
@@ -19,7 +23,8 @@ void InputSpec::validate() const {
       throw std::invalid_argument("input: mean must be finite and std > 0");
 }
 
-json to_json(const ModelCard& card) {
+namespace {
+json to_json_base(const ModelCard& card) {
   json convs = json::array();
   for (const auto& c : card.net.convs)
     convs.push_back({{"out_channels", c.out_channels}, {"kernel", c.kernel}, {"stride", c.stride}});
@@ -41,66 +46,126 @@ json to_json(const ModelCard& card) {
           {"parameter_count", card.parameter_count}};
 }
 
-ModelCard card_from_json(const json& j, const std::string& file) {
-  auto fail = [&](const std::string& why) -> ModelError { return ModelError(file + ": " + why); };
+
+ModelCard card_from_doc(const data::JsonDoc& d) {
+  const std::string& file = d.path();
+  const std::size_t kText = 256;
+  if (!d.root().is_object()) d.fail("", "not a JSON object");
+  if (d.opt_string("/format", kText, "") != ModelCard::kFormat) d.fail("/format", "not a speedpilot model card");
+  const auto version = d.integer("/version", 0, 1 << 20);
+  if (version != ModelCard::kVersion) d.fail("/version", "unsupported card version " + std::to_string(version));
+  ModelCard c;
   try {
-    if (j.value("format", "") != ModelCard::kFormat) throw fail("not a speedpilot model card (format)");
-    if (j.at("version").get<int>() != ModelCard::kVersion)
-      throw fail("unsupported card version " + j.at("version").dump());
-    ModelCard c;
-    c.net.arch = arch_from_string(j.at("arch").get<std::string>());
-    const json& n = j.at("net");
-    c.net.input_h = n.at("input_h").get<int>();
-    c.net.input_w = n.at("input_w").get<int>();
-    for (const auto& cj : n.at("convs"))
-      c.net.convs.push_back({cj.at("out_channels").get<int>(), cj.at("kernel").get<int>(), cj.at("stride").get<int>()});
-    c.net.fc = n.at("fc").get<std::vector<int>>();
-    c.net.temporal = n.at("temporal").get<int>();
-    const json& in = j.at("input");
-    c.input.frame_w = in.at("frame_w").get<int>();
-    c.input.frame_h = in.at("frame_h").get<int>();
-    c.input.crop_w = in.at("crop_w").get<int>();
-    c.input.crop_h = in.at("crop_h").get<int>();
-    c.input.mean = in.at("mean").get<std::array<float, 3>>();
-    c.input.std = in.at("std").get<std::array<float, 3>>();
-    c.output = j.at("output").get<std::string>();
-    c.label_scale = j.at("label_scale").get<double>();
-    c.data_ids = j.at("data_ids").get<std::vector<std::string>>();
-    c.training = j.value("training", json::object());
-    c.metrics = j.value("metrics", json::object());
-    c.commit = j.value("commit", "");
-    c.seed = j.value("seed", std::uint64_t{0});
-    c.parameter_count = j.at("parameter_count").get<std::int64_t>();
-    c.net.validate();
+    c.net.arch = arch_from_string(d.string("/arch", kText));
+  } catch (const std::invalid_argument& e) {
+    d.fail("/arch", e.what());
+  }
+  (void)d.object("/net");
+  c.net.input_h = static_cast<int>(d.integer("/net/input_h", 1, NetLimits::kMaxInputPixels));
+  c.net.input_w = static_cast<int>(d.integer("/net/input_w", 1, NetLimits::kMaxInputPixels));
+  const std::size_t convs = d.array("/net/convs", NetLimits::kMaxConvs);
+  for (std::size_t i = 0; i < convs; ++i) {
+    const std::string at = "/net/convs/" + std::to_string(i);
+    (void)d.object(at);
+    ConvSpec cs;
+    cs.out_channels = static_cast<int>(d.integer(at + "/out_channels", 1, NetLimits::kMaxChannels));
+    cs.kernel = static_cast<int>(d.integer(at + "/kernel", 1, NetLimits::kMaxKernel));
+    cs.stride = static_cast<int>(d.integer(at + "/stride", 1, NetLimits::kMaxStride));
+    c.net.convs.push_back(cs);
+  }
+  const std::size_t fcs = d.array("/net/fc", NetLimits::kMaxFcLayers);
+  for (std::size_t i = 0; i < fcs; ++i)
+    c.net.fc.push_back(static_cast<int>(d.integer("/net/fc/" + std::to_string(i), 1, NetLimits::kMaxWidth)));
+  c.net.temporal = static_cast<int>(d.integer("/net/temporal", 0, NetLimits::kMaxWidth));
+  try {
+    c.net.validate();  // the cross-field rules: map sizes, layer counts per arch, total parameters
+  } catch (const std::invalid_argument& e) {
+    d.fail("/net", e.what());
+  }
+  (void)d.object("/input");
+  const int kMaxFrame = 8192;
+  c.input.frame_w = static_cast<int>(d.integer("/input/frame_w", 1, kMaxFrame));
+  c.input.frame_h = static_cast<int>(d.integer("/input/frame_h", 1, kMaxFrame));
+  c.input.crop_w = static_cast<int>(d.integer("/input/crop_w", 1, kMaxFrame));
+  c.input.crop_h = static_cast<int>(d.integer("/input/crop_h", 1, kMaxFrame));
+  for (const char* key : {"mean", "std"}) {
+    const std::string at = std::string("/input/") + key;
+    if (d.array(at, 3) != 3) d.fail(at, "expected 3 values (R, G, B)");
+    for (int k = 0; k < 3; ++k) {
+      const double lo = key[0] == 'm' ? -1e3 : 1e-6;
+      const auto v = static_cast<float>(d.number(at + "/" + std::to_string(k), lo, 1e3));
+      (key[0] == 'm' ? c.input.mean : c.input.std)[static_cast<std::size_t>(k)] = v;
+    }
+  }
+  try {
     c.input.validate();
-    if (c.net.input_h != c.input.crop_h || c.net.input_w != c.input.crop_w)
-      throw fail("net input size differs from the input crop");
-    if (!(c.label_scale > 0.0) || !std::isfinite(c.label_scale)) throw fail("label_scale must be > 0");
-    const std::string want = is_speed(c.net.arch) ? "label_speed_mps" : "curvature_1pm";
-    if (c.output != want) throw fail("output '" + c.output + "' does not match arch (expected " + want + ")");
-    return c;
-  } catch (const ModelError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw fail(e.what());
+  } catch (const std::invalid_argument& e) {
+    d.fail("/input", e.what());
+  }
+  if (c.net.input_h != c.input.crop_h || c.net.input_w != c.input.crop_w)
+    d.fail("/net", "net input size differs from the input crop");
+  c.output = d.string("/output", kText);
+  const std::string want = is_speed(c.net.arch) ? "label_speed_mps" : "curvature_1pm";
+  if (c.output != want)
+    d.fail("/output", "'" + data::clip(c.output) + "' does not match arch (expected " + want + ")");
+  c.label_scale = d.number("/label_scale", 1e-9, 1e9);
+  const std::size_t ids = d.array("/data_ids", 10000);
+  for (std::size_t i = 0; i < ids; ++i) c.data_ids.push_back(d.string("/data_ids/" + std::to_string(i), kText));
+  if (d.has("/training")) c.training = d.object("/training");
+  if (d.has("/metrics")) c.metrics = d.object("/metrics");
+  c.commit = d.opt_string("/commit", kText, "");
+  c.seed = d.opt_uinteger("/seed", 0);
+  c.parameter_count = d.integer("/parameter_count", 0, NetLimits::kMaxParameters);
+  if (c.parameter_count != c.net.parameter_count())
+    d.fail("/parameter_count", std::to_string(c.parameter_count) + " differs from the " +
+                                   std::to_string(c.net.parameter_count()) + " of the net described");
+  c.weights_digest = d.opt_string("/weights_digest", kText, "");
+  if (!c.weights_digest.empty() && (c.weights_digest.size() != 24 || c.weights_digest.rfind("fnv1a64:", 0) != 0))
+    d.fail("/weights_digest", "'" + data::clip(c.weights_digest) + "' is not fnv1a64:<16 hex digits>");
+  (void)file;
+  return c;
+}
+
+template <typename F>
+ModelCard as_model_error(F&& f) {
+  try {
+    return f();
+  } catch (const sp::data::DatasetError& e) {
+    throw ModelError(e.what());
   }
 }
 
+}  // namespace
+
+json to_json(const ModelCard& card) {
+  json j = to_json_base(card);
+  if (!card.weights_digest.empty()) j["weights_digest"] = card.weights_digest;
+  return j;
+}
+
+std::string weights_digest_of(const void* data, std::size_t size) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+ModelCard card_from_json(const json& j, const std::string& file, const std::string& text) {
+  // Re-serialised when no source is given: lines then refer to dump(2), still bounded.
+  return as_model_error([&] {
+    return card_from_doc(data::JsonDoc::parse(file, text.empty() ? j.dump(2) : text, kMaxCardDepth));
+  });
+}
+
+ModelCard card_from_text(const std::string& text, const std::string& file) {
+  return as_model_error([&] { return card_from_doc(data::JsonDoc::parse(file, text, kMaxCardDepth)); });
+}
+
 ModelCard read_card(const std::string& json_path) {
-  std::ifstream in(json_path);
-  if (!in) throw ModelError(json_path + ": cannot open model card (missing file?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n');
-    throw ModelError(json_path + ":" + std::to_string(line) + ": corrupt model card: " + e.what());
-  }
-  return card_from_json(j, json_path);
+  if (!std::filesystem::exists(json_path)) throw ModelError(json_path + ": cannot open model card (missing file?)");
+  return as_model_error([&] { return card_from_doc(data::JsonDoc::load(json_path, kMaxCardBytes, kMaxCardDepth)); });
 }
 
 void write_card(const std::string& json_path, const ModelCard& card) {

@@ -5,9 +5,17 @@
 // Files: a model named MODEL is the pair MODEL.pt (weights) + MODEL.json (card);
 // model_stem() accepts MODEL, MODEL.pt or MODEL.json.
 //
-// Contract: read_card() throws ModelError naming the file (and line for JSON syntax errors)
-// for a missing file, bad JSON, a wrong "format"/"version", a missing or ill-typed field, or a
-// spec that does not validate. write_card() writes atomically (temp file + rename).
+// Contract: read_card() throws ModelError "FILE:LINE: field: reason" for a missing or oversized
+// (kMaxCardBytes) file, JSON nested deeper than kMaxCardDepth, bad JSON, a wrong
+// "format"/"version", a missing, ill-typed or out-of-range field (every architecture field is
+// bounded by NetLimits, the total parameter count included, before any network is built), a
+// spec that does not validate, or a parameter_count that differs from the spec's. Offending
+// tokens are clipped in messages. The card is parsed without LibTorch (library sp::model_card).
+// write_card() writes atomically (temp file + rename).
+//
+// weights_digest ("fnv1a64:<16 hex>" of MODEL.pt's bytes) ties the card to its weights: the
+// loader refuses a pair whose digests differ (model_io.h). Cards written before it existed
+// have none and are loaded unchecked.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -51,11 +59,20 @@ struct ModelCard {
   std::string commit;                      ///< `git rev-parse --short HEAD` at train time
   std::uint64_t seed = 0;
   std::int64_t parameter_count = 0;        ///< checked against the weights at load
+  std::string weights_digest;              ///< "fnv1a64:..." of MODEL.pt; "" on older cards
 };
 
+inline constexpr std::size_t kMaxCardBytes = 4u << 20;
+inline constexpr int kMaxCardDepth = 64;
+
+/// "fnv1a64:<16 lower-case hex>" of the bytes.
+std::string weights_digest_of(const void* data, std::size_t size);
+
 nlohmann::json to_json(const ModelCard& card);
-/// `file` is only used in error messages.
-ModelCard card_from_json(const nlohmann::json& j, const std::string& file);
+/// `file` names the card in error messages; `text` (the card's source) gives the line numbers.
+ModelCard card_from_json(const nlohmann::json& j, const std::string& file, const std::string& text = {});
+/// Parses card text in memory (what read_card() does after reading the file).
+ModelCard card_from_text(const std::string& text, const std::string& file);
 ModelCard read_card(const std::string& json_path);
 void write_card(const std::string& json_path, const ModelCard& card);
 

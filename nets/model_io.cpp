@@ -1,7 +1,13 @@
 #include "nets/model_io.h"
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <thread>
+
+#include "nets/dataset/bounded_read.h"
+#include "nets/dataset/types.h"
 
 namespace sp::nets {
 namespace {
@@ -39,26 +45,76 @@ std::size_t count_tensors(torch::serialize::InputArchive& ar) {
 void save_model(const std::string& model, Net& net, ModelCard card) {
   card.net = net.spec();
   card.parameter_count = net.parameter_count();
-  const std::string pt = weights_path(model), tmp = pt + ".tmp";
+  const std::string pt = weights_path(model), pt_tmp = pt + ".tmp";
+  const std::string json = card_path(model), json_tmp = json + ".tmp";
   const auto dir = std::filesystem::path(pt).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
+  std::ostringstream bytes;
   try {
-    torch::save(net.module(), tmp);
+    torch::save(net.module(), bytes);
   } catch (const c10::Error& e) {
     throw ModelError(pt + ": cannot write weights: " + e.what_without_backtrace());
   }
-  std::filesystem::rename(tmp, pt);
-  write_card(card_path(model), card);
+  const std::string w = bytes.str();
+  card.weights_digest = weights_digest_of(w.data(), w.size());
+  {
+    std::ofstream out(pt_tmp, std::ios::binary | std::ios::trunc);
+    out.write(w.data(), static_cast<std::streamsize>(w.size()));
+    out.flush();
+    if (!out) throw ModelError(pt_tmp + ": cannot write weights");
+  }
+  write_card(json_tmp, card);  // complete before MODEL.pt changes: the roll-forward target
+  std::filesystem::rename(pt_tmp, pt);
+  std::filesystem::rename(json_tmp, json);
 }
+
+namespace {
+
+std::string read_weights(const std::string& pt) {
+  if (!std::filesystem::exists(pt)) throw ModelError(pt + ": cannot open model weights (missing file?)");
+  try {
+    return data::read_text_bounded(pt, kMaxWeightsBytes);
+  } catch (const sp::data::DatasetError& e) {
+    throw ModelError(std::string(e.what()) + " (model weights)");
+  }
+}
+
+// The card that goes with these weight bytes (see the header: the card, or the staged card of
+// an interrupted save), or the mismatch error.
+ModelCard matching_card(const std::string& model, const std::string& weights) {
+  const std::string pt = weights_path(model), json = card_path(model);
+  const std::string have = weights_digest_of(weights.data(), weights.size());
+  std::string card_digest;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    ModelCard card = read_card(json);
+    if (card.weights_digest.empty() || card.weights_digest == have) return card;
+    card_digest = card.weights_digest;
+    if (std::filesystem::exists(json + ".tmp")) {
+      try {
+        ModelCard staged = read_card(json + ".tmp");
+        if (staged.weights_digest == have) return staged;
+      } catch (const ModelError&) {
+        // being written or left half-done by a kill: not the roll-forward target
+      }
+    }
+    // A save may be publishing right now (between its renames): look again.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  throw ModelError(json + ": weights_digest " + card_digest + " does not match " + pt + " (" + have +
+                   "): card/weights mismatch (the weights were replaced without their card)");
+}
+
+}  // namespace
 
 LoadedModel load_model(const std::string& model) {
   const std::string pt = weights_path(model);
-  ModelCard card = read_card(card_path(model));
+  (void)read_card(card_path(model));  // card errors first, before the weights are read
+  const std::string weights = read_weights(pt);
+  ModelCard card = matching_card(model, weights);
   Net net(card.net);
-  if (!std::filesystem::exists(pt)) throw ModelError(pt + ": cannot open model weights (missing file?)");
   torch::serialize::InputArchive ar;
   try {
-    ar.load_from(pt);
+    ar.load_from(weights.data(), weights.size());
   } catch (const c10::Error& e) {
     throw ModelError(pt + ": corrupt model weights: " + e.what_without_backtrace());
   }

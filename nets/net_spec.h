@@ -2,13 +2,31 @@
 // NetSpec, which the model card stores and the loader rebuilds from. Torch-free.
 //
 // Contract: validate() throws std::invalid_argument naming the offending field; a NetSpec that
-// validates builds a network (conv maps stay >= 1 x 1 for the input size).
+// validates builds a network (conv maps stay >= 1 x 1 for the input size) of at most
+// NetLimits::kMaxParameters parameters and kMaxActivations conv-map values per frame, every
+// field within NetLimits — so a card cannot make LibTorch allocate terabytes.
+// parameter_count() is computed from the shapes alone, in 64 bits, and equals the built net's.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace sp::nets {
+
+/// Bounds on every architecture field (far above the shipped nets: SpeedNet has 7 convs of at
+/// most 48 channels and ~1.0 M parameters).
+struct NetLimits {
+  static constexpr int kMaxInputPixels = 4096;      ///< input_h, input_w
+  static constexpr int kMaxConvs = 32;
+  static constexpr int kMaxChannels = 2048;          ///< out_channels
+  static constexpr int kMaxKernel = 64;
+  static constexpr int kMaxStride = 64;
+  static constexpr int kMaxFcLayers = 8;
+  static constexpr int kMaxWidth = 65536;            ///< fc widths, temporal
+  static constexpr std::int64_t kMaxParameters = 100'000'000;   ///< 400 MB of float weights
+  static constexpr std::int64_t kMaxActivations = 100'000'000;  ///< conv-map values per frame
+};
 
 struct ConvSpec {
   int out_channels = 16;
@@ -37,6 +55,8 @@ struct NetSpec {
   std::vector<int> fc;     ///< hidden FC widths before the temporal layer (SpeedNet: 2 of them)
   int temporal = 32;       ///< LSTM hidden size (vanilla: width of the FC in its place); 0: none
   void validate() const;
+  /// Trainable parameters of the network this spec builds (call on a validated spec).
+  [[nodiscard]] std::int64_t parameter_count() const;
 };
 
 /// The default shapes: SpeedNet has 7 convs (kernels 7,5,5,3,3,3,3; strides 3,2,2,2,1,1,1),

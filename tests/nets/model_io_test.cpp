@@ -98,6 +98,7 @@ TEST_F(ModelIo, CardWeightsShapeMismatchIsRefused) {
   const std::string model = save("speed", Arch::kLstm);
   ModelCard card = read_card(model + ".json");
   card.net.fc = {12, 8};  // weights have fc1 16 wide
+  card.parameter_count = card.net.parameter_count();  // consistent card: the weights must catch it
   write_card(model + ".json", card);
   expect_error(model, "speed.pt", "shape");
 }

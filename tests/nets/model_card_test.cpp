@@ -1,0 +1,129 @@
+// The model card loader (torch-free, sp::model_card) under hostile cards (issue 15): every
+// architecture field bounded before a network is built, nesting bounded, tokens clipped, the
+// errors FILE:LINE: field: reason.
+#include "nets/model_card.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+namespace sp::nets {
+namespace {
+namespace fs = std::filesystem;
+
+class ModelCardBounds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sp_card_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string put(const std::string& text) {
+    const std::string p = (dir_ / "m.json").string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  /// The shipped SpeedNet card, as the base of each hostile variant.
+  static nlohmann::json shipped() {
+    std::ifstream in("assets/models/speednet.json");
+    return nlohmann::json::parse(in);
+  }
+  std::string refusal(const std::string& path, double* seconds = nullptr) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      (void)read_card(path);
+    } catch (const ModelError& e) {
+      if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return e.what();
+    }
+    ADD_FAILURE() << "not refused";
+    return {};
+  }
+  fs::path dir_;
+};
+
+TEST_F(ModelCardBounds, EveryShippedCardLoadsAndItsParameterCountIsTheSpecs) {
+  for (const char* m : {"speednet", "speednet_lstm", "speednet_vanilla", "speednet_noaug", "speednet_noaug_vanilla",
+                        "lateralnet"}) {
+    const ModelCard c = read_card(std::string("assets/models/") + m + ".json");
+    EXPECT_EQ(c.parameter_count, c.net.parameter_count()) << m;
+  }
+}
+
+// Reproducer: `out_channels: 1e9` asked LibTorch for 1.15 TB. Refused from the card alone.
+TEST_F(ModelCardBounds, OutChannels1e9IsRefusedBeforeAnyNetIsBuilt) {
+  nlohmann::json j = shipped();
+  j["net"]["convs"][3]["out_channels"] = 1000000000;
+  const std::string path = put(j.dump(2));
+  double secs = 0;
+  const std::string msg = refusal(path, &secs);
+  EXPECT_NE(msg.find(path + ":"), std::string::npos);
+  EXPECT_NE(msg.find(": net.convs[3].out_channels: 1000000000 is out of range [1, 2048]"), std::string::npos) << msg;
+  EXPECT_LT(secs, 0.1);
+  // The line is the one that holds the value.
+  const std::string text = j.dump(2);
+  const std::size_t at = text.find("1000000000");
+  const int want = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  EXPECT_EQ(msg.substr(0, msg.find(": net.")), path + ":" + std::to_string(want));
+}
+
+TEST_F(ModelCardBounds, AFloatOutChannelsIsNotTruncated) {
+  nlohmann::json j = shipped();
+  j["net"]["convs"][0]["out_channels"] = 1e30;  // get<int>() of this was undefined behaviour
+  EXPECT_NE(refusal(put(j.dump())).find("net.convs[0].out_channels: 1e+30 is not an integer"), std::string::npos);
+}
+
+TEST_F(ModelCardBounds, TheTotalParameterCountIsBoundedFromTheShapes) {
+  // Each field in range, the whole too big: 8 FC layers of 65536 (34 G parameters).
+  nlohmann::json j = shipped();
+  j["arch"] = "lateral";
+  j["output"] = "curvature_1pm";
+  j["net"]["temporal"] = 0;
+  j["net"]["fc"] = std::vector<int>(8, 65536);
+  const std::string msg = refusal(put(j.dump(2)));
+  EXPECT_NE(msg.find(": net: net spec: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("parameters, more than the 100000000 allowed"), std::string::npos) << msg;
+}
+
+TEST_F(ModelCardBounds, ParameterCountMustMatchTheSpec) {
+  nlohmann::json j = shipped();
+  j["parameter_count"] = 5;
+  EXPECT_NE(refusal(put(j.dump(2))).find("parameter_count: 5 differs from the 161783 of the net described"),
+            std::string::npos);
+}
+
+// Reproducer: a model card nested 100 000 deep crashed `eval` (SIGSEGV).
+TEST_F(ModelCardBounds, Nested100000DeepIsRefused) {
+  const std::string path = put("{\"training\":" + std::string(100000, '[') + std::string(100000, ']') + "}");
+  double secs = 0;
+  EXPECT_EQ(refusal(path, &secs), path + ":1: JSON nested deeper than 64 levels (refused)");
+  EXPECT_LT(secs, 0.5);
+}
+
+TEST_F(ModelCardBounds, HugeTokensAreClipped) {
+  nlohmann::json j = shipped();
+  j["arch"] = std::string(20u << 20, 'q');  // 20 MB
+  const std::string msg = refusal(put(j.dump()));
+  EXPECT_LT(msg.size(), 500u);
+  EXPECT_NE(msg.find("arch: "), std::string::npos) << msg.substr(0, 500);
+}
+
+TEST_F(ModelCardBounds, WeightsDigestRoundTripsAndIsValidated) {
+  ModelCard c = read_card("assets/models/lateralnet.json");
+  const std::string bytes = "abc";
+  c.weights_digest = weights_digest_of(bytes.data(), bytes.size());
+  EXPECT_EQ(c.weights_digest, "fnv1a64:e16801510db89efd");  // FNV-1a 64 of "abc"
+  write_card((dir_ / "w.json").string(), c);
+  EXPECT_EQ(read_card((dir_ / "w.json").string()).weights_digest, c.weights_digest);
+  nlohmann::json j = to_json(c);
+  j["weights_digest"] = "md5:1234";
+  EXPECT_NE(refusal(put(j.dump())).find("weights_digest: 'md5:1234' is not fnv1a64"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sp::nets
