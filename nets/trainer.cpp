@@ -198,7 +198,12 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
     log.phase = "frames";
     ProgressBar bar(run.progress, static_cast<std::size_t>(steps_per_epoch),
                     "frames " + std::to_string(epoch) + "/" + std::to_string(cfg.epochs));
-    for (long step = 0; step < steps_per_epoch; ++step) {
+    long steps = 0;  // done this epoch: fewer than steps_per_epoch when interrupted (Ctrl-C)
+    for (long step = 0; step < steps_per_epoch; ++step, steps = step) {
+      if (cfg.should_stop && cfg.should_stop()) {
+        run.report.interrupted = true;
+        break;
+      }
       auto x = torch::empty({cfg.frame_batch, 1, 3, card.input.crop_h, card.input.crop_w});
       std::vector<float> labels(static_cast<std::size_t>(cfg.frame_batch));
       for (int64_t b = 0; b < cfg.frame_batch; ++b) {
@@ -224,8 +229,9 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
       bar.update(static_cast<std::size_t>(step + 1), extra);
     }
     const double train_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    log.train_loss /= double(steps_per_epoch), log.train_mse /= double(steps_per_epoch);
-    log.frames_per_s = static_cast<double>(steps_per_epoch * cfg.frame_batch) / train_secs;
+    if (!run.report.interrupted) steps = steps_per_epoch;
+    log.train_loss /= double(std::max(1L, steps)), log.train_mse /= double(std::max(1L, steps));
+    log.frames_per_s = static_cast<double>(steps * cfg.frame_batch) / train_secs;
     const Validation v = validate_epoch(net, card, set, run.cache, cfg.val_max_frames, run.dt_s);
     log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -248,7 +254,7 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
       run.progress << "early stop: no validation improvement for " << cfg.patience << " epochs\n";
     }
     write_train_log(out, run.report.epochs, run.step_loss, run.speed);
-    if (stop) break;
+    if (stop || run.report.interrupted) break;
   }
 }
 
@@ -331,7 +337,13 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
     ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
                     "head " + std::to_string(round) + "/" + std::to_string(cfg.head_rounds));
     sn->train();
+    long steps = per_round;
     for (long step = 0; step < per_round; ++step) {
+      if (cfg.should_stop && cfg.should_stop()) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
+      }
       std::vector<torch::Tensor> xs, ys, ms;
       for (int b = 0; b < cfg.batch; ++b) {
         const Window w = sampler.draw(run.rng);
@@ -357,7 +369,8 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       std::snprintf(extra, sizeof extra, "loss %.5f", total);
       bar.update(static_cast<std::size_t>(step + 1), extra);
     }
-    log.train_loss /= double(per_round), log.train_mse /= double(per_round), log.train_lp /= double(per_round);
+    const double done = double(std::max(1L, steps));
+    log.train_loss /= done, log.train_mse /= done, log.train_lp /= done;
     // Streaming validation through the head (the features are the frozen per-frame part's).
     sn->eval();
     MaeAccumulator mae, acc;
@@ -388,6 +401,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       save_model(cfg.out, net, card);
     }
     write_train_log(cfg.out, run.report.epochs, run.step_loss, true);
+    if (run.report.interrupted) break;
   }
 }
 
@@ -503,6 +517,7 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
     vcard.parameter_count = vanilla.parameter_count();
     frames_model = cfg.out + ".frames";
     frame_phase(run, vanilla, vcard, frames_model, {0.0, weights.lambda_reg});
+    if (report.interrupted) return report;  // OUT.frames holds the per-frame part trained so far
   }
   LoadedModel init = load_model(frames_model);
   if (init.card.net.arch != Arch::kVanilla)

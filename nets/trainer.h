@@ -30,11 +30,17 @@
 //   early after `patience` epochs without improvement. A progress bar with ETA goes to
 //   `progress`. Decoded frames stay in a memory cache (cache_mb).
 //
+//   Interruption: should_stop (polled before every step; `train` sets it from SIGINT) ends the
+//   step loop; the epoch / round that was running is validated and checkpointed as usual (OUT.last,
+//   OUT when it improved, the log), then train() returns with report.interrupted. A recurrent
+//   arch interrupted in its frame phase returns after it (OUT.frames holds that part).
+//
 // Contract: validate() names the first bad field (std::invalid_argument); train() throws
 // DatasetError / ModelError / std::invalid_argument for bad inputs before the first step.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -67,6 +73,7 @@ struct TrainConfig {
   bool zoom_stop = true, zero_cap = true, sub_crop = true, filtering = true;
   int val_max_frames = 3000;      ///< validation subset per epoch (0: all)
   int cache_mb = 8192;            ///< decoded-frame cache budget (0: decode every time)
+  std::function<bool()> should_stop;  ///< polled before every step: true ends training early
 
   void validate() const;
   [[nodiscard]] double effective_lambda_p() const;
@@ -86,6 +93,7 @@ struct TrainReport {
   int best_epoch = 0;
   double best_val_mae = 0.0;
   bool early_stopped = false;
+  bool interrupted = false;    ///< should_stop ended it (the last epoch was cut short)
 };
 
 TrainReport train(const TrainConfig& cfg, std::ostream& progress);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/recording/recorder.h"
 
 namespace sp::app {
@@ -52,7 +53,12 @@ void run_record(const RecordArgs& a) {
   std::printf("record: track %s, %d laps, seed %llu, styles %s, appearance %s, lateral aug %s -> %s\n",
               track.name().c_str(), a.laps, a.seed, a.styles.c_str(), o.randomize_appearance ? "random" : "neutral",
               o.lateral_aug ? "on" : "off", a.out.c_str());
+  install_sigint_stop();
+  o.should_stop = [] { return stop_requested(); };
   const rec::RecordSummary s = rec::record_dataset(track, a.out, o);
+  if (s.interrupted)
+    std::printf("\ninterrupted (Ctrl-C) during lap %d: everything recorded so far is kept in %s (a valid dataset)\n",
+                s.laps + 1, a.out.c_str());
   std::printf("summary: id %s\n  %d/%d laps valid, %zu sequences, %zu frames (%zu lateral_aug), %.0f s simulated in %.1f s\n",
               s.id.c_str(), s.laps_valid, s.laps, s.sequences, s.frames, s.lateral_frames, s.sim_time_s, elapsed());
   for (const auto& [cause, n] : s.stops_by_cause) std::printf("  stops behind %s: %d\n", cause.c_str(), n);
@@ -69,7 +75,7 @@ void register_record(CLI::App& app) {
   cmd->add_option("--styles", args->styles, "Driver styles, cycled per lap")->capture_default_str();
   cmd->add_flag("--no-appearance-random", args->no_appearance_random, "Clear noon, no noise, no jitter");
   cmd->add_flag("--no-lateral-aug", args->no_lateral_aug, "Do not record lateral_aug frames");
-  cmd->add_option("--out", args->out, "Output dataset directory (must not hold a dataset)")->required();
+  cmd->add_option("--out", args->out, "Output dataset directory (new or empty)")->required();
   cmd->callback([args] { run_record(*args); });
 }
 

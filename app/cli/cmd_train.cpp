@@ -5,6 +5,8 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
+#include "nets/model_card.h"
 #include "nets/trainer.h"
 
 namespace sp::app {
@@ -12,13 +14,15 @@ namespace sp::app {
 void register_train(CLI::App& app) {
   auto cfg = std::make_shared<nets::TrainConfig>();
   auto no_augment = std::make_shared<bool>(false);
+  auto overwrite = std::make_shared<bool>(false);
   auto no_zoom = std::make_shared<bool>(false), no_cap = std::make_shared<bool>(false),
        no_crop = std::make_shared<bool>(false), no_filter = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("train", "Train SpeedNet or LateralNet on recorded datasets");
   cmd->add_option("--data", cfg->data_dirs, "Dataset directories")->required()->expected(1, -1);
   cmd->add_option("--arch", cfg->arch, "vanilla | lstm | lstm_lp | lateral")
       ->check(CLI::IsMember({"vanilla", "lstm", "lstm_lp", "lateral"}))->capture_default_str();
-  cmd->add_option("--out", cfg->out, "Model path stem: writes OUT.pt and OUT.json")->required();
+  cmd->add_option("--out", cfg->out, "Model path stem: writes OUT.pt and OUT.json (refused if they exist)")->required();
+  cmd->add_flag("--overwrite", *overwrite, "Replace an existing model OUT.pt / OUT.json");
   cmd->add_option("--epochs", cfg->epochs, "Frame-phase epochs")->capture_default_str();
   cmd->add_option("--frame-batch", cfg->frame_batch, "Frame phase: random frames per step")->capture_default_str();
   cmd->add_option("--lr", cfg->lr, "Frame phase: Adam learning rate")->capture_default_str();
@@ -59,7 +63,22 @@ void register_train(CLI::App& app) {
     cfg->zero_cap = !(*no_augment || *no_cap);
     cfg->sub_crop = !(*no_augment || *no_crop);
     cfg->filtering = !(*no_augment || *no_filter);
+    // A slip of --out must not replace a model (a long training, or a shipped one).
+    cfg->out = nets::model_stem(cfg->out);
+    for (const std::string& f : {nets::weights_path(cfg->out), nets::card_path(cfg->out)})
+      if (!*overwrite && std::filesystem::exists(f))
+        throw std::invalid_argument("train --out: " + f + " exists; pass --overwrite to replace that model");
+    install_sigint_stop();
+    cfg->should_stop = [] { return stop_requested(); };
     const nets::TrainReport r = nets::train(*cfg, std::cerr);
+    if (r.interrupted) {
+      std::printf("interrupted (Ctrl-C) after %zu epoch(s)/round(s); the cut-short one was validated and checkpointed. "
+                  "Written:",
+                  r.epochs.size());
+      for (const char* suffix : {"", ".last", ".frames"})
+        if (std::filesystem::exists(nets::card_path(cfg->out + suffix))) std::printf(" %s%s", cfg->out.c_str(), suffix);
+      std::printf("\n");
+    }
     std::printf("%s: best epoch %d of %zu, validation MAE %.4f %s%s\n", cfg->out.c_str(), r.best_epoch,
                 r.epochs.size(), r.best_val_mae, cfg->arch == "lateral" ? "1/m" : "kph",
                 r.early_stopped ? " (early stop)" : "");

@@ -148,6 +148,10 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
   std::uint64_t frame_no = 0;
 
   while (lap <= o.laps) {
+    if (o.should_stop && o.should_stop()) {
+      sum.interrupted = true;
+      break;
+    }
     const sim::GroundTruth gt = session.ground_truth();
     const ActuatorCommand cmd = expert->drive(gt, dt);
     const sim::StepResult r = session.step(cmd);

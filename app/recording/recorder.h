@@ -39,6 +39,9 @@ struct RecordOptions {
   double label_horizon_s = 0.5;
   std::string track_file;   ///< for the dataset id and metadata
   std::function<void(const RecordProgress&)> on_progress;
+  /// Polled every physics step: true ends the recording there, as if the last lap had ended
+  /// (pending frames labelled and written, the open sequence closed; the dataset stays valid).
+  std::function<bool()> should_stop;
 
   [[nodiscard]] std::string validate() const;
 };
@@ -52,6 +55,7 @@ struct RecordSummary {
   std::map<std::string, int> stops_by_cause;
   double sim_time_s = 0.0;
   std::string id;
+  bool interrupted = false;  ///< should_stop ended it before the last lap
 };
 
 /// Records into out_dir (which must not hold a dataset yet).
