@@ -92,7 +92,7 @@ ModelCard card_from_doc(const data::JsonDoc& d) {
     const std::string at = std::string("/input/") + key;
     if (d.array(at, 3) != 3) d.fail(at, "expected 3 values (R, G, B)");
     for (int k = 0; k < 3; ++k) {
-      const double lo = key[0] == 'm' ? -1e3 : 1e-6;
+      const double lo = key[0] == 'm' ? -1e3 : 0.0;  // std > 0: InputSpec::validate(), on the float
       const auto v = static_cast<float>(d.number(at + "/" + std::to_string(k), lo, 1e3));
       (key[0] == 'm' ? c.input.mean : c.input.std)[static_cast<std::size_t>(k)] = v;
     }

@@ -50,7 +50,7 @@ void write_train_log(const std::string& model, const std::vector<EpochLog>& epoc
     out << e.epoch << ',' << e.phase << ',' << e.train_loss << ',' << e.train_mse << ',' << e.train_lp << ',' << e.val_mae << ','
         << e.val_accel_mae << ',' << e.lr << ',' << e.frames_per_s << ',' << e.seconds << '\n';
 
-  report::Figure fig(/*rows=*/2, /*cols=*/1, /*width_px=*/1000, /*height_px=*/800);
+  plot::Figure fig(/*rows=*/2, /*cols=*/1, /*width_px=*/1000, /*height_px=*/800);
   fig.title("training: " + model_stem(model));
   std::vector<double> steps, smooth;
   double ema = step_loss.empty() ? 0.0 : step_loss.front();
@@ -66,7 +66,7 @@ void write_train_log(const std::string& model, const std::vector<EpochLog>& epoc
     mae.push_back(e.val_mae);
   }
   fig.panel(1, 0).title("validation").xlabel("epoch (frame phase, then head rounds)").ylabel(speed ? "speed MAE [kph]" : "curvature MAE [1/m]")
-      .line(ep, mae, "val MAE", report::kOrange);
+      .line(ep, mae, "val MAE", plot::kOrange);
   fig.save(model_stem(model) + ".train.png");
 }
 

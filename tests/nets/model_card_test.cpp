@@ -107,7 +107,7 @@ TEST_F(ModelCardBounds, Nested100000DeepIsRefused) {
 
 TEST_F(ModelCardBounds, HugeTokensAreClipped) {
   nlohmann::json j = shipped();
-  j["arch"] = std::string(20u << 20, 'q');  // 20 MB
+  j["arch"] = std::string(2u << 20, 'q');  // 2 MB (a bigger card is refused by its size first)
   const std::string msg = refusal(put(j.dump()));
   EXPECT_LT(msg.size(), 500u);
   EXPECT_NE(msg.find("arch: "), std::string::npos) << msg.substr(0, 500);

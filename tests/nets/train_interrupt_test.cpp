@@ -20,11 +20,11 @@ namespace fs = std::filesystem;
 TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
   const fs::path root = fs::temp_directory_path() / "sp_train_interrupt";
   fs::remove_all(root);
-  const std::string data = (root / "data").string();
+  const std::string data_dir = (root / "data").string();
   {
     data::DatasetMeta meta;
     meta.id = "synthetic-lateral";
-    data::DatasetWriter w(data, meta);
+    data::DatasetWriter w(data_dir, meta);
     for (int s = 0; s < 4; ++s) {
       data::SequenceInfo info;
       info.lap = s + 1;
@@ -42,7 +42,7 @@ TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
     }
   }
   TrainConfig c;
-  c.data_dirs = {data};
+  c.data_dirs = {data_dir};
   c.arch = "lateral";
   c.out = (root / "lat").string();
   c.epochs = 4;
@@ -60,7 +60,7 @@ TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
   EXPECT_TRUE(fs::exists(c.out + ".last.pt"));
   const LoadedModel best = load_model(c.out);  // the best of the two epochs, a consistent pair
   EXPECT_EQ(best.card.net.arch, Arch::kLateral);
-  EXPECT_EQ(load_model(c.out + ".last").card.metrics.at("epoch"), 2);
+  EXPECT_EQ(load_model(c.out + ".last").card.metrics.at("epoch").get<int>(), 2);
   fs::remove_all(root);
 }
 

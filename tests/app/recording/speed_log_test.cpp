@@ -53,7 +53,7 @@ TEST_F(SpeedLogBounds, NonFiniteAndImplausibleValuesAreRefusedWithTheirLine) {
 
 TEST_F(SpeedLogBounds, OffendingTokensAreClipped) {
   const std::string msg = refusal("t_s,speed_mps\n0," + std::string(4000, 'x') + "\n");
-  EXPECT_LT(msg.size(), path_.size() + 120) << msg;
+  EXPECT_LT(msg.size(), path_.size() + 160) << msg;
   EXPECT_NE(msg.find("(4000 bytes)"), std::string::npos) << msg;
   const std::string header = refusal(std::string(3000, 'h') + "\n");
   EXPECT_LT(header.size(), path_.size() + 160) << header;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "nets/dataset/bounded_read.h"
 #include "nets/dataset/dataset.h"
