@@ -126,7 +126,13 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
                     "e2e " + std::to_string(round) + "/" + std::to_string(cfg.e2e_rounds));
     std::size_t burn_frames = 0;
+    long steps = per_round;  // done this round: fewer when interrupted (Ctrl-C)
     for (long step = 0; step < per_round; ++step) {
+      if (cfg.should_stop && cfg.should_stop()) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
+      }
       const double lr = lr_at(cfg.e2e_lr, cfg.schedule, global_step++, total_steps);
       set_lr(opt, lr);
       sn->train();
@@ -152,8 +158,9 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
       bar.update(static_cast<std::size_t>(step + 1), extra);
     }
     const double train_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    log.train_loss /= double(per_round), log.train_mse /= double(per_round), log.train_lp /= double(per_round);
-    log.frames_per_s = static_cast<double>(per_round) * counted_per_step / train_secs;  // counted frames
+    const double done = double(std::max(1L, steps));
+    log.train_loss /= done, log.train_mse /= done, log.train_lp /= done;
+    log.frames_per_s = static_cast<double>(steps) * counted_per_step / train_secs;  // counted frames
     const Validation v = validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s);
     log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -162,6 +169,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
                   log.train_loss, log.val_mae, log.val_accel_mae, log.frames_per_s, burn_frames);
     bar.finish(extra);
     run.report.epochs.push_back(log);
+    if (run.report.interrupted) break;  // after saving nothing new: the best so far stays
     card.metrics = {{"epoch", log.epoch}, {"e2e_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}, {"e2e_start_val_speed_mae_kph", start.mae},
                     {"train_frames_per_s", log.frames_per_s}};

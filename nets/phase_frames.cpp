@@ -37,7 +37,13 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
     log.phase = "frames";
     ProgressBar bar(run.progress, static_cast<std::size_t>(steps_per_epoch),
                     "frames " + std::to_string(epoch) + "/" + std::to_string(cfg.epochs));
+    long steps = steps_per_epoch;  // done this epoch: fewer when interrupted (Ctrl-C)
     for (long step = 0; step < steps_per_epoch; ++step) {
+      if (cfg.should_stop && cfg.should_stop()) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
+      }
       auto x = torch::empty({cfg.frame_batch, 1, 3, card.input.crop_h, card.input.crop_w});
       std::vector<float> labels(static_cast<std::size_t>(cfg.frame_batch));
       for (int64_t b = 0; b < cfg.frame_batch; ++b) {
@@ -66,8 +72,8 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
       bar.update(static_cast<std::size_t>(step + 1), extra);
     }
     const double train_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    log.train_loss /= double(steps_per_epoch), log.train_mse /= double(steps_per_epoch);
-    log.frames_per_s = static_cast<double>(steps_per_epoch * cfg.frame_batch) / train_secs;
+    log.train_loss /= double(std::max(1L, steps)), log.train_mse /= double(std::max(1L, steps));
+    log.frames_per_s = static_cast<double>(steps * cfg.frame_batch) / train_secs;
     const Validation v = validate_stream(net, card, set, run.cache, cfg.val_max_frames, run.dt_s);
     log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -90,7 +96,7 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
       run.progress << "early stop: no validation improvement for " << cfg.patience << " epochs\n";
     }
     write_train_log(out, run.report.epochs, run.step_loss, run.speed);
-    if (stop) break;
+    if (stop || run.report.interrupted) break;
   }
 }
 

@@ -97,7 +97,13 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
     ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
                     "head " + std::to_string(round) + "/" + std::to_string(cfg.head_rounds));
     sn->train();
+    long steps = per_round;  // done this round: fewer when interrupted (Ctrl-C)
     for (long step = 0; step < per_round; ++step) {
+      if (cfg.should_stop && cfg.should_stop()) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
+      }
       std::vector<torch::Tensor> xs, ys, ms;
       for (int b = 0; b < cfg.batch; ++b) {
         const Window w = sampler.draw(run.rng);
@@ -123,7 +129,8 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       std::snprintf(extra, sizeof extra, "loss %.5f", total);
       bar.update(static_cast<std::size_t>(step + 1), extra);
     }
-    log.train_loss /= double(per_round), log.train_mse /= double(per_round), log.train_lp /= double(per_round);
+    const double done = double(std::max(1L, steps));
+    log.train_loss /= done, log.train_mse /= done, log.train_lp /= done;
     // Streaming validation through the head (the features are the frozen per-frame part's).
     sn->eval();
     MaeAccumulator mae, acc;
@@ -145,6 +152,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
                   log.val_accel_mae);
     bar.finish(extra);
     run.report.epochs.push_back(log);
+    if (run.report.interrupted) break;  // after saving nothing new: the best so far stays
     card.metrics = {{"epoch", log.epoch}, {"head_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}};
     save_model(cfg.out + ".last", net, card);

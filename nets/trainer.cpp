@@ -209,6 +209,7 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
     vcard.parameter_count = vanilla.parameter_count();
     frames_model = cfg.out + ".frames";
     frame_phase(run, vanilla, vcard, frames_model, {0.0, weights.lambda_reg});
+    if (report.interrupted) return report;  // OUT.frames holds the per-frame part trained so far
   }
   LoadedModel init = load_model(frames_model);
   if (init.card.net.arch != Arch::kVanilla)
@@ -219,7 +220,7 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
   card.label_scale = init.card.label_scale;
   card.training["frames_model_metrics"] = init.card.metrics;
   head_phase(run, net, card, weights);
-  if (!e2e) return report;
+  if (!e2e || report.interrupted) return report;
   // End to end from the best head round (OUT holds it; the net holds the last round).
   LoadedModel best = load_model(cfg.out);
   copy_parameters(best.net, net, {}, "train: best head model");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/recording/recorder.h"
 
 namespace sp::app {
@@ -56,7 +57,12 @@ rec::RecordSummary record_one(const RecordArgs& a, const std::string& track_file
   std::printf("record: track %s, %d laps, seed %llu, styles %s, appearance %s, lateral aug %s -> %s\n",
               track.name().c_str(), a.laps, static_cast<unsigned long long>(seed), styles.c_str(),
               o.randomize_appearance ? "random" : "neutral", o.lateral_aug ? "on" : "off", out.c_str());
+  install_sigint_stop();
+  o.should_stop = [] { return stop_requested(); };
   const rec::RecordSummary s = rec::record_dataset(track, out, o);
+  if (s.interrupted)
+    std::printf("\ninterrupted (Ctrl-C) during lap %d: everything recorded so far is kept in %s (a valid dataset)\n",
+                s.laps + 1, out.c_str());
   std::printf("summary: id %s\n  %d/%d laps valid, %zu sequences, %zu frames (%zu lateral_aug), %.0f s simulated in %.1f s\n",
               s.id.c_str(), s.laps_valid, s.laps, s.sequences, s.frames, s.lateral_frames, s.sim_time_s, elapsed());
   for (const auto& [cause, n] : s.stops_by_cause) std::printf("  stops behind %s: %d\n", cause.c_str(), n);
@@ -103,7 +109,7 @@ void register_record(CLI::App& app) {
   style->excludes(mix);
   cmd->add_flag("--no-appearance-random", args->no_appearance_random, "Clear noon, no noise, no jitter");
   cmd->add_flag("--no-lateral-aug", args->no_lateral_aug, "Do not record lateral_aug frames");
-  cmd->add_option("--out", args->out, "Output dataset directory (must not hold a dataset)")->required();
+  cmd->add_option("--out", args->out, "Output dataset directory (new or empty)")->required();
   cmd->callback([args] { run_record(*args); });
 }
 
