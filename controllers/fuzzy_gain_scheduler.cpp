@@ -16,6 +16,9 @@ constexpr const char* kInputError = "speed_error_mps";
 constexpr const char* kInputRate = "error_rate_mps2";
 constexpr const char* kOutputs[] = {"kp_scale", "ki_scale", "kd_scale"};
 
+constexpr std::size_t kMaxFllBytes = 1u << 20;  // 1 MiB
+constexpr std::size_t kMaxFllLines = 20000;
+
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -41,17 +44,25 @@ std::unique_ptr<fl::Engine> import(const std::string& text) {
   return std::unique_ptr<fl::Engine>(fl::FllImporter().fromString(text));
 }
 
-/// FllImporter reports what is wrong but not where. Every FLL line is parsed on its own, so the
-/// first prefix of the file that fails to import ends at the offending line.
+/// FllImporter reports what is wrong but not where. Every FLL line is parsed on its own, so a
+/// prefix of the file fails to import exactly when it holds the offending line: the shortest
+/// failing prefix, found by bisection (log2(lines) imports, not one per line), ends at it.
 int locate_failing_line(const std::vector<std::string>& lines) {
-  for (std::size_t n = 1; n <= lines.size(); ++n) {
+  auto fails = [&](std::size_t n) {
     try {
       import(join(lines, n));
+      return false;
     } catch (const std::exception&) {
-      return static_cast<int>(n);
+      return true;
     }
+  };
+  if (lines.empty() || !fails(lines.size())) return 0;
+  std::size_t lo = 0, hi = lines.size();  // prefix lo imports (0: empty), prefix hi fails
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (fails(mid) ? hi : lo) = mid;
   }
-  return 0;
+  return static_cast<int>(hi);
 }
 
 /// 1-based line of the first line whose trimmed text starts with `prefix` at or after `from`.
@@ -109,17 +120,25 @@ void check_interface(const fl::Engine& engine, const std::vector<std::string>& l
 }  // namespace
 
 FuzzyGainScheduler FuzzyGainScheduler::load(const std::string& fll_path) {
-  std::ifstream in(fll_path);
+  std::ifstream in(fll_path, std::ios::binary);
   if (!in) throw LoadError(fll_path, 0, "cannot open rule base file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_string(text.str(), fll_path);
+  // Read at most one byte past the bound (a device such as /dev/zero never ends).
+  std::string text(kMaxFllBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return from_string(text, fll_path);
 }
 
 FuzzyGainScheduler FuzzyGainScheduler::from_string(const std::string& fll_text,
                                                    const std::string& source_name) {
   fl::fuzzylite::setLogging(false);
+  // Bounds before any parsing: a rule base is a few hundred lines.
+  if (fll_text.size() > kMaxFllBytes)
+    throw LoadError(source_name, 0, "file larger than " + std::to_string(kMaxFllBytes) + " bytes");
   const std::vector<std::string> lines = split_lines(fll_text);
+  if (lines.size() > kMaxFllLines)
+    throw LoadError(source_name, static_cast<int>(kMaxFllLines) + 1,
+                    "more than " + std::to_string(kMaxFllLines) + " lines");
   std::unique_ptr<fl::Engine> engine;
   try {
     engine = import(fll_text);

@@ -147,12 +147,15 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::
 }
 
 SpeedControllerSetup load_speed_setup(const std::string& yaml_path) {
-  std::ifstream in(yaml_path);
+  constexpr std::size_t kMaxBytes = 1u << 20;  // a controller config is a few hundred bytes
+  std::ifstream in(yaml_path, std::ios::binary);
   if (!in) throw LoadError(yaml_path, 0, "cannot open speed controller config");
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text(kMaxBytes + 1, '\0');  // at most one byte past the bound (/dev/zero never ends)
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes) throw LoadError(yaml_path, 0, "file larger than 1 MiB");
   const auto dir = std::filesystem::path(yaml_path).parent_path().string();
-  return parse_speed_setup(text.str(), yaml_path, dir);
+  return parse_speed_setup(text, yaml_path, dir);
 }
 
 SpeedController make_speed_controller(const std::string& yaml_path) {

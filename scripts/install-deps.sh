@@ -14,11 +14,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   gcovr
   xvfb xauth
+  python3-torch python3-onnx   # the PyTorch / ONNX bridge (scripts/torch_export), its parity test, bench/nets/compare.sh
 )
-
-# Optional, for the C++-vs-PyTorch side-by-side only (bench/nets/compare.sh), never needed to
-# build or test: SPEEDPILOT_BENCH_PYTORCH=1 scripts/install-deps.sh
-[ "${SPEEDPILOT_BENCH_PYTORCH:-0}" = "1" ] && PACKAGES+=(python3-torch)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

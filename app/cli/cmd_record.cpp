@@ -85,6 +85,7 @@ void run_record(const RecordArgs& a) {
     const rec::RecordSummary s =
         record_one(a, tracks[i], rec::track_seed(a.seed, i), rec::track_dataset_dir(a.out, i, name), styles);
     frames += s.frames, sequences += s.sequences, laps += s.laps, valid += s.laps_valid;
+    if (s.interrupted) break;  // Ctrl-C: the tracks after this one are not started
   }
   std::printf("total: %zu tracks, %d/%d laps valid, %zu sequences, %zu frames -> %s\n", tracks.size(), valid, laps,
               sequences, frames, a.out.c_str());

@@ -56,6 +56,12 @@
   </BehaviorTree>
 
   <TreeNodesModel>
+    <SubTree ID="ControlTick"/>
+    <SubTree ID="HealthChecks"/>
+    <SubTree ID="Networks">
+      <output_port name="net_curvature"/>
+      <output_port name="net_speed"/>
+    </SubTree>
     <Condition ID="BusHealthy"/>
     <Condition ID="CameraHealthy"/>
     <Condition ID="CameraFrameReady"/>
