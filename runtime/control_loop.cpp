@@ -63,8 +63,8 @@ const TickRecord& ControlLoop::tick() {
 void ControlLoop::sense() {
   sample_ = port_.sense();
   clock_.t_s = sample_.t_s;
-  sup::SupervisorInput& si = in_.supervisor;
-  in_.tick = ticks_;
+  sup::SupervisorInput& si = raw_.supervisor;
+  raw_.tick = ticks_;
   si.t_s = sample_.t_s;
   si.dt_s = sample_.dt_s;
   si.vehicle = sample_.vehicle;
@@ -77,7 +77,7 @@ void ControlLoop::sense() {
   si.zone_speed_cap_mps = m.zone_speed_cap_mps;
   si.path_curvature_1pm = m.path_curvature_1pm;
   si.path_curvature_distance_m = m.path_curvature_distance_m;
-  in_.map_follow_curvature_1pm = m.map_follow_curvature_1pm;
+  raw_.map_follow_curvature_1pm = m.map_follow_curvature_1pm;
   si.corridor = m.corridor;
   si.obstacles = sample_.obstacles;
   new_frame_ = sample_.frame.has_value();
@@ -88,31 +88,30 @@ void ControlLoop::sense() {
     si.frame.stamp_s = frame_.stamp_s;
     si.frame.content_hash = content_hash(frame_.image);
   }
-  if (hook_) hook_(si);
 }
 
 bool ControlLoop::bus_healthy() const {
-  const sup::BusHealth& b = in_.supervisor.bus;
+  const sup::BusHealth& b = raw_.supervisor.bus;
   const sup::BusWatchdogLimits& l = config_.supervisor.bus;
   return b.vehicle_msg_age_s < l.vehicle_msg_timeout_s && b.heartbeat_age_s < l.heartbeat_timeout_s;
 }
 
 bool ControlLoop::camera_healthy() const {
-  const sup::FrameMeta& f = in_.supervisor.frame;
-  return f.sequence > 0 && in_.supervisor.t_s - f.stamp_s <= config_.supervisor.camera.stale_age_s;
+  const sup::FrameMeta& f = raw_.supervisor.frame;
+  return f.sequence > 0 && raw_.supervisor.t_s - f.stamp_s <= config_.supervisor.camera.stale_age_s;
 }
 
 PolicyContext ControlLoop::policy_context() const {
   PolicyContext ctx;
   ctx.t_s = frame_.stamp_s;
   ctx.dt_s = policy_ran_ ? ctx.t_s - last_policy_t_s_ : config_.first_policy_dt_s;
-  ctx.vehicle = in_.supervisor.vehicle;
+  ctx.vehicle = raw_.supervisor.vehicle;
   return ctx;
 }
 
 double ControlLoop::run_speed_policy() {
   const PolicyContext ctx = policy_context();
-  sup::NetworkOutputs& n = in_.supervisor.nets;
+  sup::NetworkOutputs& n = raw_.supervisor.nets;
   n.target_speed_mps = policies_.speed->target_speed_mps(frame_.image, ctx);
   n.speed_stamp_s = ctx.t_s;
   return n.target_speed_mps;
@@ -120,7 +119,7 @@ double ControlLoop::run_speed_policy() {
 
 double ControlLoop::run_lateral_policy() {
   const PolicyContext ctx = policy_context();
-  sup::NetworkOutputs& n = in_.supervisor.nets;
+  sup::NetworkOutputs& n = raw_.supervisor.nets;
   n.curvature_1pm = policies_.lateral->curvature_1pm(frame_.image, ctx);
   n.curvature_stamp_s = ctx.t_s;
   last_policy_t_s_ = ctx.t_s;
@@ -128,7 +127,13 @@ double ControlLoop::run_lateral_policy() {
   return n.curvature_1pm;
 }
 
-sup::State ControlLoop::supervise() { return core_.supervise(in_).state; }
+sup::State ControlLoop::supervise() {
+  // What the supervisor reads this tick: the sensed inputs and the held policy outputs, edited
+  // by the fault-injection hook on a copy (an injected fault never leaks into the next tick).
+  in_ = raw_;
+  if (hook_) hook_(in_.supervisor);
+  return core_.supervise(in_).state;
+}
 
 bool ControlLoop::system_engaged() const { return core_.outputs().decision.engaged; }
 

@@ -18,7 +18,8 @@
 // not reach Actuate (a tree file error, not a runtime condition). Deterministic: time comes from
 // the port, randomness from the port's seeds. The constructor throws on a bad LoopConfig,
 // controller file or tree file (file and line in the message). The input hook (fault
-// injection) edits the supervisor's input after sensing, as a faulty sensor would deliver it.
+// injection) edits the supervisor's input of the tick (a copy, just before Supervise), as a
+// faulty sensor or network would deliver it.
 #pragma once
 
 #include <functional>
@@ -110,7 +111,8 @@ class ControlLoop {
   } clock_;
   bt::BehaviorTreeFactory factory_;
   bt::Tree tree_;
-  TickInputs in_;
+  TickInputs raw_;  ///< as sensed, with the held policy outputs (persists across ticks)
+  TickInputs in_;   ///< what the supervisor and controllers read this tick (raw_ + hook)
   VehicleSample sample_;
   CameraFrame frame_;
   Actuation actuation_;

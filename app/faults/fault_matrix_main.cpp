@@ -26,15 +26,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> lateral_tracks;
   int lateral_seeds = 3;
   cli.add_option("--lateral-track", lateral_tracks,
-                 "tracks of the lateral-fault matrix (default: --track and assets/tracks/heldout/gen-9001.yaml, "
-                 "gen-9002.yaml when present)")
+                 "tracks of the lateral-fault matrix (default: --track and assets/tracks/heldout/gen_9001.yaml, "
+                 "gen_9002.yaml when present)")
       ->check(CLI::ExistingFile);
   cli.add_option("--lateral-seeds", lateral_seeds, "seeds per lateral case and track (0: skip)")
       ->check(CLI::Range(0, 100));
   CLI11_PARSE(cli, argc, argv);
   if (lateral_tracks.empty()) {
     lateral_tracks.push_back(track_path);
-    for (const char* f : {"assets/tracks/heldout/gen-9001.yaml", "assets/tracks/heldout/gen-9002.yaml"})
+    for (const char* f : {"assets/tracks/heldout/gen_9001.yaml", "assets/tracks/heldout/gen_9002.yaml"})
       if (std::ifstream(f)) lateral_tracks.emplace_back(f);
   }
   try {

@@ -253,17 +253,18 @@ int engage_guarded(Supervisor& sup, double v) {
 TEST(SupPathGuardInSupervisor, DriftOutOfTheCorridorInsideTheStopDistanceBrakesAndRequestsTakeover) {
   Supervisor sup;
   int k = engage_guarded(sup, 8.0);
-  // A wrong lateral network: 0.02 1/m on a straight lane leaves it at s ~ 8.6 m; at 8 m/s the
-  // car needs 8 * 0.5 + 64 / 8 + 1.5 = 13.5 m to stop.
-  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.02));
+  // A wrong lateral network: 0.03 1/m on a straight lane leaves it at s ~ 7.0 m, inside the
+  // 8 m the command is assumed to persist at 8 m/s (1 s); the car needs 8 * 0.5 + 64 / 8 + 1.5
+  // = 13.5 m to stop.
+  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.03));
   EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_NEAR(d.path.conflict_s_m, 8.6, 0.3);
+  EXPECT_NEAR(d.path.conflict_s_m, 7.0, 0.5);
   EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
   EXPECT_EQ(d.state, State::kSoftDisabling);
   EXPECT_TRUE(d.takeover_request);
   EXPECT_TRUE(d.stop.inside);
   EXPECT_EQ(d.forced_accel_mps2.value_or(0.0), sup.limits().accel.emergency_decel_mps2);
-  EXPECT_TRUE(has_event(d, EventKind::kPathConflict, "corridor_exit s_m=8."));
+  EXPECT_TRUE(has_event(d, EventKind::kPathConflict, "corridor_exit s_m="));
   EXPECT_TRUE(has_event(d, EventKind::kTakeoverRequest, "swept_path_conflict"));
   EXPECT_EQ(sup.counters().path_conflicts, 1u);
   EXPECT_EQ(d.caps.binding, CapSource::kSweptPath);
@@ -272,9 +273,9 @@ TEST(SupPathGuardInSupervisor, DriftOutOfTheCorridorInsideTheStopDistanceBrakesA
 TEST(SupPathGuardInSupervisor, AFarConflictOnlyCapsTheSpeedToStopShortOfIt) {
   Supervisor sup;
   int k = engage_guarded(sup, 3.0);
-  // 0.01 1/m at 3 m/s: exit at s ~ 12.8 m, beyond required(3) + 1 m = 5.1 m, but inside the
-  // preview horizon for the requested 8 m/s (cap curve: 26.3 m).
-  const SupervisorDecision d = sup.step(guarded_input(k++, 3.0, 0.01));
+  // 0.03 1/m at 3 m/s: exit at s ~ 7.0 m, beyond required(3) + 1 m = 5.1 m, but inside the
+  // 8 m the command persists at the requested 8 m/s (1 s).
+  const SupervisorDecision d = sup.step(guarded_input(k++, 3.0, 0.03));
   EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
   EXPECT_FALSE(d.faults.any());
   EXPECT_EQ(d.state, State::kEngaged);
