@@ -78,6 +78,7 @@ void ControlLoop::sense() {
   si.path_curvature_1pm = m.path_curvature_1pm;
   si.path_curvature_distance_m = m.path_curvature_distance_m;
   raw_.map_follow_curvature_1pm = m.map_follow_curvature_1pm;
+  si.fallback_curvature_1pm = m.map_follow_curvature_1pm;
   si.corridor = m.corridor;
   si.obstacles = sample_.obstacles;
   new_frame_ = sample_.frame.has_value();

@@ -23,8 +23,8 @@ struct MapInputsConfig {
   double preview_min_m = 6.0;    ///< curvature preview ahead of the car, at least this
   double preview_time_s = 3.0;   ///< ... and this many seconds at the current speed
   double preview_step_m = 0.5;   ///< sampling of the preview
-  double follow_lookahead_min_m = 4.0;  ///< pure-pursuit lookahead of the map follower ...
-  double follow_lookahead_s = 0.8;      ///< ... or this many seconds ahead, if farther
+  double follow_lookahead_min_m = 6.0;  ///< pure-pursuit lookahead of the map follower ...
+  double follow_lookahead_s = 1.5;      ///< ... or this many seconds ahead, if farther
   double corridor_margin_m = 0.5;       ///< drivable half width = lane half width + this
   double corridor_behind_m = 2.0;       ///< the corridor starts this far behind the car
   /// Arc-length step of the corridor's centreline: the points lie <= 1 m apart even where the

@@ -175,7 +175,14 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   f |= pin.faults;
   const bool torque = !(std::abs(in.op.steer_torque_nm) <= limits_.takeover.steer_override_torque_nm);
   const double measured_k = in.vehicle.curvature_1pm;
-  const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : c.curvature_1pm;
+  const bool perception_fault =
+      f.test(Fault::kCameraStale) || f.test(Fault::kCameraFrozen) || f.test(Fault::kCameraRateLow) ||
+      f.test(Fault::kCameraStampInvalid) || f.test(Fault::kLateralNetNonFinite) ||
+      f.test(Fault::kLateralNetOutOfRange) || f.test(Fault::kLateralNetLate);
+  const double commanded_k = perception_fault && std::isfinite(in.fallback_curvature_1pm)
+                                 ? std::clamp(in.fallback_curvature_1pm, -c.curvature_limit_1pm, c.curvature_limit_1pm)
+                                 : c.curvature_1pm;
+  const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : commanded_k;
   const double scan_v = std::max(v, std::min(last_valid_target_mps_, limits_.speed.global_cap_mps));
   const double persistence_m =
       std::max(limits_.path.persistence_min_m, scan_v * limits_.path.lateral_persistence_s);

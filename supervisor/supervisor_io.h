@@ -60,6 +60,10 @@ struct SupervisorInput {
   double zone_speed_cap_mps = kNoZoneCap_mps;  ///< track-zone limit (+inf: none)
   double path_curvature_1pm = 0.0;             ///< the binding curve ahead (binding_curvature_ahead)
   double path_curvature_distance_m = 0.0;      ///< ... and how far ahead it is (0: under the car)
+  /// The curvature the lateral fallback steers by while a camera or lateral-network fault is
+  /// active (the runtime's map-path follower; NaN: none, the held network curvature is kept).
+  /// The swept-path guard predicts along it then, as the controllers will steer by it.
+  double fallback_curvature_1pm = std::numeric_limits<double>::quiet_NaN();
   OperatorInput op;
   BusHealth bus;
   /// Swept-path guard inputs (path_guard.h), vehicle frame of this tick. valid == false and

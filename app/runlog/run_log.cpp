@@ -102,6 +102,7 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     const json& bus = j.at("bus");
     s.bus = {to_num(bus.at(0)), to_num(bus.at(1)), bus.at(2).get<std::uint64_t>(), bus.at(3).get<std::uint64_t>()};
     t.inputs.map_follow_curvature_1pm = to_num(j.at("map_k"));
+    s.fallback_curvature_1pm = t.inputs.map_follow_curvature_1pm;  // the same value feeds both
     // Outputs as logged: the fields replay compares (see replay.h).
     sup::SupervisorDecision& d = t.outputs.decision;
     d.t_s = s.t_s;

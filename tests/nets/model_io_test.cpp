@@ -81,9 +81,11 @@ TEST_F(ModelIo, CorruptCardGivesFileAndLine) {
 }
 
 TEST_F(ModelIo, CorruptWeightsAreRefused) {
+  // A card written by save_model carries the digest of its weights: corrupt weights no longer
+  // match it, and the message names both files.
   const std::string model = save("speed", Arch::kLstm);
   std::ofstream(model + ".pt", std::ios::trunc) << "not a zip archive";
-  expect_error(model, "speed.pt", "corrupt");
+  expect_error(model, "speed.pt", "does not match");
 }
 
 TEST_F(ModelIo, CardWeightsArchMismatchIsRefused) {

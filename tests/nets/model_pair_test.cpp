@@ -84,7 +84,7 @@ TEST_F(ModelPair, WeightsReplacedWithoutTheirCardAreRefused) {
 
 TEST_F(ModelPair, CardsWithoutADigestStillLoad) {
   // The shipped models predate the digest.
-  const LoadedModel l = load_model("assets/models/lateralnet");
+  LoadedModel l = load_model("assets/models/lateralnet");
   EXPECT_TRUE(l.card.weights_digest.empty());
   EXPECT_EQ(l.card.parameter_count, l.net.parameter_count());
 }

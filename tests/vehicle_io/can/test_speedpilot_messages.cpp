@@ -21,7 +21,7 @@ class CanSpeedpilotMessages : public ::testing::Test {
 
 TEST_F(CanSpeedpilotMessages, DbcIsCleanAndEveryMessageHasCycleCounterAndChecksum) {
   EXPECT_TRUE(db.warnings.empty());
-  EXPECT_EQ(db.messages.size(), 8u);
+  EXPECT_EQ(db.messages.size(), 10u);  // + SP_VEHICLE_MOTION, SP_LOCALIZATION (the runtime's CAN port)
   for (const Message& m : db.messages) {
     EXPECT_TRUE(m.cycle_time_s.has_value()) << m.name;
     ASSERT_NE(m.find_signal("COUNTER"), nullptr) << m.name;
