@@ -80,6 +80,7 @@ std::string fixed(double v, int digits) {
 rt::SimRunOptions LateralFaultOptions::default_run() {
   rt::SimRunOptions o;
   o.car.op.engage_at_s = 1.0;  // then hands off
+  o.car.report_objects = true;  // the guard sees the cones the adversary steers into
   return o;
 }
 

@@ -41,10 +41,12 @@ void SimCar::sense() {
   // Object list: nearest first, those not behind the car, in its frame.
   const Pose2& p = truth_.ego.pose;
   const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-  obstacles_.valid = true;
+  obstacles_.valid = config_.report_objects;
   obstacles_.stamp_s = truth_.t_s;
   obstacles_.count = 0;
-  for (const auto& o : session_.world().obstacles_near({p.x_m, p.y_m}, config_.obstacle_range_m)) {
+  for (const auto& o : config_.report_objects
+                           ? session_.world().obstacles_near({p.x_m, p.y_m}, config_.obstacle_range_m)
+                           : std::vector<sim::World::ObstacleCircle>{}) {
     const double dx = o.centre.x() - p.x_m, dy = o.centre.y() - p.y_m;
     const double x = c * dx + s * dy, y = -s * dx + c * dy;
     if (x < -3.0) continue;

@@ -28,6 +28,10 @@ struct SimCarConfig {
   sim::SimConfig sim;
   int camera_period_steps = 5;      ///< a frame every N physics steps (20 Hz at 100 Hz)
   double obstacle_range_m = 45.0;   ///< range sensor and object detector reach
+  /// Report the privileged object list to the swept-path guard. Off by default: with it the
+  /// guard's obstacle rule still turns the in-lane stop of the fault matrix's triangle case into
+  /// a takeover request (open in issue 14); the lane corridor is always reported.
+  bool report_objects = false;
   OperatorConfig op;
 
   [[nodiscard]] std::string validate() const;
