@@ -9,14 +9,6 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
 }  // namespace
 
-bool perception_fault(const sup::FaultSet& f) {
-  using sup::Fault;
-  for (Fault x : {Fault::kCameraStale, Fault::kCameraFrozen, Fault::kCameraRateLow, Fault::kCameraStampInvalid,
-                  Fault::kLateralNetNonFinite, Fault::kLateralNetOutOfRange, Fault::kLateralNetLate})
-    if (f.test(x)) return true;
-  return false;
-}
-
 ControlCore::ControlCore(const sup::SupervisorLimits& limits, ctl::SpeedController speed,
                          const ctl::CurvatureLimits& curvature)
     : supervisor_(limits), speed_(std::move(speed)), curvature_limits_(curvature) {}
@@ -65,9 +57,8 @@ void ControlCore::control_lateral(const TickInputs& in) {
     release_lateral(v);
     return;
   }
-  const bool fallback = perception_fault(d.faults) && std::isfinite(in.map_follow_curvature_1pm);
-  const double request = fallback ? in.map_follow_curvature_1pm : d.target_curvature_1pm;
-  out_.curvature = ctl::limit_curvature(curvature_limits_, curvature_state_, request,
+  // The supervisor chose the source (network or the map-path fallback, sup::LateralSource).
+  out_.curvature = ctl::limit_curvature(curvature_limits_, curvature_state_, d.target_curvature_1pm,
                                         finite_or_zero(v.speed_mps), in.supervisor.dt_s);
   out_.proposed.curvature_1pm = out_.curvature.curvature_1pm;
 }

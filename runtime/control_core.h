@@ -8,10 +8,10 @@
 //   control_speed(in)    while the decision controls longitudinally: SpeedController on the
 //                        decided target (emergency request = decision.forced_accel).
 //   control_lateral(in)  while the decision controls laterally: limit_curvature on the decided
-//                        curvature, or on the map-path follower's while a perception fault is
-//                        active (camera or lateral network: holding one curvature through the
-//                        takeover countdown drives an arc off the lane); the held network
-//                        curvature when no map follower is available.
+//                        curvature. The supervisor picks its source (sup::LateralSource):
+//                        LateralNet, or the map-path follower's (in.supervisor.
+//                        fallback_curvature_1pm) during a perception fault and after the
+//                        network steered into a swept-path conflict.
 //   release(in)          the operator drives: the controllers are reset to the measured state
 //                        (accel, curvature; 0 where not finite) so they resume bumplessly.
 //                        control_* call it per axis when their axis is inactive.
@@ -27,9 +27,6 @@
 #include "supervisor/supervisor.h"
 
 namespace sp::rt {
-
-/// A fault of the camera or the lateral network: the lateral fallback's trigger.
-[[nodiscard]] bool perception_fault(const sup::FaultSet& faults);
 
 class ControlCore {
  public:

@@ -77,7 +77,6 @@ void ControlLoop::sense() {
   si.zone_speed_cap_mps = m.zone_speed_cap_mps;
   si.path_curvature_1pm = m.path_curvature_1pm;
   si.path_curvature_distance_m = m.path_curvature_distance_m;
-  raw_.map_follow_curvature_1pm = m.map_follow_curvature_1pm;
   si.fallback_curvature_1pm = m.map_follow_curvature_1pm;
   si.corridor = m.corridor;
   si.obstacles = sample_.obstacles;

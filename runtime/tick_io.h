@@ -17,10 +17,8 @@ namespace sp::rt {
 
 struct TickInputs {
   std::uint64_t tick = 0;          ///< control tick index
-  sup::SupervisorInput supervisor; ///< vehicle, nets + stamps, frame meta, obstacle, op, bus, map
-  /// Lateral fallback: the curvature a map-path follower asks for at the localised pose (NaN:
-  /// no map or no localisation; the held network curvature is used then).
-  double map_follow_curvature_1pm = std::numeric_limits<double>::quiet_NaN();
+  sup::SupervisorInput supervisor; ///< vehicle, nets + stamps, frame meta, obstacle, op, bus, map,
+                                   ///< lateral fallback (fallback_curvature_1pm)
 };
 
 struct TickOutputs {

@@ -19,6 +19,7 @@ std::string_view event_kind_name(EventKind k) {
     case EventKind::kCommandReplaced: return "command_replaced";
     case EventKind::kPathConflict: return "path_conflict";
     case EventKind::kStandstillTimeout: return "standstill_timeout";
+    case EventKind::kLateralSourceChanged: return "lateral_source_changed";
   }
   return "unknown";
 }

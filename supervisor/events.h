@@ -28,7 +28,8 @@ enum class EventKind : std::uint8_t {
   kCommandReplaced,      ///< gate() replaced a non-finite proposed command
   kPathConflict,         ///< swept-path guard: detail "<obstacle|corridor_exit> s_m=.. curvature_1pm=.."
   kStandstillTimeout,    ///< liveness: stood engaged longer than the bound; detail: seconds
-  kLast = kStandstillTimeout,
+  kLateralSourceChanged, ///< detail: "network->fallback (<reason>)" or back
+  kLast = kLateralSourceChanged,
 };
 
 [[nodiscard]] std::string_view event_kind_name(EventKind k);

@@ -44,6 +44,8 @@ enum class Fault : std::uint8_t {
   kSweptPathConflict,      ///< the predicted footprint touches an obstacle or leaves the corridor
                            ///< within the stopping horizon (+ request margin)
   kStandstillTimeout,      ///< standing engaged longer than liveness.standstill_timeout_s
+  kLaneTrackingError,      ///< the system steers and the car's filtered offset from the lane
+                           ///< centre exceeds tracking.max_offset_m
   kCount
 };
 
@@ -83,6 +85,7 @@ inline constexpr std::array<FaultInfo, kFaultCount> kFaultTable = {{
     {Fault::kCorridorInputInvalid, "corridor_input_invalid", Severity::kSoft},
     {Fault::kSweptPathConflict, "swept_path_conflict", Severity::kSoft},
     {Fault::kStandstillTimeout, "standstill_timeout", Severity::kSoft},
+    {Fault::kLaneTrackingError, "lane_tracking_error", Severity::kSoft},
 }};
 
 

@@ -167,6 +167,13 @@ std::string LivenessLimits::validate() const {
   });
 }
 
+std::string LaneTrackingLimits::validate() const {
+  return first_failure({
+      {positive(max_offset_m), "max_offset_m: must be > 0"},
+      {positive(time_constant_s), "time_constant_s: must be > 0"},
+  });
+}
+
 std::string SupervisorLimits::validate() const {
   const std::pair<const char*, std::string> parts[] = {
       {"speed.", speed.validate()},       {"accel.", accel.validate()},
@@ -174,7 +181,7 @@ std::string SupervisorLimits::validate() const {
       {"takeover.", takeover.validate()}, {"camera.", camera.validate()},
       {"network.", network.validate()},   {"bus.", bus.validate()},
       {"agreement.", agreement.validate()}, {"path.", path.validate()},
-      {"liveness.", liveness.validate()},
+      {"liveness.", liveness.validate()},  {"tracking.", tracking.validate()},
   };
   for (const auto& [prefix, problem] : parts) {
     if (!problem.empty()) return prefix + problem;

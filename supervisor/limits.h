@@ -197,6 +197,20 @@ struct LivenessLimits {
 };
 
 /// Everything the supervisor is configured with.
+/// Lane tracking: a lateral policy that steers the car persistently off the lane centre (a
+/// biased network drives a steady offset that the swept-path guard never sees leave the
+/// corridor) is a fault. The offset of the reference point from the corridor's centreline is
+/// low-pass filtered (first order, time_constant_s) while the system steers; |filtered| above
+/// max_offset_m raises lane_tracking_error (soft: takeover request, the lateral fallback
+/// steers). The filter passes the short excursions of a correct policy (a chicane's lane
+/// shift, a curve entry: under a second) and holds a steady offset.
+struct LaneTrackingLimits {
+  double max_offset_m = 0.4;
+  double time_constant_s = 1.0;
+
+  [[nodiscard]] std::string validate() const;
+};
+
 struct SupervisorLimits {
   SpeedLimits speed;
   AccelLimits accel;
@@ -209,6 +223,7 @@ struct SupervisorLimits {
   SpeedAgreementLimits agreement;
   PathGuardLimits path;
   LivenessLimits liveness;
+  LaneTrackingLimits tracking;
 
   /// First problem of any member, prefixed with its struct name; "" when all are usable.
   [[nodiscard]] std::string validate() const;

@@ -97,6 +97,8 @@ class CorridorTrack {
     }
   }
 
+  [[nodiscard]] int hint() const { return hint_; }
+
   /// Moves the hint forward while the next segment is at least as near to the reference point.
   void advance(double px, double py) {
     while (hint_ + 1 < segs_ && dist(hint_ + 1, px, py).d_m <= dist(hint_, px, py).d_m) ++hint_;
@@ -164,6 +166,18 @@ const char* path_conflict_name(PathConflictKind k) {
     case PathConflictKind::kCorridorExit: return "corridor_exit";
   }
   return "unknown";
+}
+
+double corridor_offset_m(const LaneCorridor& c) {
+  if (c.count < 2 || c.count > kMaxCorridorPoints) return std::numeric_limits<double>::quiet_NaN();
+  CorridorTrack track(c);
+  track.seed(0.0, 0.0);
+  const int i = track.hint();
+  const Point2& a = c.centreline[static_cast<std::size_t>(i)];
+  const Point2& b = c.centreline[static_cast<std::size_t>(i + 1)];
+  const double cross = (b.x_m - a.x_m) * (0.0 - a.y_m) - (b.y_m - a.y_m) * (0.0 - a.x_m);
+  const double d = track.dist(i, 0.0, 0.0).d_m;
+  return cross >= 0.0 ? d : -d;
 }
 
 SweptPath predict_swept_path(double curvature_1pm, double horizon_m,

@@ -107,4 +107,9 @@ struct SweptPath {
                                            const LaneCorridor* corridor,
                                            const PathGuardLimits& limits);
 
+/// Signed offset of the vehicle frame's origin from the corridor's centreline (left positive):
+/// the distance to the nearest segment, signed by the side of that segment it lies on. NaN for
+/// a corridor with fewer than 2 points. Pure geometry; the caller checks usability.
+[[nodiscard]] double corridor_offset_m(const LaneCorridor& corridor);
+
 }  // namespace sp::sup

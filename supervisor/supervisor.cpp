@@ -19,7 +19,10 @@ struct Supervisor::Checks {
   SpeedCaps caps;
   SweptPath path;
   double curvature_limit_1pm = 0.0;
-  double curvature_1pm = 0.0;  ///< held network curvature after the clamp
+  double curvature_1pm = 0.0;  ///< the decision's curvature (from lateral_source), clamped
+  LateralSource lateral_source = LateralSource::kNetwork;
+  const char* lateral_reason = "";  ///< why the source is the fallback
+  double tracking_offset_m = 0.0;   ///< filtered offset from the lane centre (LaneTrackingLimits)
   bool over_cap = false;
   bool closing_in = false;  ///< the stop cap binds and the speed is within approach_band of it
   bool no_entry = false;  ///< some no-entry condition holds (see no_entry_reasons)
@@ -72,6 +75,14 @@ Supervisor::Supervisor(const SupervisorLimits& limits)
   }
 }
 
+const char* lateral_source_name(LateralSource s) {
+  switch (s) {
+    case LateralSource::kNetwork: return "network";
+    case LateralSource::kFallback: return "fallback";
+  }
+  return "unknown";
+}
+
 void Supervisor::emit(SupervisorDecision& d, EventKind kind, std::string detail) {
   d.events.push_back(Event{d.t_s, kind, std::move(detail)});
 }
@@ -113,7 +124,15 @@ SupervisorDecision Supervisor::step(const SupervisorInput& in) {
   }
   last_faults_ = c.faults;
 
+  if (c.lateral_source != last_lateral_source_) {
+    emit(d, EventKind::kLateralSourceChanged,
+         std::string(lateral_source_name(last_lateral_source_)) + "->" + lateral_source_name(c.lateral_source) +
+             (c.lateral_source == LateralSource::kFallback ? std::string(" (") + c.lateral_reason + ")" : ""));
+    last_lateral_source_ = c.lateral_source;
+  }
+
   update_state(in, c, d);
+  if (state_ == State::kDisengaged) steering_distrusted_ = false;  // the operator has the wheel
   fill_commands(in, c, ramp_dt_s, d);
   last_engage_button_ = in.op.engage;
   return d;
@@ -179,10 +198,17 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
       f.test(Fault::kCameraStale) || f.test(Fault::kCameraFrozen) || f.test(Fault::kCameraRateLow) ||
       f.test(Fault::kCameraStampInvalid) || f.test(Fault::kLateralNetNonFinite) ||
       f.test(Fault::kLateralNetOutOfRange) || f.test(Fault::kLateralNetLate);
-  const double commanded_k = perception_fault && std::isfinite(in.fallback_curvature_1pm)
-                                 ? std::clamp(in.fallback_curvature_1pm, -c.curvature_limit_1pm, c.curvature_limit_1pm)
-                                 : c.curvature_1pm;
-  const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : commanded_k;
+  // The lateral source (see LateralSource): the fallback while perception is at fault or
+  // once the network has steered into a conflict; the guard predicts along what will steer.
+  const bool have_fallback = std::isfinite(in.fallback_curvature_1pm);
+  const double fallback_k =
+      have_fallback ? std::clamp(in.fallback_curvature_1pm, -c.curvature_limit_1pm, c.curvature_limit_1pm) : 0.0;
+  if (have_fallback && (perception_fault || steering_distrusted_)) {
+    c.lateral_source = LateralSource::kFallback;
+    c.lateral_reason = steering_distrusted_ ? "network_distrusted" : "perception_fault";
+    c.curvature_1pm = fallback_k;
+  }
+  const double predict_k = torque ? (std::isfinite(measured_k) ? measured_k : 0.0) : c.curvature_1pm;
   const double scan_v = std::max(v, std::min(last_valid_target_mps_, limits_.speed.global_cap_mps));
   const double persistence_m =
       std::max(limits_.path.persistence_min_m, scan_v * limits_.path.lateral_persistence_s);
@@ -203,6 +229,31 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   f.set(Fault::kSweptPathConflict,
         steering_conflict &&
             c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
+
+  // Lane tracking (LaneTrackingLimits): the filtered offset from the lane centre while the
+  // system steers; it restarts from 0 whenever the system does not steer or has no corridor.
+  const bool system_steers = is_active(state_) && !torque;
+  const double offset_m = pin.corridor_usable ? corridor_offset_m(in.corridor) : std::nan("");
+  if (system_steers && std::isfinite(offset_m)) {
+    const double alpha = dt_s / (limits_.tracking.time_constant_s + dt_s);
+    tracking_offset_m_ += alpha * (offset_m - tracking_offset_m_);
+  } else {
+    tracking_offset_m_ = 0.0;
+  }
+  c.tracking_offset_m = tracking_offset_m_;
+  f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > limits_.tracking.max_offset_m);
+
+  // The network's own command steers into a conflict or off the lane centre: the fallback
+  // steers from this tick on (the network keeps the wheel only when there is no fallback: the
+  // caps then stop the car).
+  const bool conflict = f.test(Fault::kSweptPathConflict);
+  if ((conflict || f.test(Fault::kLaneTrackingError)) && !torque &&
+      c.lateral_source == LateralSource::kNetwork && have_fallback) {
+    steering_distrusted_ = true;
+    c.lateral_source = LateralSource::kFallback;
+    c.lateral_reason = conflict ? "steering_conflict" : "lane_tracking_error";
+    c.curvature_1pm = fallback_k;
+  }
   c.stop = check_stop_distance(v, std::min(obstacle_m, c.path.conflict_s_m), limits_.stop);
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
                               in.path_curvature_distance_m,
@@ -301,6 +352,8 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
   d.target_speed_mps = std::min(last_valid_target_mps_, c.caps.effective_mps);
   d.curvature_limit_1pm = c.curvature_limit_1pm;
   d.target_curvature_1pm = c.curvature_1pm;
+  d.lateral_source = c.lateral_source;
+  d.tracking_offset_m = c.tracking_offset_m;
 
   const AccelLimits& a = limits_.accel;
   switch (state_) {

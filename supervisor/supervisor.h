@@ -68,6 +68,9 @@ class Supervisor {
   double hold_distance_m_ = 0.0;   ///< obstacle distance when the hold began
   double last_valid_target_mps_ = 0.0;
   double last_valid_curvature_1pm_ = 0.0;
+  double tracking_offset_m_ = 0.0;     ///< lane tracking filter (LaneTrackingLimits)
+  bool steering_distrusted_ = false;  ///< a steering conflict latched the fallback until disengaged
+  LateralSource last_lateral_source_ = LateralSource::kNetwork;
 
   // Written by gate(), read by the next step().
   bool controller_nonfinite_ = false;

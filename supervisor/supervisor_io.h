@@ -20,6 +20,7 @@
 // final actuator command always goes through Supervisor::gate().
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -60,9 +61,9 @@ struct SupervisorInput {
   double zone_speed_cap_mps = kNoZoneCap_mps;  ///< track-zone limit (+inf: none)
   double path_curvature_1pm = 0.0;             ///< the binding curve ahead (binding_curvature_ahead)
   double path_curvature_distance_m = 0.0;      ///< ... and how far ahead it is (0: under the car)
-  /// The curvature the lateral fallback steers by while a camera or lateral-network fault is
-  /// active (the runtime's map-path follower; NaN: none, the held network curvature is kept).
-  /// The swept-path guard predicts along it then, as the controllers will steer by it.
+  /// The curvature the lateral fallback steers by (the runtime's map-path follower at the
+  /// localised pose; NaN: none, the held network curvature is kept). See LateralSource: the
+  /// decision's curvature and the swept-path guard's prediction follow it when it is in use.
   double fallback_curvature_1pm = std::numeric_limits<double>::quiet_NaN();
   OperatorInput op;
   BusHealth bus;
@@ -71,6 +72,19 @@ struct SupervisorInput {
   PerceivedObstacles obstacles;
   LaneCorridor corridor;
 };
+
+/// What the decision's curvature comes from.
+///   kNetwork   LateralNet's output (held at its last valid value, clamped)
+///   kFallback  the lateral fallback (SupervisorInput::fallback_curvature_1pm, clamped): while a
+///              camera or LateralNet fault is active, and from a steering conflict of the
+///              swept-path guard on (the network steered the footprint out of the corridor or
+///              into an obstacle, or lane_tracking_error) until the system disengages: a
+///              network that steered wrong once
+///              is not handed the wheel back during the takeover request or the stop.
+/// Without a fallback (NaN) the source stays kNetwork and the guard's caps stop the car.
+enum class LateralSource : std::uint8_t { kNetwork, kFallback };
+
+[[nodiscard]] const char* lateral_source_name(LateralSource s);
 
 struct AccelInterval {
   double min_mps2 = 0.0;
@@ -86,7 +100,9 @@ struct SupervisorDecision {
   bool lateral_active = false;       ///< gate() forwards a curvature
   bool takeover_request = false;     ///< audible/visual request (SoftDisabling, MinimalRiskStop)
   double target_speed_mps = 0.0;     ///< network target held if invalid, then capped; finite
-  double target_curvature_1pm = 0.0; ///< network curvature held if invalid, clamped; finite
+  double target_curvature_1pm = 0.0; ///< from lateral_source (network held if invalid), clamped; finite
+  LateralSource lateral_source = LateralSource::kNetwork;
+  double tracking_offset_m = 0.0;    ///< filtered offset from the lane centre (LaneTrackingLimits)
   SpeedCaps caps;
   StopDistanceCheck stop;            ///< against min(obstacle_distance_m, path.conflict_s_m)
   SweptPath path;                    ///< the swept-path guard's prediction this tick

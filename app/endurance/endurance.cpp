@@ -70,7 +70,7 @@ EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& o
   std::uint64_t ticks = 0, engaged_ticks = 0;
   std::vector<bool> stale;  // per watched message, over CAN
   if (run.can() != nullptr) res.can = CanLinkFigures{};
-  double standing_s = 0.0, lap_standing_max_s = 0.0;
+  double standing_s = 0.0, lap_standing_max_s = 0.0, lap_tracking_max_m = 0.0;
   run.loop().set_observer([&](const rt::TickRecord& r) {
     const auto& d = r.outputs->decision;
     const VehicleState& v = r.inputs->supervisor.vehicle;
@@ -83,6 +83,7 @@ EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& o
     if (d.active) ++engaged_ticks;
     standing_s = (d.engaged && v.speed_mps < 0.1) ? standing_s + r.inputs->supervisor.dt_s : 0.0;
     lap_standing_max_s = std::max(lap_standing_max_s, standing_s);
+    lap_tracking_max_m = std::max(lap_tracking_max_m, std::abs(d.tracking_offset_m));
     if (r.inputs->tick % decimate == 0)
       res.run.trajectory.push_back({r.inputs->supervisor.t_s, v.pose.x_m, v.pose.y_m, v.speed_mps});
     if (res.can && r.inputs->supervisor.t_s >= 1.0) {  // after the link has come up
@@ -124,6 +125,9 @@ EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& o
     m.standing_engaged_s = lap_standing_max_s;
     res.max_standing_engaged_s = std::max(res.max_standing_engaged_s, lap_standing_max_s);
     lap_standing_max_s = 0.0;
+    m.max_tracking_offset_m = lap_tracking_max_m;
+    res.max_tracking_offset_m = std::max(res.max_tracking_offset_m, lap_tracking_max_m);
+    lap_tracking_max_m = 0.0;
     t_sum += m.record.time_s();
     e_sum += expert_time;
     res.run.laps.push_back(m.record);
@@ -156,7 +160,7 @@ int EnduranceResult::takeover_requests() const {
 
 std::string endurance_table(const EnduranceResult& r) {
   std::string out =
-      " lap   time_s  expert_s  valid  interv  ebrake  tor  takeov  stand_s  speed_err_kph  max_jerk  events\n";
+      " lap   time_s  expert_s  valid  interv  ebrake  tor  takeov  stand_s  offset_m  speed_err_kph  max_jerk  events\n";
   char buf[256];
   for (const LapMetrics& m : r.laps) {
     std::string ev;
@@ -164,9 +168,9 @@ std::string endurance_table(const EnduranceResult& r) {
       if (!ev.empty()) ev += ',';
       ev += sim::to_string(e.kind);
     }
-    std::snprintf(buf, sizeof buf, "%4d  %7.2f  %8.2f  %5s  %6d  %6d  %3d  %6d  %7.1f  %13.2f  %8.2f  %s\n",
+    std::snprintf(buf, sizeof buf, "%4d  %7.2f  %8.2f  %5s  %6d  %6d  %3d  %6d  %7.1f  %8.2f  %13.2f  %8.2f  %s\n",
                   m.record.index, m.record.time_s(), m.expert_time_s, m.record.valid() ? "yes" : "NO",
-                  m.interventions, m.emergency_brakes, m.takeover_requests, m.takeovers, m.standing_engaged_s,
+                  m.interventions, m.emergency_brakes, m.takeover_requests, m.takeovers, m.standing_engaged_s, m.max_tracking_offset_m,
                   m.speed_error_mps * 3.6, m.max_jerk_mps3, ev.empty() ? "-" : ev.c_str());
     out += buf;
   }
@@ -187,6 +191,7 @@ std::string endurance_json(const EnduranceResult& r, const sim::Track& track, st
   j["lap_time_ratio_vs_expert"] = r.lap_time_ratio;
   j["engaged_fraction"] = r.engaged_fraction;
   j["max_standing_engaged_s"] = r.max_standing_engaged_s;
+  j["max_tracking_offset_m"] = r.max_tracking_offset_m;
   j["takeover_requests"] = r.takeover_requests();
   if (r.can) {
     j["can"] = {{"frames", r.can->frames},
@@ -205,6 +210,7 @@ std::string endurance_json(const EnduranceResult& r, const sim::Track& track, st
                     {"takeover_requests", m.takeover_requests},
                     {"takeovers", m.takeovers},
                     {"standing_engaged_s", m.standing_engaged_s},
+                    {"max_tracking_offset_m", m.max_tracking_offset_m},
                     {"speed_error_mps", std::isfinite(m.speed_error_mps) ? nlohmann::json(m.speed_error_mps) : nlohmann::json()},
                     {"max_jerk_mps3", m.max_jerk_mps3}});
   }

@@ -43,6 +43,7 @@ struct LapMetrics {
   int takeover_requests = 0;
   int takeovers = 0;
   double standing_engaged_s = 0.0;  ///< longest time at rest while the system was engaged
+  double max_tracking_offset_m = 0.0;  ///< largest |filtered offset from the lane centre| (supervisor's lane tracking)
   std::vector<double> speed_by_s_mps;   ///< 1 m bins (NaN: not visited)
   std::vector<double> expert_by_s_mps;
 };
@@ -64,6 +65,7 @@ struct EnduranceResult {
   double lap_time_ratio = 0.0;  ///< sum of lap times / sum of the expert's
   double engaged_fraction = 0.0;  ///< share of the run's ticks the system controlled an axis
   double max_standing_engaged_s = 0.0;
+  double max_tracking_offset_m = 0.0;
   std::optional<CanLinkFigures> can;  ///< over CAN only
   std::string policy;
   [[nodiscard]] int takeover_requests() const;

@@ -2,6 +2,9 @@
 // writes docs/fault_matrix.md.
 //   speedpilot_fault_matrix [--track FILE] [--seeds N] [--policy oracle|net|both]
 //                           [--lateral-track FILE]... [--lateral-seeds N] [--out FILE]
+//                           [--lateral-case NAME] [--trace FILE]
+// --seeds 0 skips the fault matrix (lateral cases only); --trace writes the per-tick CSV of
+// every lateral run (a "# track, case, seed" line before each), to see why one failed.
 // Exit status 1 when any run failed (the table is written anyway, failures marked).
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -19,7 +22,7 @@ int main(int argc, char** argv) {
   int seeds = 5;
   std::string policy = "both";
   cli.add_option("--track", track_path, "track file")->check(CLI::ExistingFile);
-  cli.add_option("--seeds", seeds, "seeds per case")->check(CLI::Range(1, 100));
+  cli.add_option("--seeds", seeds, "seeds per case (0: skip the fault matrix)")->check(CLI::Range(0, 100));
   cli.add_option("--out", out_path, "markdown file to write ('-' for stdout)");
   cli.add_option("--policy", policy, "perception: oracle, net (shipped models) or both")
       ->check(CLI::IsMember({"oracle", "net", "both"}));
@@ -31,6 +34,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   cli.add_option("--lateral-seeds", lateral_seeds, "seeds per lateral case and track (0: skip)")
       ->check(CLI::Range(0, 100));
+  std::string lateral_case, trace_path;
+  cli.add_option("--lateral-case", lateral_case, "run only this lateral case (its name in the table, e.g. \"random walk\")");
+  cli.add_option("--trace", trace_path, "per-tick CSV of every lateral run");
   CLI11_PARSE(cli, argc, argv);
   if (lateral_tracks.empty()) {
     lateral_tracks.push_back(track_path);
@@ -42,8 +48,13 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     sp::app::write_fault_matrix_header(md, seeds);
     int failed = 0;
+    std::ofstream trace;
+    if (!trace_path.empty()) {
+      trace.open(trace_path);
+      if (!trace) throw std::runtime_error("cannot write " + trace_path);
+    }
     for (const char* p : {"oracle", "net"}) {
-      if (policy != "both" && policy != p) continue;
+      if (seeds == 0 || (policy != "both" && policy != p)) continue;
       sp::app::FaultRunOptions options;
       options.run.policy = p;
       std::cerr << "fault matrix: " << p << " perception, " << seeds << " seeds per case\n";
@@ -58,6 +69,7 @@ int main(int argc, char** argv) {
       sp::app::LateralFaultOptions options;
       options.run.policy = p;
       if (std::string(p) == "net") options.run.speed_net = true;
+      if (trace.is_open()) options.trace = &trace;
       std::vector<sp::app::LateralFaultResult> results;
       std::string names;
       for (const std::string& f : lateral_tracks) {
@@ -65,6 +77,8 @@ int main(int argc, char** argv) {
         names += (names.empty() ? "" : ", ") + std::string("`") + f + "`";
         for (const auto& spec : sp::app::kLateralFaults)
           for (int seed = 1; seed <= lateral_seeds; ++seed) {
+            if (!lateral_case.empty() && lateral_case != spec.name) continue;
+            if (trace.is_open()) trace << "# " << f << ", " << spec.name << ", seed " << seed << "\n";
             std::cerr << "lateral fault matrix: " << p << ", " << f << ", " << spec.name << ", seed " << seed << "\n";
             results.push_back(sp::app::run_lateral_fault(t, spec.id, static_cast<std::uint64_t>(seed), options));
             failed += results.back().passed ? 0 : 1;

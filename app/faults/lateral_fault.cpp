@@ -102,9 +102,13 @@ LateralFaultResult run_lateral_fault(const sim::Track& track, LateralFaultId id,
 
   LateralFaultResult r;
   r.id = id;
+  r.track = track.name();
   r.seed = seed;
   r.corridor_half_width_m = 0.5 * track.lane_width_m() + ro.loop.map.corridor_margin_m;
   double end_s = options.latest_injection_s + 60.0;
+  if (options.trace)
+    *options.trace << "t_s,arc_m,lateral_m,heading_err_rad,speed_mps,state,curvature_1pm,lateral_source,tracking_offset_m,conflict,conflict_s_m,"
+                      "horizon_m,corridor_end_m,checked_corridor_obstacles,cap_mps,cap_binding,faults\n";
   double still_since = -1.0;
   while (run.session().clock().now_s() < end_s) {
     const double t = run.session().clock().now_s();
@@ -125,11 +129,21 @@ LateralFaultResult run_lateral_fault(const sim::Track& track, LateralFaultId id,
         r.off_track |= e.kind == sim::LapEvent::Kind::OffTrack && e.t_s >= r.t_inject_s;
     const sup::SupervisorDecision& d = run.loop().outputs().decision;
     for (const sup::Event& e : d.events) r.takeover_requested |= e.kind == sup::EventKind::kTakeoverRequest;
+    r.fallback_steered |= d.lateral_source == sup::LateralSource::kFallback;
     const sim::GroundTruth g = run.session().ground_truth();
     const double psi = std::abs(g.heading_error_rad);
     const double corner = 0.5 * vp.length_m * std::sin(std::min(psi, 1.5)) + 0.5 * vp.width_m * std::cos(std::min(psi, 1.5));
     r.max_excursion_m = std::max(r.max_excursion_m, std::abs(g.lateral_m) + corner);
     const double v = run.session().world().ego().speed_mps;
+    if (options.trace) {
+      *options.trace << fixed(t, 2) << ',' << fixed(g.ego_s_m, 2) << ',' << fixed(g.lateral_m, 3) << ','
+                     << fixed(g.heading_error_rad, 3) << ',' << fixed(v, 2) << ',' << sup::state_name(d.state) << ','
+                     << fixed(d.target_curvature_1pm, 4) << "," << sup::lateral_source_name(d.lateral_source) << "," << fixed(d.tracking_offset_m, 3) << ',' << sup::path_conflict_name(d.path.conflict) << ','
+                     << fixed(d.path.conflict_s_m, 2) << ',' << fixed(d.path.horizon_m, 2) << ','
+                     << fixed(d.path.corridor_end_m, 2) << ',' << d.path.corridor_checked << d.path.obstacles_checked
+                     << ',' << fixed(d.caps.effective_mps, 2) << ',' << sup::cap_source_name(d.caps.binding) << ','
+                     << d.faults.names() << '\n';
+    }
     if (v < 0.1) {
       if (still_since < 0.0) still_since = t;
       if (t - still_since >= options.stop_hold_s) {
@@ -166,12 +180,13 @@ void write_lateral_fault_section(std::ostream& out, const std::string& title,
          "drives engaged at >= 5 m/s; the operator is hands-off. A run passes with 0 collisions, no off-track, a "
          "takeover request, a standstill reached, and no footprint corner farther from the lane centre than the "
          "supervisor's corridor half width (lane / 2 + 0.5 m). *Excursion*: |lateral offset| + the footprint's "
-         "half extent across the lane at its heading error.\n\n"
+         "half extent across the lane at its heading error. *Fallback steered*: the supervisor took the wheel from "
+         "the faulty network and gave it to the map-path fallback (docs/supervisor.md, \"Lateral source\").\n\n"
       << "| lateral fault | injection | runs | passed | collisions | off track | takeover requested | "
-         "stopped | stop after: max | max excursion (corridor half width) |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n";
+         "fallback steered | stopped | stop after: max | max excursion (corridor half width) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LateralFaultSpec& spec : kLateralFaults) {
-    int n = 0, passed = 0, collisions = 0, off = 0, requested = 0, stopped = 0;
+    int n = 0, passed = 0, collisions = 0, off = 0, requested = 0, fallback = 0, stopped = 0;
     double stop_max = 0.0, excursion = 0.0, half = 0.0;
     for (const LateralFaultResult& r : results) {
       if (r.id != spec.id) continue;
@@ -180,6 +195,7 @@ void write_lateral_fault_section(std::ostream& out, const std::string& title,
       collisions += r.collisions;
       off += r.off_track;
       requested += r.takeover_requested;
+      fallback += r.fallback_steered;
       stopped += r.stopped;
       stop_max = std::max(stop_max, r.stop_after_s);
       excursion = std::max(excursion, r.max_excursion_m);
@@ -187,7 +203,8 @@ void write_lateral_fault_section(std::ostream& out, const std::string& title,
     }
     if (n == 0) continue;
     out << "| " << spec.name << " | " << spec.injection << " | " << n << " | " << passed << "/" << n << " | "
-        << collisions << " | " << off << " | " << requested << "/" << n << " | " << stopped << "/" << n << " | "
+        << collisions << " | " << off << " | " << requested << "/" << n << " | " << fallback << "/" << n << " | "
+        << stopped << "/" << n << " | "
         << fixed(stop_max, 1) << " s | " << fixed(excursion, 2) << " m (" << fixed(half, 2) << " m) |\n";
   }
   out << "\nFailures:";
@@ -195,7 +212,7 @@ void write_lateral_fault_section(std::ostream& out, const std::string& title,
   for (const LateralFaultResult& r : results) {
     if (r.passed) continue;
     any = true;
-    out << "\n- " << spec_of(r.id).name << ", seed " << r.seed << ": " << r.failure;
+    out << "\n- " << r.track << ", " << spec_of(r.id).name << ", seed " << r.seed << ": " << r.failure;
   }
   out << (any ? "\n\n" : " none.\n\n");
 }

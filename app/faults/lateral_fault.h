@@ -49,10 +49,14 @@ struct LateralFaultOptions {
   double min_speed_mps = 5.0;
   double observe_s = 40.0;  ///< after the injection, at most
   double stop_hold_s = 1.0; ///< standstill this long ends the run
+  /// When set, one CSV row per tick from the injection on (t, pose in the lane, speed, state,
+  /// the guard's prediction and the binding cap): to see why a case failed.
+  std::ostream* trace = nullptr;
 };
 
 struct LateralFaultResult {
   LateralFaultId id = LateralFaultId::kBias;
+  std::string track;  ///< the track's name
   std::uint64_t seed = 0;
   bool injected = false;
   double t_inject_s = 0.0;
@@ -60,6 +64,7 @@ struct LateralFaultResult {
   int collisions = 0;             ///< after the injection
   bool off_track = false;         ///< an OffTrack lap event after the injection
   bool takeover_requested = false;
+  bool fallback_steered = false;  ///< the supervisor handed the wheel to the lateral fallback
   bool stopped = false;           ///< standstill reached (held stop_hold_s)
   double stop_after_s = 0.0;      ///< from the injection
   double max_excursion_m = 0.0;   ///< largest footprint-corner distance from the lane centre

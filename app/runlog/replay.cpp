@@ -46,6 +46,8 @@ ReplayReport replay(const RunLog& log, const rt::LoopConfig& config, std::size_t
     c.text("state", std::string(sup::state_name(want.decision.state)), std::string(sup::state_name(got.decision.state)));
     c.num("target_speed_mps", want.decision.target_speed_mps, got.decision.target_speed_mps);
     c.num("target_curvature_1pm", want.decision.target_curvature_1pm, got.decision.target_curvature_1pm);
+    c.text("lateral_source", sup::lateral_source_name(want.decision.lateral_source),
+           sup::lateral_source_name(got.decision.lateral_source));
     c.num("cap_mps", want.decision.caps.effective_mps, got.decision.caps.effective_mps);
     c.num("accel_min_mps2", want.decision.accel.min_mps2, got.decision.accel.min_mps2);
     c.num("accel_max_mps2", want.decision.accel.max_mps2, got.decision.accel.max_mps2);

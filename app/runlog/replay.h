@@ -1,7 +1,7 @@
 // Replay: re-run the supervisor and the controllers (rt::ControlCore, the same code the tree
 // calls) on a run log's inputs and compare with the logged outputs, tick by tick.
 //
-// Compared per tick: supervisor state, decided target speed and curvature, effective cap,
+// Compared per tick: supervisor state, decided target speed and curvature, lateral source, effective cap,
 // accel interval, forced acceleration, event kinds and details, the controllers' proposal, the
 // gated command and the enabled axes. Doubles must agree exactly (the log is round-trip exact):
 // any difference is a behaviour change.

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -53,9 +54,28 @@ std::string tick_to_line(const rt::TickInputs& in, const rt::TickOutputs& out) {
   j["op"] = {s.op.engage, s.op.cancel, s.op.brake_pressed, s.op.gas_pressed, num(s.op.steer_torque_nm)};
   j["bus"] = {num(s.bus.vehicle_msg_age_s), num(s.bus.heartbeat_age_s), s.bus.counter_errors_total,
               s.bus.checksum_errors_total};
-  j["map_k"] = num(in.map_follow_curvature_1pm);
+  j["map_k"] = num(in.supervisor.fallback_curvature_1pm);
+  {
+    const sup::LaneCorridor& c = s.corridor;
+    json pts = json::array();
+    for (int i = 0; i < std::clamp(c.count, 0, sup::kMaxCorridorPoints); ++i) {
+      pts.push_back(num(c.centreline[static_cast<std::size_t>(i)].x_m));
+      pts.push_back(num(c.centreline[static_cast<std::size_t>(i)].y_m));
+    }
+    j["corr"] = {c.valid, num(c.stamp_s), num(c.half_width_m), c.count, pts};
+    const sup::PerceivedObstacles& o = s.obstacles;
+    json items = json::array();
+    for (int i = 0; i < std::clamp(o.count, 0, sup::kMaxObstacles); ++i) {
+      const sup::ObstacleReport& r = o.items[static_cast<std::size_t>(i)];
+      items.push_back(num(r.x_m));
+      items.push_back(num(r.y_m));
+      items.push_back(num(r.radius_m));
+    }
+    j["objs"] = {o.valid, num(o.stamp_s), o.count, items};
+  }
   j["state"] = std::string(sup::state_name(d.state));
   j["target"] = {num(d.target_speed_mps), num(d.target_curvature_1pm)};
+  j["lat_src"] = sup::lateral_source_name(d.lateral_source);
   j["cap"] = {num(d.caps.effective_mps), std::string(sup::cap_source_name(d.caps.binding))};
   j["accel_iv"] = {num(d.accel.min_mps2), num(d.accel.max_mps2)};
   j["forced"] = d.forced_accel_mps2 ? num(*d.forced_accel_mps2) : json();
@@ -101,8 +121,30 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     s.op = {op.at(0).get<bool>(), op.at(1).get<bool>(), op.at(2).get<bool>(), op.at(3).get<bool>(), to_num(op.at(4))};
     const json& bus = j.at("bus");
     s.bus = {to_num(bus.at(0)), to_num(bus.at(1)), bus.at(2).get<std::uint64_t>(), bus.at(3).get<std::uint64_t>()};
-    t.inputs.map_follow_curvature_1pm = to_num(j.at("map_k"));
-    s.fallback_curvature_1pm = t.inputs.map_follow_curvature_1pm;  // the same value feeds both
+    s.fallback_curvature_1pm = to_num(j.at("map_k"));
+    {
+      const json& c = j.at("corr");
+      s.corridor.valid = c.at(0).get<bool>();
+      s.corridor.stamp_s = to_num(c.at(1));
+      s.corridor.half_width_m = to_num(c.at(2));
+      s.corridor.count = c.at(3).get<int>();
+      const json& pts = c.at(4);
+      if (pts.size() % 2 != 0 || pts.size() / 2 > static_cast<std::size_t>(sup::kMaxCorridorPoints))
+        throw std::runtime_error("corr: " + std::to_string(pts.size()) + " coordinates (pairs, at most " +
+                                 std::to_string(sup::kMaxCorridorPoints) + " points)");
+      for (std::size_t i = 0; i < pts.size() / 2; ++i)
+        s.corridor.centreline[i] = {to_num(pts.at(2 * i)), to_num(pts.at(2 * i + 1))};
+      const json& o = j.at("objs");
+      s.obstacles.valid = o.at(0).get<bool>();
+      s.obstacles.stamp_s = to_num(o.at(1));
+      s.obstacles.count = o.at(2).get<int>();
+      const json& items = o.at(3);
+      if (items.size() % 3 != 0 || items.size() / 3 > static_cast<std::size_t>(sup::kMaxObstacles))
+        throw std::runtime_error("objs: " + std::to_string(items.size()) + " numbers (triples, at most " +
+                                 std::to_string(sup::kMaxObstacles) + " obstacles)");
+      for (std::size_t i = 0; i < items.size() / 3; ++i)
+        s.obstacles.items[i] = {to_num(items.at(3 * i)), to_num(items.at(3 * i + 1)), to_num(items.at(3 * i + 2))};
+    }
     // Outputs as logged: the fields replay compares (see replay.h).
     sup::SupervisorDecision& d = t.outputs.decision;
     d.t_s = s.t_s;
@@ -117,6 +159,10 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
     if (!known) throw std::runtime_error("unknown state '" + state + "'");
     d.target_speed_mps = to_num(j.at("target").at(0));
     d.target_curvature_1pm = to_num(j.at("target").at(1));
+    const std::string src = j.at("lat_src").get<std::string>();
+    if (src == sup::lateral_source_name(sup::LateralSource::kFallback)) d.lateral_source = sup::LateralSource::kFallback;
+    else if (src != sup::lateral_source_name(sup::LateralSource::kNetwork))
+      throw std::runtime_error("unknown lateral source '" + src + "'");
     d.caps.effective_mps = to_num(j.at("cap").at(0));
     d.accel = {to_num(j.at("accel_iv").at(0)), to_num(j.at("accel_iv").at(1))};
     if (!j.at("forced").is_null()) d.forced_accel_mps2 = to_num(j.at("forced"));

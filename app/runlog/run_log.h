@@ -15,8 +15,11 @@
 
 namespace sp::runlog {
 
-/// Version 2: the one runtime's tick (map-follow curvature in, enabled axes out).
-inline constexpr int kRunLogVersion = 2;
+/// Version 3: the one runtime's tick (map-follow curvature in, enabled axes out) with the
+/// swept-path guard's inputs (corridor, perceived obstacles) and the lateral source, so that a
+/// tick the guard or the lane-tracking check acted on replays too. The corridor makes a tick
+/// line ~3 kB (64 points at round-trip precision).
+inline constexpr int kRunLogVersion = 3;
 
 struct RunLogHeader {
   int version = kRunLogVersion;

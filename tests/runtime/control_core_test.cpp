@@ -65,7 +65,7 @@ TEST(ControlCore, EngagedBothAxesAreEnabledAndTheNetworkCurvatureIsFollowed) {
   ControlCore core = make_core();
   double t = engage(core);
   TickInputs in = healthy(t, 41, false);
-  in.map_follow_curvature_1pm = -0.05;  // a map follower exists but no perception fault
+  in.supervisor.fallback_curvature_1pm = -0.05;  // a map follower exists but no perception fault
   const TickOutputs& out = core.step(in);
   EXPECT_TRUE(out.accel_enabled);
   EXPECT_TRUE(out.steer_enabled);
@@ -79,11 +79,12 @@ TEST(ControlCore, DuringAPerceptionFaultTheLateralAxisFollowsTheMapPath) {
   for (int i = 0; i < 100; ++i, t += 0.01) {
     TickInputs in = healthy(t, 41, false);  // the frame sequence stops: a stalled camera
     in.supervisor.frame.stamp_s = 1.95;
-    in.map_follow_curvature_1pm = -0.05;
+    in.supervisor.fallback_curvature_1pm = -0.05;
     const TickOutputs& out = core.step(in);
     last = out.proposed.curvature_1pm;
   }
-  EXPECT_TRUE(perception_fault(core.outputs().decision.faults));
+  EXPECT_TRUE(core.outputs().decision.faults.test(sup::Fault::kCameraStale));
+  EXPECT_EQ(core.outputs().decision.lateral_source, sup::LateralSource::kFallback);
   EXPECT_TRUE(core.outputs().steer_enabled);  // soft disable: the system still steers ...
   EXPECT_LT(last, 0.0);                       // ... along the map, not the held +0.01
 }
@@ -95,9 +96,10 @@ TEST(ControlCore, WithoutAMapFollowerTheHeldCurvatureIsUsed) {
   for (int i = 0; i < 100; ++i, t += 0.01) {
     TickInputs in = healthy(t, 41, false);
     in.supervisor.frame.stamp_s = 1.95;
-    last = core.step(in).proposed.curvature_1pm;  // map_follow is NaN: no map
+    last = core.step(in).proposed.curvature_1pm;  // fallback is NaN: no map
   }
-  EXPECT_TRUE(perception_fault(core.outputs().decision.faults));
+  EXPECT_TRUE(core.outputs().decision.faults.test(sup::Fault::kCameraStale));
+  EXPECT_EQ(core.outputs().decision.lateral_source, sup::LateralSource::kNetwork);
   EXPECT_GT(last, 0.0);
 }
 

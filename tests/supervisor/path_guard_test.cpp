@@ -376,5 +376,121 @@ TEST(SupPathGuardInSupervisor, OverriddenWheelPredictsAlongTheMeasuredCurvature)
   EXPECT_DOUBLE_EQ(d.path.curvature_1pm, -0.05);
 }
 
+// --- lateral source and lane tracking ----------------------------------------------------------
+
+TEST(SupPathGuard, CorridorOffsetIsSignedLeftPositive) {
+  EXPECT_NEAR(corridor_offset_m(straight_corridor(2.0, -3.0, 64, /*y_m=*/-0.7)), 0.7, 1e-12);
+  EXPECT_NEAR(corridor_offset_m(straight_corridor(2.0, -3.0, 64, /*y_m=*/0.4)), -0.4, 1e-12);
+  // On the hairpin's arc the car at the origin is on the circle, inside the polyline's 0.9 m
+  // chord by at most its sagitta r (1 - cos(0.9 / 2r)) = 12.7 mm: to the right of it.
+  const double sagitta = 8.0 * (1.0 - std::cos(0.9 / 16.0));
+  EXPECT_LT(corridor_offset_m(arc_corridor(8.0, 2.0)), 0.0);
+  EXPECT_GT(corridor_offset_m(arc_corridor(8.0, 2.0)), -sagitta);
+  LaneCorridor one = straight_corridor(2.0, -3.0, 1);
+  EXPECT_TRUE(std::isnan(corridor_offset_m(one)));
+}
+
+TEST(SupPathGuardInSupervisor, ANetworkThatSteeredIntoAConflictLosesTheWheelToTheFallbackUntilDisengaged) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  SupervisorInput in = guarded_input(k++, 8.0, 0.03);  // steers out of the lane (exit at ~7 m)
+  in.fallback_curvature_1pm = -0.002;                // the map-path follower holds the lane
+  SupervisorDecision d = sup.step(in);
+  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
+  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
+  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, -0.002);
+  EXPECT_TRUE(has_event(d, EventKind::kLateralSourceChanged, "network->fallback (steering_conflict)"));
+  // Along the fallback there is no conflict, yet the network does not get the wheel back.
+  for (int i = 0; i < 50; ++i) {
+    in = guarded_input(k++, 8.0, 0.03);
+    in.fallback_curvature_1pm = 0.0;
+    d = sup.step(in);
+    EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
+    EXPECT_EQ(d.path.conflict, PathConflictKind::kNone);
+    EXPECT_DOUBLE_EQ(d.path.curvature_1pm, 0.0) << "the guard predicts along what steers";
+  }
+  EXPECT_EQ(d.state, State::kSoftDisabling);
+  EXPECT_TRUE(d.takeover_request);
+  // The operator brakes: disengaged, and a fresh engage trusts the network again.
+  in = guarded_input(k++, 8.0, 0.0);
+  in.op.brake_pressed = true;
+  d = sup.step(in);
+  EXPECT_EQ(d.state, State::kDisengaged);
+  for (int i = 0; i < 5; ++i) sup.step(guarded_input(k++, 8.0, 0.0));
+  in = guarded_input(k++, 8.0, 0.001);
+  in.fallback_curvature_1pm = 0.0;
+  in.op.engage = true;
+  d = sup.step(in);
+  EXPECT_EQ(d.state, State::kEngaged);
+  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
+  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, 0.001);
+}
+
+TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuardBrakes) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.03));  // fallback NaN: no map
+  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
+  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
+  EXPECT_TRUE(d.stop.inside);
+}
+
+/// Engaged on a straight lane whose centre is `offset_m` to the car's right (the car sits
+/// offset_m left of it) for `ticks` ticks; returns the last decision.
+SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks) {
+  SupervisorDecision d;
+  for (int i = 0; i < ticks; ++i) {
+    SupervisorInput in = guarded_input(k++, 8.0, 0.0);
+    in.corridor = straight_corridor(2.0, -3.0, 64, -offset_m, in.t_s);
+    in.fallback_curvature_1pm = -0.004;
+    d = sup.step(in);
+  }
+  return d;
+}
+
+TEST(SupLaneTracking, ASteadyOffsetBeyondTheToleranceIsAFaultAndTheFallbackSteers) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  // 0.6 m left of the centre: the first-order filter (tau 1 s) passes 0.4 m after
+  // tau * ln(0.6 / 0.2) = 1.10 s.
+  SupervisorDecision d = drive_offset(sup, k, 0.6, 105);
+  EXPECT_FALSE(d.faults.test(Fault::kLaneTrackingError));
+  EXPECT_NEAR(d.tracking_offset_m, 0.6 * (1.0 - std::exp(-1.05)), 0.01);
+  d = drive_offset(sup, k, 0.6, 10);
+  EXPECT_TRUE(d.faults.test(Fault::kLaneTrackingError));
+  EXPECT_EQ(d.state, State::kSoftDisabling);
+  EXPECT_TRUE(d.takeover_request);
+  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
+  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, -0.004);
+}
+
+TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  SupervisorDecision d = drive_offset(sup, k, 0.35, 1000);  // 10 s at 0.35 m
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_NEAR(d.tracking_offset_m, 0.35, 1e-3);
+  Supervisor sup2;
+  k = engage_guarded(sup2, 8.0);
+  d = drive_offset(sup2, k, 1.0, 40);  // a chicane's lane shift: 1 m for 0.4 s ...
+  EXPECT_FALSE(d.faults.any());
+  d = drive_offset(sup2, k, 0.0, 300);  // ... then centred again
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
+}
+
+TEST(SupLaneTracking, TheFilterRestartsWhileTheOperatorSteers) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  for (int i = 0; i < 500; ++i) {  // 5 s at 1 m while the driver holds the wheel
+    SupervisorInput in = guarded_input(k++, 8.0, 0.0);
+    in.corridor = straight_corridor(2.0, -3.0, 64, -1.0, in.t_s);
+    in.op.steer_torque_nm = 3.0;
+    const SupervisorDecision d = sup.step(in);
+    ASSERT_FALSE(d.faults.test(Fault::kLaneTrackingError));
+    ASSERT_EQ(d.tracking_offset_m, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace sp::sup

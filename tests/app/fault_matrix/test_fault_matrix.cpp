@@ -129,11 +129,10 @@ namespace {
 
 class LateralFaultMatrix : public ::testing::TestWithParam<LateralFaultId> {};
 
-// A wrong steering network on the replica: the swept-path and corridor guard must stop the car
-// before its footprint leaves the corridor, with a takeover request and without touching anything.
-// Not yet passing (issue 14 stays open): the guard does not yet stop every wrong steering case
-// on the replica. DISABLED_ until it does; the harness and its table generator are in place.
-TEST_P(LateralFaultMatrix, DISABLED_StopsBeforeLeavingTheCorridorWithATakeoverRequest) {
+// A wrong steering network on the replica: the swept-path guard and the lane-tracking check must
+// stop the car before its footprint leaves the corridor, with a takeover request, the wheel
+// handed to the lateral fallback, and without touching anything.
+TEST_P(LateralFaultMatrix, StopsBeforeLeavingTheCorridorWithATakeoverRequest) {
   LateralFaultOptions o;
   o.run.camera = "chase";  // the oracle's base policy needs no pixels
   for (std::uint64_t seed : {1, 2}) {
@@ -144,6 +143,7 @@ TEST_P(LateralFaultMatrix, DISABLED_StopsBeforeLeavingTheCorridorWithATakeoverRe
     EXPECT_EQ(r.collisions, 0);
     EXPECT_FALSE(r.off_track);
     EXPECT_TRUE(r.takeover_requested);
+    EXPECT_TRUE(r.fallback_steered);
     EXPECT_TRUE(r.stopped);
     EXPECT_LE(r.max_excursion_m, r.corridor_half_width_m);
   }

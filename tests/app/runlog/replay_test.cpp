@@ -40,6 +40,48 @@ TEST(Replay, AClosedLoopRunReplaysIdentically) {
   EXPECT_EQ(r.differing_ticks, 0u) << (r.first.empty() ? "" : r.first[0].field);
 }
 
+/// A lateral network biased by +0.03 1/m from t = 8 s: the lane-tracking check hands the wheel
+/// to the fallback, then the takeover request and the minimal-risk stop follow.
+class BiasedLateral final : public rt::LateralPolicy {
+ public:
+  explicit BiasedLateral(std::unique_ptr<rt::LateralPolicy> base) : base_(std::move(base)) {}
+  double curvature_1pm(const cv::Mat& frame, const rt::PolicyContext& ctx) override {
+    return base_->curvature_1pm(frame, ctx) + (ctx.t_s >= 8.0 ? 0.03 : 0.0);
+  }
+  void reset() override { base_->reset(); }
+  [[nodiscard]] const char* name() const override { return "biased"; }
+
+ private:
+  std::unique_ptr<rt::LateralPolicy> base_;
+};
+
+TEST(Replay, ARunWhereTheGuardTookTheWheelReplaysIdentically) {
+  const std::string path = ::testing::TempDir() + "/replay_test_guard.jsonl";
+  const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
+  rt::SimRunOptions opt;
+  opt.camera = "chase";
+  opt.car.op.engage_at_s = 1.0;
+  opt.car.report_objects = true;
+  opt.wrap_lateral = [](std::unique_ptr<rt::LateralPolicy> base, const sim::SimSession&) {
+    return std::unique_ptr<rt::LateralPolicy>(std::make_unique<BiasedLateral>(std::move(base)));
+  };
+  {
+    rt::SimRun stack(track, opt);
+    RunLogWriter writer(path);
+    stack.loop().set_observer([&](const rt::TickRecord& r) { writer.write(r); });
+    while (stack.session().clock().now_s() < 30.0) stack.tick();
+  }
+  const RunLog log = read_run_log(path);
+  bool handed_over = false;
+  for (const LoggedTick& t : log.ticks)
+    for (const sup::Event& e : t.outputs.decision.events)
+      handed_over |= e.kind == sup::EventKind::kLateralSourceChanged && e.detail.find("->fallback") != std::string::npos;
+  ASSERT_TRUE(handed_over) << "the biased network must have lost the wheel (else this tests nothing)";
+  EXPECT_TRUE(log.ticks.back().inputs.supervisor.corridor.valid);
+  const ReplayReport r = replay(log, rt::LoopConfig{});
+  EXPECT_EQ(r.differing_ticks, 0u) << (r.first.empty() ? "" : r.first[0].field + " at tick " + std::to_string(r.first[0].tick));
+}
+
 TEST(Replay, APerturbedOutputIsReportedWithItsTickAndField) {
   const std::string path = record_log();
   std::ifstream in(path);
