@@ -13,10 +13,13 @@ target_link_libraries(speedpilot_runtime
   PRIVATE speedpilot_warnings)
 target_include_directories(speedpilot_runtime SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 add_library(sp::runtime ALIAS speedpilot_runtime)
-# The network policies, when nets/ is built (torch stays behind nets/predictor.h).
+# The network policies, when nets/ is built (torch stays behind nets/predictor.h): a library of
+# their own, so that what links sp::runtime alone (the speedpilot front end's `tree` tools) does
+# not load LibTorch.
 if(TARGET speedpilot_nets)
-  target_sources(speedpilot_runtime PRIVATE net_policy.cpp)
-  target_link_libraries(speedpilot_runtime PRIVATE sp::nets)
+  add_library(speedpilot_runtime_nets net_policy.cpp)
+  target_link_libraries(speedpilot_runtime_nets PUBLIC sp::runtime PRIVATE sp::nets speedpilot_warnings)
+  add_library(sp::runtime_nets ALIAS speedpilot_runtime_nets)
 endif()
 
 add_library(speedpilot_runtime_sim
@@ -35,4 +38,5 @@ target_link_libraries(speedpilot_runtime_sim PUBLIC sp::runtime sp::track_sim PR
 add_library(sp::runtime_sim ALIAS speedpilot_runtime_sim)
 if(TARGET speedpilot_nets)
   target_compile_definitions(speedpilot_runtime_sim PRIVATE SPEEDPILOT_RUNTIME_HAS_NETS=1)
+  target_link_libraries(speedpilot_runtime_sim PUBLIC sp::runtime_nets)
 endif()

@@ -1,6 +1,5 @@
 // `speedpilot track check|generate|reverse|map`: load a track file and print what it describes
 // (or the error), write procedural tracks, write a track driven the other way, draw a track's map.
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +8,6 @@
 
 #include "app/cli/commands.h"
 #include "common/units.h"
-#include "track_sim/map_renderer.h"
 #include "track_sim/track.h"
 #include "track_sim/track_generator.h"
 #include "track_sim/track_loader.h"
@@ -101,25 +99,6 @@ void register_track(CLI::App& app) {
     std::printf("%s: %s reversed, lap %.1f m\n", rev->out.c_str(), rev->in.c_str(), built.length_m());
   });
 
-  struct MapArgs {
-    std::string in;
-    std::string out;
-    double px_per_m = 5.0;
-  };
-  auto map = std::make_shared<MapArgs>();
-  CLI::App* draw = track->add_subcommand("map", "Draw a track's top-down map (PNG)");
-  draw->add_option("FILE", map->in, "Track YAML file")->required();
-  draw->add_option("--out", map->out, "Output PNG")->required();
-  draw->add_option("--px-per-m", map->px_per_m, "Scale")->check(CLI::Range(0.5, 40.0))->capture_default_str();
-  draw->callback([map] {
-    const sim::Track t = sim::Track::load(map->in);
-    sim::MapStyle style;
-    style.px_per_m = map->px_per_m;
-    const sim::MapRenderer renderer(t, style);
-    const std::string title = t.name() + "  lap " + std::to_string(static_cast<int>(std::lround(t.length_m()))) + " m";
-    if (!cv::imwrite(map->out, renderer.render({}, title))) throw std::runtime_error("cannot write map " + map->out);
-    std::printf("map: %s\n", map->out.c_str());
-  });
 }
 
 }  // namespace sp::app

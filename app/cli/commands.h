@@ -8,7 +8,8 @@
 namespace sp::app {
 
 void register_sim(CLI::App& app);
-void register_track(CLI::App& app);
+void register_track(CLI::App& app);      // check, generate, reverse
+void register_track_map(CLI::App& app);  // track map (after register_track; speedpilot-core only)
 void register_can(CLI::App& app);
 void register_record(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING
 void register_import(CLI::App& app);   // needs SPEEDPILOT_HAS_RECORDING

@@ -35,7 +35,10 @@ cv::Mat to_bgr(const cv::Mat& in, int width, int height) {
 
 VideoFileSource::VideoFileSource(VideoFileConfig config) : config_(std::move(config)) {
   config_.validate();
-  if (!capture_.open(config_.path, cv::CAP_ANY) || !capture_.isOpened()) {
+  // FFmpeg only: CAP_ANY also probes the camera backends (gphoto2 / aravis enumerate USB
+  // devices, and leak doing so) and the image-sequence reader, so the same file could open
+  // differently from one machine to the next.
+  if (!capture_.open(config_.path, cv::CAP_FFMPEG) || !capture_.isOpened()) {
     throw std::runtime_error("video file " + config_.path +
                              ": cannot open (missing, or no decoder for it)");
   }

@@ -1,0 +1,86 @@
+// The speedpilot front end and speedpilot-core: the same commands, the file tools in-process,
+// the stack's commands handed over with their arguments and exit status.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "app/cli/stack_commands.h"
+
+namespace {
+
+struct Output {
+  int status = -1;
+  std::string out;
+};
+
+Output run(const std::string& cmd) {
+  Output r;
+  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+/// Sub-command names of a CLI11 --help text: the indented lines under a group heading other
+/// than "Options:" ("Subcommands:", or a named group such as the front end's stack group).
+std::set<std::string> subcommands(const std::string& help) {
+  std::set<std::string> names;
+  std::istringstream in(help);
+  std::string line;
+  bool in_list = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ') {  // a heading
+      in_list = line.back() == ':' && line.rfind("Options", 0) != 0 && line.rfind("Usage", 0) != 0 &&
+                line.rfind("POSITIONALS", 0) != 0;
+      continue;
+    }
+    if (!in_list || line.size() < 3 || line[0] != ' ') continue;
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    names.insert(name);
+  }
+  return names;
+}
+
+TEST(Cli, FrontEndListsEveryCommandOfTheCore) {
+  const Output front = run(std::string(SPEEDPILOT_BIN) + " --help");
+  const Output core = run(std::string(SPEEDPILOT_CORE_BIN) + " --help");
+  ASSERT_EQ(front.status, 0) << front.out;
+  ASSERT_EQ(core.status, 0) << core.out;
+  EXPECT_EQ(subcommands(front.out), subcommands(core.out)) << front.out << "\n---\n" << core.out;
+  for (const auto& c : sp::app::kStackCommands)
+    EXPECT_NE(core.out.find(std::string(c.help)), std::string::npos) << c.name << ": help text differs from the core's";
+}
+
+TEST(Cli, FileToolsRunInTheFrontEnd) {
+  const Output r = run("SPEEDPILOT_ROOT=. " + std::string(SPEEDPILOT_BIN) + " track check assets/tracks/test_track.yaml");
+  EXPECT_EQ(r.status, 0) << r.out;
+  const Output bad = run(std::string(SPEEDPILOT_BIN) + " can dump /nonexistent.dbc");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("/nonexistent.dbc"), std::string::npos) << bad.out;
+}
+
+TEST(Cli, StackCommandsAreHandedOverWithTheirArgumentsAndExitStatus) {
+  const Output help = run(std::string(SPEEDPILOT_BIN) + " endurance --help");
+  EXPECT_EQ(help.status, 0) << help.out;
+  EXPECT_NE(help.out.find("--over-can"), std::string::npos) << help.out;  // the core's own option list
+  const Output bad = run(std::string(SPEEDPILOT_BIN) + " endurance --laps nope");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("--laps"), std::string::npos) << bad.out;
+  const Output all = run(std::string(SPEEDPILOT_BIN) + " --help-all");
+  EXPECT_EQ(all.status, 0);
+  EXPECT_NE(all.out.find("--over-can"), std::string::npos);
+}
+
+}  // namespace
