@@ -22,7 +22,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 # Warnings for our own targets only (third-party headers are SYSTEM includes).
 add_library(speedpilot_warnings INTERFACE)
-target_compile_options(speedpilot_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+target_compile_options(speedpilot_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                        $<$<BOOL:${SPEEDPILOT_WERROR}>:-Werror>)
 if(SPEEDPILOT_COVERAGE)
   target_compile_options(speedpilot_warnings INTERFACE --coverage -O0 -g)

@@ -2,8 +2,11 @@
 
 #include <fl/Headers.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -75,6 +78,32 @@ int find_line(const std::vector<std::string>& lines, const std::string& prefix, 
   return 0;
 }
 
+/// fuzzylite 6.0's FllImporter constructs the defuzzifier of a `defuzzifier:` line before it
+/// reads the parameter, and leaks it when the parameter is bad (found by fuzz_controller_config).
+/// Those lines are checked here first, the way the importer reads them (space-separated).
+void check_defuzzifier_lines(const std::vector<std::string>& lines, const std::string& source) {
+  static const std::set<std::string> weighted{"WeightedAverage", "WeightedSum"};
+  static const std::set<std::string> integral{"Centroid", "Bisector", "SmallestOfMaximum", "LargestOfMaximum",
+                                              "MeanOfMaximum"};
+  static const std::set<std::string> weighted_types{"Automatic", "TakagiSugeno", "Tsukamoto"};
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream words(lines[i]);
+    std::string key, name, parameter, extra;
+    words >> key;
+    if (key != "defuzzifier:") continue;
+    words >> name >> parameter >> extra;
+    const int line = static_cast<int>(i + 1);
+    if (name.empty() || name == "none") continue;  // the importer's own message is fine
+    if (parameter.empty()) continue;
+    if (weighted.count(name) != 0 && weighted_types.count(parameter) == 0)
+      throw LoadError(source, line, "defuzzifier " + name + ": type must be Automatic, TakagiSugeno or Tsukamoto");
+    if (integral.count(name) != 0 &&
+        (parameter.size() > 9 || !std::all_of(parameter.begin(), parameter.end(), [](unsigned char c) { return std::isdigit(c); })))
+      throw LoadError(source, line, "defuzzifier " + name + ": resolution must be a whole number (at most 9 digits)");
+    if (!extra.empty()) throw LoadError(source, line, "defuzzifier " + name + ": unexpected '" + extra.substr(0, 40) + "'");
+  }
+}
+
 void check_rules(const fl::Engine& engine, const std::vector<std::string>& lines,
                  const std::string& source) {
   // fuzzylite logs and skips a rule that does not parse; we refuse the file instead.
@@ -139,6 +168,7 @@ FuzzyGainScheduler FuzzyGainScheduler::from_string(const std::string& fll_text,
   if (lines.size() > kMaxFllLines)
     throw LoadError(source_name, static_cast<int>(kMaxFllLines) + 1,
                     "more than " + std::to_string(kMaxFllLines) + " lines");
+  check_defuzzifier_lines(lines, source_name);
   std::unique_ptr<fl::Engine> engine;
   try {
     engine = import(fll_text);

@@ -14,6 +14,8 @@ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CX
   -DSPEEDPILOT_FUZZ=ON -DSPEEDPILOT_BUILD_NETS=OFF -DBUILD_TESTING=OFF >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS" --target fuzzers
 mkdir -p "$BUILD_DIR/fuzz-artifacts"
+# Third-party leaks on refusal paths, each with its reason: tests/fuzz/lsan.supp.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
 failed=0
 for bin in "$BUILD_DIR"/bin/fuzz_*; do
   name=$(basename "$bin")

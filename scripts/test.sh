@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The test command of the README: installs what is missing, builds, runs every test:
 #   1. the Release build (-Werror) and the whole ctest suite;
-# and, with SPEEDPILOT_GATES=1, the gates of the safety code and the loaders (docs/development.md):
-#   2. scripts/coverage-gate.sh: line coverage of supervisor/ >= 95 % (gcovr);
-#   3. scripts/sanitize-gate.sh: supervisor, controllers, bt and vehicle_io tests under ASan + UBSan;
-#   4. scripts/fuzz.sh: every libFuzzer target for a short bounded time over its committed corpus.
-# The gates are off by default until each has had one green run on the CI machine (issue 14).
+#   2. scripts/safety-gate.sh: the supervisor, controllers, bt and vehicle_io tests in one Debug
+#      build under ASan + UBSan, and line coverage of supervisor/ >= 95 % (gcovr);
+#   3. scripts/fuzz.sh: every libFuzzer target for a short bounded time over its committed corpus.
+# docs/development.md describes the gates. SPEEDPILOT_GATES=0 runs step 1 only (a quick local
+# check; CI always runs all three).
 # Usage: ./scripts/test.sh            (build dir: build/, overridable with BUILD_DIR)
 #   FUZZ_SECONDS (default 10) per fuzz target.
 set -euo pipefail
@@ -14,13 +14,15 @@ bash scripts/install-deps.sh
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 t0=$(date +%s)
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPEEDPILOT_WERROR=ON
+LAUNCHER=()
+command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPEEDPILOT_WERROR=ON "${LAUNCHER[@]}"
 cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 echo "[test] build + suite: $(( $(date +%s) - t0 )) s"
-if [ "${SPEEDPILOT_GATES:-0}" = "1" ]; then
-  JOBS=$JOBS bash scripts/coverage-gate.sh 95
-  JOBS=$JOBS bash scripts/sanitize-gate.sh
+if [ "${SPEEDPILOT_GATES:-1}" != "0" ]; then
+  JOBS=$JOBS bash scripts/safety-gate.sh 95
+  echo "[test] safety gate done: $(( $(date +%s) - t0 )) s"
   JOBS=$JOBS bash scripts/fuzz.sh "${FUZZ_SECONDS:-10}"
   echo "[test] all gates passed: $(( $(date +%s) - t0 )) s in all"
 fi

@@ -2,7 +2,7 @@
 #   speedpilot       the front end: track / can / tree in-process (starts in milliseconds),
 #                    the stack's commands handed to speedpilot-core (app/cli/stack_commands.h)
 #   speedpilot-core  every command; links the stack, OpenCV's GUI / video and LibTorch
-add_library(speedpilot_cli_files STATIC asset_path.cpp cmd_track.cpp cmd_can.cpp cmd_tree.cpp)
+add_library(speedpilot_cli_files STATIC cli_common.cpp cmd_track.cpp cmd_can.cpp cmd_tree.cpp)
 target_include_directories(speedpilot_cli_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(speedpilot_cli_files PUBLIC CLI11::CLI11 PRIVATE sp::track_sim sp::can sp::bt sp::runtime
                       speedpilot_warnings)

@@ -23,6 +23,10 @@ void register_replay(CLI::App& app);
 void register_tree(CLI::App& app);
 void register_drive(CLI::App& app);    // drive + car-sim
 
+/// Parses and runs: exit status 0, CLI11's for a usage error, 2 (message "speedpilot: error:
+/// ...") for an exception from a command.
+int run_cli(CLI::App& app, int argc, char** argv);
+
 /// Repository-relative default asset paths, resolved against SPEEDPILOT_ROOT or the
 /// executable's location so that `build/bin/speedpilot` works from any directory.
 std::string asset_path(const std::string& relative);

@@ -57,13 +57,5 @@ int main(int argc, char** argv) {
   // Listed in the help; never parsed here (main hands them over before parsing).
   for (const auto& c : sp::app::kStackCommands)
     app.add_subcommand(std::string(c.name), std::string(c.help))->allow_extras()->group("Stack and networks (speedpilot-core)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "speedpilot: error: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  return sp::app::run_cli(app, argc, argv);
 }

@@ -36,13 +36,5 @@ int main(int argc, char** argv) {
   sp::app::register_eval(app);
   sp::app::register_explain(app);
 #endif
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "speedpilot: error: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  return sp::app::run_cli(app, argc, argv);
 }

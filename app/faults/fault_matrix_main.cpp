@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   cli.add_option("--lateral-seeds", lateral_seeds, "seeds per lateral case and track (0: skip)")
       ->check(CLI::Range(0, 100));
   std::string lateral_case, trace_path;
+  bool lateral_objects = false;
+  cli.add_flag("--lateral-objects", lateral_objects,
+               "lateral runs: the simulator reports its object list to the guard (off by default, as in every "
+               "command: see docs/supervisor.md)");
   cli.add_option("--lateral-case", lateral_case, "run only this lateral case (its name in the table, e.g. \"random walk\")");
   cli.add_option("--trace", trace_path, "per-tick CSV of every lateral run");
   CLI11_PARSE(cli, argc, argv);
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
       options.run.policy = p;
       if (std::string(p) == "net") options.run.speed_net = true;
       if (trace.is_open()) options.trace = &trace;
+      options.run.car.report_objects = lateral_objects;
       std::vector<sp::app::LateralFaultResult> results;
       std::string names;
       for (const std::string& f : lateral_tracks) {

@@ -49,8 +49,8 @@ struct LateralFaultOptions {
   double min_speed_mps = 5.0;
   double observe_s = 40.0;  ///< after the injection, at most
   double stop_hold_s = 1.0; ///< standstill this long ends the run
-  /// When set, one CSV row per tick from the injection on (t, pose in the lane, speed, state,
-  /// the guard's prediction and the binding cap): to see why a case failed.
+  /// When set, one CSV row per tick (t, injected yet, pose in the lane, speed, state, lateral
+  /// source, the guard's prediction and the binding cap): to see why a case failed.
   std::ostream* trace = nullptr;
 };
 

@@ -43,6 +43,15 @@ JsonDoc JsonDoc::parse(std::string path, std::string text, int max_depth) {
     d.root_ = json::parse(d.text_);
   } catch (const json::parse_error& e) {
     throw DatasetError(d.path_, line_of(d.text_, e.byte), "corrupt JSON: " + clip(e.what(), 160));
+  } catch (const json::exception& e) {
+    // out_of_range 406 (a number that overflows a double, e.g. 1e400) carries no position:
+    // the line of the token it quotes.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::size_t at = open != std::string::npos && close > open
+                               ? d.text_.find(what.substr(open + 1, close - open - 1))
+                               : std::string::npos;
+    throw DatasetError(d.path_, at == std::string::npos ? 0 : line_of(d.text_, at), "corrupt JSON: " + clip(what, 160));
   }
   return d;
 }

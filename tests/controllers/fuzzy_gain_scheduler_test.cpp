@@ -113,6 +113,17 @@ TEST(FuzzyGainScheduler, UnknownTermTypeNamesFileLineAndType) {
   EXPECT_EQ(msg.find("[line:"), std::string::npos) << "fuzzylite's own source line leaked: " << msg;
 }
 
+// Found by fuzz_controller_config: fuzzylite leaked the defuzzifier of a line with a bad
+// parameter (LeakSanitizer); the loader refuses those lines itself, with their line.
+TEST(FuzzyGainScheduler, BadDefuzzifierParameterNamesItsLine) {
+  std::string msg = load_error(replace_line(kMinimal, 13, "  defuzzifier: WeightedAverage TakaSugeno"));
+  EXPECT_NE(msg.find("rules.fll:13: defuzzifier WeightedAverage: type must be"), std::string::npos) << msg;
+  msg = load_error(replace_line(kMinimal, 13, "  defuzzifier: Centroid 1e3"));
+  EXPECT_NE(msg.find("rules.fll:13: defuzzifier Centroid: resolution must be a whole number"), std::string::npos) << msg;
+  msg = load_error(replace_line(kMinimal, 13, "  defuzzifier: WeightedAverage TakagiSugeno extra"));
+  EXPECT_NE(msg.find("rules.fll:13: defuzzifier WeightedAverage: unexpected 'extra'"), std::string::npos) << msg;
+}
+
 TEST(FuzzyGainScheduler, BadNumberAndUnknownKeyNameTheirLines) {
   EXPECT_NE(load_error(replace_line(kMinimal, 5, "  term: N Ramp 0 minus1")).find("rules.fll:5:"),
             std::string::npos);

@@ -105,6 +105,19 @@ TEST_F(ModelCardBounds, Nested100000DeepIsRefused) {
   EXPECT_LT(secs, 0.5);
 }
 
+// Found by fuzz_model_card: a number that overflows a double (json out_of_range 406) escaped
+// the loader as an uncaught nlohmann exception (std::terminate).
+TEST_F(ModelCardBounds, ANumberBeyondADoubleIsRefusedWithItsLine) {
+  std::string text = shipped().dump(2);
+  const std::size_t at = text.find("\"parameter_count\": ") + 19;
+  text.replace(at, text.find_first_of(",\n", at) - at, "1e30797195435");
+  const std::string path = put(text);
+  const int want = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const std::string msg = refusal(path);
+  EXPECT_EQ(msg.substr(0, msg.find(": corrupt JSON")), path + ":" + std::to_string(want)) << msg;
+  EXPECT_NE(msg.find("number overflow"), std::string::npos) << msg;
+}
+
 TEST_F(ModelCardBounds, HugeTokensAreClipped) {
   nlohmann::json j = shipped();
   j["arch"] = std::string(2u << 20, 'q');  // 2 MB (a bigger card is refused by its size first)

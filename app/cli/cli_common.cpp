@@ -1,4 +1,6 @@
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <string>
 
@@ -22,6 +24,18 @@ std::string asset_path(const std::string& relative) {
     }
   }
   return relative;
+}
+
+int run_cli(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "speedpilot: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
 }
 
 }  // namespace sp::app
