@@ -1,4 +1,5 @@
 #include "nets/model_card.h"
+#include "common/fnv1a.h"
 
 #include <cmath>
 #include <cstdio>
@@ -144,9 +145,7 @@ json to_json(const ModelCard& card) {
 }
 
 std::string weights_digest_of(const void* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ull;
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  const std::uint64_t h = Fnv1a{}.add_bytes(data, size).value();
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
   return buf;

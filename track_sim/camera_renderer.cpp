@@ -1,4 +1,5 @@
 #include "track_sim/camera_renderer.h"
+#include "common/fnv1a.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -40,9 +41,7 @@ CameraRenderer::CameraRenderer(const Track& track, CameraConfig config)
     : track_(track), config_(config), ground_(track), static_meshes_(build_static_meshes(track)) {
   if (const std::string e = config_.validate(); !e.empty()) throw std::invalid_argument(e);
   // The distant background: tree clumps with a few buildings, fixed per track name.
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c : track.name()) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  Rng rng(mix_seed(h, 0xB6));
+  Rng rng(mix_seed(fnv1a(track.name()), 0xB6));
   skyline_deg_.assign(kSkylineBins, 0.0);
   skyline_kind_.assign(kSkylineBins, 0);
   for (int i = 0; i < kSkylineBins;) {

@@ -1,4 +1,5 @@
 #include "track_sim/world.h"
+#include "common/fnv1a.h"
 
 #include <algorithm>
 #include <cmath>
@@ -434,15 +435,8 @@ std::optional<ObstacleHit> World::obstacle_ahead(double range_m) const {
 }
 
 std::uint64_t World::state_hash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](float f) {
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &f, sizeof bits);
-    for (int i = 0; i < 4; ++i) {
-      h ^= (bits >> (8 * i)) & 0xffu;
-      h *= 1099511628211ull;
-    }
-  };
+  Fnv1a fnv;
+  auto mix = [&fnv](float f) { fnv.add_value(f); };
   for (const b2Body* b = world_->GetBodyList(); b; b = b->GetNext()) {
     mix(b->GetPosition().x);
     mix(b->GetPosition().y);
@@ -451,7 +445,7 @@ std::uint64_t World::state_hash() const {
     mix(b->GetLinearVelocity().y);
     mix(b->GetAngularVelocity());
   }
-  return h;
+  return fnv.value();
 }
 
 }  // namespace sp::sim

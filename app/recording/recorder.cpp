@@ -1,4 +1,5 @@
 #include "app/recording/recorder.h"
+#include "common/fnv1a.h"
 
 #include <algorithm>
 #include <cctype>
@@ -116,16 +117,14 @@ double lateral_correction_curvature(const sim::Track& track, const Pose2& pose, 
 }
 
 std::string dataset_id(const std::string& track_name, const RecordOptions& o) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto add = [&](const std::string& s) {
-    for (char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  };
+  Fnv1a fnv;
+  auto add = [&](const std::string& s) { fnv.add(s); };
   for (const auto& s : o.styles) add(s + ",");
   add(o.randomize_appearance ? "A1" : "A0");
   add(o.lateral_aug ? "L1" : "L0");
   add(std::to_string(o.lateral_aug_per_s) + std::to_string(o.camera_rate_hz) + std::to_string(o.label_horizon_s));
   char hex[16];
-  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(h & 0xffffffffu));
+  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(fnv.value() & 0xffffffffu));
   return "sim-" + track_name + "-seed" + std::to_string(o.seed) + "-laps" + std::to_string(o.laps) + "-" + hex;
 }
 

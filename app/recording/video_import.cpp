@@ -1,4 +1,5 @@
 #include "app/recording/video_import.h"
+#include "common/fnv1a.h"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -22,9 +23,7 @@ ImportSummary import_video(const std::string& video, const std::string& speed_lo
   const double fps = o.fps > 0.0 ? o.fps : cap.get(cv::CAP_PROP_FPS);
   if (!(fps > 0.0 && fps < 1000.0)) throw data::DatasetError(video, 0, "frame rate unknown; pass --fps");
   data::DatasetMeta meta;
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c : std::filesystem::path(video).filename().string() + speed_log)
-    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  const std::uint64_t h = fnv1a(std::filesystem::path(video).filename().string() + speed_log);
   char hex[16];
   std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(h & 0xffffffffu));
   meta.id = "import-" + std::filesystem::path(video).stem().string() + "-" + hex;

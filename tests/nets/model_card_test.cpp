@@ -130,7 +130,9 @@ TEST_F(ModelCardBounds, WeightsDigestRoundTripsAndIsValidated) {
   ModelCard c = read_card("assets/models/lateralnet.json");
   const std::string bytes = "abc";
   c.weights_digest = weights_digest_of(bytes.data(), bytes.size());
-  EXPECT_EQ(c.weights_digest, "fnv1a64:e16801510db89efd");  // FNV-1a 64 of "abc"
+  // FNV-1a 64 of "abc" with the reference offset basis 14695981039346656037 (the copy this
+  // replaced dropped its last digit and gave e16801510db89efd).
+  EXPECT_EQ(c.weights_digest, "fnv1a64:e71fa2190541574b");
   write_card((dir_ / "w.json").string(), c);
   EXPECT_EQ(read_card((dir_ / "w.json").string()).weights_digest, c.weights_digest);
   nlohmann::json j = to_json(c);

@@ -1,4 +1,5 @@
 #include "track_sim/camera_renderer.h"
+#include "common/fnv1a.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +9,9 @@ namespace sp::sim {
 namespace {
 
 std::uint64_t hash(const cv::Mat& img) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (int r = 0; r < img.rows; ++r)
-    for (int c = 0; c < img.cols * img.channels(); ++c) h = (h ^ img.ptr<uchar>(r)[c]) * 1099511628211ull;
-  return h;
+  Fnv1a fnv;
+  for (int r = 0; r < img.rows; ++r) fnv.add_bytes(img.ptr<uchar>(r), static_cast<std::size_t>(img.cols * img.channels()));
+  return fnv.value();
 }
 
 class CameraRendererTest : public ::testing::Test {
