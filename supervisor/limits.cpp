@@ -171,6 +171,7 @@ std::string LaneTrackingLimits::validate() const {
   return first_failure({
       {positive(max_offset_m), "max_offset_m: must be > 0"},
       {positive(time_constant_s), "time_constant_s: must be > 0"},
+      {std::isfinite(edge_margin_m) && edge_margin_m >= 0.0, "edge_margin_m: must be >= 0"},
   });
 }
 

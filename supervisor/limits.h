@@ -203,10 +203,15 @@ struct LivenessLimits {
 /// low-pass filtered (first order, time_constant_s) while the system steers; |filtered| above
 /// max_offset_m raises lane_tracking_error (soft: takeover request, the lateral fallback
 /// steers). The filter passes the short excursions of a correct policy (a chicane's lane
-/// shift, a curve entry: under a second) and holds a steady offset.
+/// shift, a curve entry: under a second) and holds a steady offset. The filter lags a fast
+/// drift (a frozen output in a curve: 1.3 m off before the filtered value reaches 0.4 m), so the
+/// raw offset is bounded too: the footprint's side (|offset| + footprint half width) closer than
+/// edge_margin_m to the corridor's edge raises the same fault at once. With the runtime's
+/// corridor (lane / 2 + 0.5 m) that is a 1.8 m car 0.1 m past a 4 m lane's edge.
 struct LaneTrackingLimits {
   double max_offset_m = 0.4;
   double time_constant_s = 1.0;
+  double edge_margin_m = 0.6;
 
   [[nodiscard]] std::string validate() const;
 };

@@ -241,7 +241,10 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
     tracking_offset_m_ = 0.0;
   }
   c.tracking_offset_m = tracking_offset_m_;
-  f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > limits_.tracking.max_offset_m);
+  const bool at_edge = system_steers && std::isfinite(offset_m) &&
+                       std::abs(offset_m) + 0.5 * limits_.path.footprint.width_m >
+                           in.corridor.half_width_m - limits_.tracking.edge_margin_m;
+  f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > limits_.tracking.max_offset_m || at_edge);
 
   // The network's own command steers into a conflict or off the lane centre: the fallback
   // steers from this tick on (the network keeps the wheel only when there is no fallback: the

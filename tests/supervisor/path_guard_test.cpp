@@ -436,12 +436,13 @@ TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuar
 }
 
 /// Engaged on a straight lane whose centre is `offset_m` to the car's right (the car sits
-/// offset_m left of it) for `ticks` ticks; returns the last decision.
-SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks) {
+/// offset_m left of it) for `ticks` ticks; returns the last decision. Half width 2.5 m: the
+/// runtime's corridor of a 4 m lane (lane / 2 + 0.5 m).
+SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks, double half_width_m = 2.5) {
   SupervisorDecision d;
   for (int i = 0; i < ticks; ++i) {
     SupervisorInput in = guarded_input(k++, 8.0, 0.0);
-    in.corridor = straight_corridor(2.0, -3.0, 64, -offset_m, in.t_s);
+    in.corridor = straight_corridor(half_width_m, -3.0, 64, -offset_m, in.t_s);
     in.fallback_curvature_1pm = -0.004;
     d = sup.step(in);
   }
@@ -464,6 +465,19 @@ TEST(SupLaneTracking, ASteadyOffsetBeyondTheToleranceIsAFaultAndTheFallbackSteer
   EXPECT_DOUBLE_EQ(d.target_curvature_1pm, -0.004);
 }
 
+TEST(SupLaneTracking, ADriftToTheLaneEdgeIsAFaultAtOnceWhateverTheFilter) {
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  // Corridor half width 2.5: the footprint's side (offset + 0.9 m) within 0.6 m of its edge
+  // means an offset above 1.0 m; 0.95 m is not, 1.05 m is, on the first tick.
+  SupervisorDecision d = drive_offset(sup, k, 0.95, 1);
+  EXPECT_FALSE(d.faults.test(Fault::kLaneTrackingError));
+  d = drive_offset(sup, k, 1.05, 1);
+  EXPECT_TRUE(d.faults.test(Fault::kLaneTrackingError));
+  EXPECT_LT(std::abs(d.tracking_offset_m), 0.1) << "the filter had no time: the raw bound raised it";
+  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
+}
+
 TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
   Supervisor sup;
   int k = engage_guarded(sup, 8.0);
@@ -472,7 +486,7 @@ TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
   EXPECT_NEAR(d.tracking_offset_m, 0.35, 1e-3);
   Supervisor sup2;
   k = engage_guarded(sup2, 8.0);
-  d = drive_offset(sup2, k, 1.0, 40);  // a chicane's lane shift: 1 m for 0.4 s ...
+  d = drive_offset(sup2, k, 0.9, 40);  // a short excursion: 0.9 m for 0.4 s ...
   EXPECT_FALSE(d.faults.any());
   d = drive_offset(sup2, k, 0.0, 300);  // ... then centred again
   EXPECT_FALSE(d.faults.any());
