@@ -246,11 +246,12 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
                            in.corridor.half_width_m - limits_.tracking.edge_margin_m;
   f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > limits_.tracking.max_offset_m || at_edge);
 
-  // The network's own command steers into a conflict or off the lane centre: the fallback
-  // steers from this tick on (the network keeps the wheel only when there is no fallback: the
-  // caps then stop the car).
+  // The network's own command steers into a conflict or off the lane centre while the system
+  // steers: the fallback steers from this tick on (the network keeps the wheel only when there
+  // is no fallback: the caps then stop the car). Disengaged, nothing is latched (the guard's
+  // fault is a no-entry condition then).
   const bool conflict = f.test(Fault::kSweptPathConflict);
-  if ((conflict || f.test(Fault::kLaneTrackingError)) && !torque &&
+  if ((conflict || f.test(Fault::kLaneTrackingError)) && system_steers &&
       c.lateral_source == LateralSource::kNetwork && have_fallback) {
     steering_distrusted_ = true;
     c.lateral_source = LateralSource::kFallback;

@@ -426,6 +426,18 @@ TEST(SupPathGuardInSupervisor, ANetworkThatSteeredIntoAConflictLosesTheWheelToTh
   EXPECT_DOUBLE_EQ(d.target_curvature_1pm, 0.001);
 }
 
+TEST(SupPathGuardInSupervisor, DisengagedAConflictingNetworkIsNotLatchedAndTheSourceDoesNotFlap) {
+  Supervisor sup;
+  for (int k = 0; k < 50; ++k) {
+    SupervisorInput in = guarded_input(k, 8.0, k % 2 == 0 ? 0.03 : 0.0);  // the operator drives
+    in.fallback_curvature_1pm = 0.0;
+    const SupervisorDecision d = sup.step(in);
+    ASSERT_EQ(d.state, State::kDisengaged);
+    ASSERT_EQ(d.lateral_source, LateralSource::kNetwork) << "tick " << k;
+    ASSERT_FALSE(has_event(d, EventKind::kLateralSourceChanged)) << "tick " << k;
+  }
+}
+
 TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuardBrakes) {
   Supervisor sup;
   int k = engage_guarded(sup, 8.0);
