@@ -1,8 +1,9 @@
 // speedpilot: camera-based end-to-end speed control under a safety supervisor.
 //
-// The front end: the file tools (track check / generate / reverse, can, tree) run here; every command of the stack and the
-// networks (stack_commands.h) is handed to speedpilot-core in the same folder with the same
-// arguments, as is --help-all. `speedpilot --help` lists both.
+// The front end: the file tools (track check / generate / reverse, can, tree) run here; every
+// command of the stack and the networks (stack_commands.h) and `track map` is handed to
+// speedpilot-core in the same folder with the same arguments (execv: same process, so signals
+// and the exit status are the core's), as is --help-all. `speedpilot --help` lists both.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
