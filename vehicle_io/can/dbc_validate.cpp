@@ -113,13 +113,16 @@ class Checker {
         continue;
       }
       const Signal* sw = m.find_signal(r.switch_name);
+      // Without an SG_MUL_VAL_ entry the switch is the message's own M signal: the line is the
+      // multiplexed signal's (found by fuzz_dbc_parser: r.entry was dereferenced while null).
+      const int at_line = r.entry != nullptr ? r.entry->line : s.line;
       if (sw == nullptr) {
-        error({r.entry->line,
+        error({at_line,
                "SG_MUL_VAL_ " + s.name + ": switch " + r.switch_name + " is not a signal of " +
                    m.name,
                mi, si, kNoIndex, r.entry_index});
       } else if (!sw->is_switch()) {
-        error({r.entry->line,
+        error({at_line,
                "SG_MUL_VAL_ " + s.name + ": switch " + r.switch_name +
                    " is not a multiplexer (M or mNM)",
                mi, si, kNoIndex, r.entry_index});

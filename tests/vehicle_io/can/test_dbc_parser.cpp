@@ -2,6 +2,8 @@
 // naming the line and the reason.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "vehicle_io/can/dbc_error.h"
@@ -410,6 +412,30 @@ TEST(CanDbcParser, DevZeroIsRefusedAtTheSizeLimit) {
     FAIL() << "accepted";
   } catch (const DbcError& e) {
     EXPECT_NE(e.reason().find("MiB limit"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sp::can
+
+namespace sp::can {
+namespace {
+
+// Found by fuzz_dbc_parser (UBSan): a multiplexed signal without SG_MUL_VAL_ whose implicit
+// switch is not a multiplexer made the validator read the line of a null SG_MUL_VAL_ entry. The
+// input is the fuzzer's, kept in the corpus; under the safety gate's UBSan this test is the
+// regression check, in the Release suite it checks the outcome is a Database or a DbcError.
+TEST(CanDbcParser, FuzzFindingMuxSwitchWithoutEntryIsRefusedOrLoadedCleanly) {
+  const std::string path = "tests/fuzz/corpus/fuzz_dbc_parser/regression-mux-switch-null-entry";  // from the root
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const bool lenient : {false, true}) {
+    try {
+      (void)parse_dbc_string(text, "regression.dbc", {.lenient = lenient});
+    } catch (const DbcError& e) {
+      EXPECT_NE(std::string(e.what()).find("regression.dbc:"), std::string::npos) << e.what();
+    }
   }
 }
 
