@@ -4,6 +4,9 @@
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=20] [TARGET_REGEX=.]
 #   BUILD_DIR (default build-fuzz); artifacts (crashes) land in $BUILD_DIR/fuzz-artifacts/.
 # Long runs (the figures of docs/development.md): scripts/fuzz.sh 600
+# FUZZ_RUNS=N: instead of a time budget, exactly N executions per target from a fixed seed
+# (FUZZ_SEED, default 1): the same inputs on every machine, so a CI gate cannot turn red by
+# luck; the README test command uses this (scripts/test.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-20}
@@ -22,10 +25,12 @@ for bin in "$BUILD_DIR"/bin/fuzz_*; do
   [[ "$name" =~ $FILTER ]] || continue
   seeds="tests/fuzz/corpus/$name"
   work="$BUILD_DIR/fuzz-work/$name"
+  [ -n "${FUZZ_RUNS:-}" ] && rm -rf "$work"  # fixed runs start from the committed corpus only
   mkdir -p "$work"
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true
-  echo "[fuzz] $name: ${SECONDS_PER_TARGET}s over $(ls "$work" | wc -l) inputs"
-  if ! "$bin" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  echo "[fuzz] $name: ${FUZZ_RUNS:+$FUZZ_RUNS runs (seed ${FUZZ_SEED:-1})}${FUZZ_RUNS:-${SECONDS_PER_TARGET}s} over $(ls "$work" | wc -l) inputs"
+  if [ -n "${FUZZ_RUNS:-}" ]; then budget=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}"); else budget=(-max_total_time="$SECONDS_PER_TARGET"); fi
+  if ! "$bin" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$BUILD_DIR/fuzz-artifacts/$name-" "$work" > "$BUILD_DIR/fuzz-$name.log" 2>&1; then
     echo "[fuzz] $name: FINDING (log: $BUILD_DIR/fuzz-$name.log)"; tail -40 "$BUILD_DIR/fuzz-$name.log"; failed=1
   else

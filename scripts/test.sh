@@ -3,11 +3,11 @@
 #   1. the Release build (-Werror) and the whole ctest suite;
 #   2. scripts/safety-gate.sh: the supervisor, controllers, bt and vehicle_io tests in one Debug
 #      build under ASan + UBSan, and line coverage of supervisor/ >= 95 % (gcovr);
-#   3. scripts/fuzz.sh: every libFuzzer target for a short bounded time over its committed corpus.
+#   3. scripts/fuzz.sh: every libFuzzer target over its committed corpus plus 3000 executions
+#      from a fixed seed (FUZZ_RUNS, FUZZ_SEED): the same inputs on every machine.
 # docs/development.md describes the gates. SPEEDPILOT_GATES=0 runs step 1 only (a quick local
 # check; CI always runs all three).
 # Usage: ./scripts/test.sh            (build dir: build/, overridable with BUILD_DIR)
-#   FUZZ_SECONDS (default 10) per fuzz target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -23,6 +23,6 @@ echo "[test] build + suite: $(( $(date +%s) - t0 )) s"
 if [ "${SPEEDPILOT_GATES:-1}" != "0" ]; then
   JOBS=$JOBS bash scripts/safety-gate.sh 95
   echo "[test] safety gate done: $(( $(date +%s) - t0 )) s"
-  JOBS=$JOBS bash scripts/fuzz.sh "${FUZZ_SECONDS:-10}"
+  FUZZ_RUNS=${FUZZ_RUNS:-3000} JOBS=$JOBS bash scripts/fuzz.sh
   echo "[test] all gates passed: $(( $(date +%s) - t0 )) s in all"
 fi
