@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace sp::runlog {
 
@@ -30,6 +31,17 @@ double to_num(const json& j) {
 
 json cmd(const ActuatorCommand& c) { return json::array({num(c.accel_mps2), num(c.curvature_1pm)}); }
 ActuatorCommand to_cmd(const json& j) { return {to_num(j.at(0)), to_num(j.at(1))}; }
+
+/// A flat array of records of `stride` numbers, at most `max_records` of them.
+std::vector<double> flat_numbers(const json& a, std::size_t stride, int max_records, const char* what) {
+  if (!a.is_array() || a.size() % stride != 0 || a.size() / stride > static_cast<std::size_t>(max_records))
+    throw std::runtime_error(std::string(what) + ": " + std::to_string(a.size()) + " numbers (records of " +
+                             std::to_string(stride) + ", at most " + std::to_string(max_records) + ")");
+  std::vector<double> v;
+  v.reserve(a.size());
+  for (const json& x : a) v.push_back(to_num(x));
+  return v;
+}
 
 }  // namespace
 
@@ -128,22 +140,15 @@ LoggedTick tick_from_line(const std::string& line, const std::string& source, in
       s.corridor.stamp_s = to_num(c.at(1));
       s.corridor.half_width_m = to_num(c.at(2));
       s.corridor.count = c.at(3).get<int>();
-      const json& pts = c.at(4);
-      if (pts.size() % 2 != 0 || pts.size() / 2 > static_cast<std::size_t>(sup::kMaxCorridorPoints))
-        throw std::runtime_error("corr: " + std::to_string(pts.size()) + " coordinates (pairs, at most " +
-                                 std::to_string(sup::kMaxCorridorPoints) + " points)");
-      for (std::size_t i = 0; i < pts.size() / 2; ++i)
-        s.corridor.centreline[i] = {to_num(pts.at(2 * i)), to_num(pts.at(2 * i + 1))};
+      const std::vector<double> pts = flat_numbers(c.at(4), 2, sup::kMaxCorridorPoints, "corr");
+      for (std::size_t i = 0; i < pts.size() / 2; ++i) s.corridor.centreline[i] = {pts[2 * i], pts[2 * i + 1]};
       const json& o = j.at("objs");
       s.obstacles.valid = o.at(0).get<bool>();
       s.obstacles.stamp_s = to_num(o.at(1));
       s.obstacles.count = o.at(2).get<int>();
-      const json& items = o.at(3);
-      if (items.size() % 3 != 0 || items.size() / 3 > static_cast<std::size_t>(sup::kMaxObstacles))
-        throw std::runtime_error("objs: " + std::to_string(items.size()) + " numbers (triples, at most " +
-                                 std::to_string(sup::kMaxObstacles) + " obstacles)");
+      const std::vector<double> items = flat_numbers(o.at(3), 3, sup::kMaxObstacles, "objs");
       for (std::size_t i = 0; i < items.size() / 3; ++i)
-        s.obstacles.items[i] = {to_num(items.at(3 * i)), to_num(items.at(3 * i + 1)), to_num(items.at(3 * i + 2))};
+        s.obstacles.items[i] = {items[3 * i], items[3 * i + 1], items[3 * i + 2]};
     }
     // Outputs as logged: the fields replay compares (see replay.h).
     sup::SupervisorDecision& d = t.outputs.decision;
