@@ -7,7 +7,8 @@
 #      from a fixed seed (FUZZ_RUNS, FUZZ_SEED): the same inputs on every machine.
 # docs/development.md describes the gates. SPEEDPILOT_GATES=0 runs step 1 only (a quick local
 # check; CI always runs all three).
-# Usage: ./scripts/test.sh            (build dir: build/, overridable with BUILD_DIR)
+# Usage: ./scripts/test.sh            (build dirs: BUILD_DIR=build, SAFETY_BUILD_DIR=build-safety,
+#                                      FUZZ_BUILD_DIR=build-fuzz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -21,8 +22,9 @@ cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 echo "[test] build + suite: $(( $(date +%s) - t0 )) s"
 if [ "${SPEEDPILOT_GATES:-1}" != "0" ]; then
-  JOBS=$JOBS bash scripts/safety-gate.sh 95
+  # Each gate has its own build dir (a BUILD_DIR exported for step 1 must not reach them).
+  BUILD_DIR=${SAFETY_BUILD_DIR:-build-safety} JOBS=$JOBS bash scripts/safety-gate.sh 95
   echo "[test] safety gate done: $(( $(date +%s) - t0 )) s"
-  FUZZ_RUNS=${FUZZ_RUNS:-3000} JOBS=$JOBS bash scripts/fuzz.sh
+  BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz} FUZZ_RUNS=${FUZZ_RUNS:-3000} JOBS=$JOBS bash scripts/fuzz.sh
   echo "[test] all gates passed: $(( $(date +%s) - t0 )) s in all"
 fi

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace sp::app {
 namespace {
@@ -64,13 +65,24 @@ int FaultCaseSummary::collisions() const {
 
 std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track, int n_seeds,
                                                const FaultRunOptions& options) {
+  return run_fault_matrix(track, FaultMatrixSelection{n_seeds, {}, 0}, options);
+}
+
+std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track, const FaultMatrixSelection& selection,
+                                               const FaultRunOptions& options) {
   std::vector<FaultCaseSummary> out;
   for (const FaultCaseSpec& spec : kFaultCases) {
+    if (!selection.only_case.empty() && selection.only_case != spec.name) continue;
     FaultCaseSummary s{spec.id, {}};
-    for (int seed = 1; seed <= n_seeds; ++seed)
+    for (int seed = 1; seed <= selection.n_seeds; ++seed) {
+      if (selection.only_seed != 0 && selection.only_seed != static_cast<std::uint64_t>(seed)) continue;
+      if (options.trace) *options.trace << "# " << spec.name << ", seed " << seed << "\n";
       s.runs.push_back(run_fault_case(track, spec.id, static_cast<std::uint64_t>(seed), options));
+    }
     out.push_back(std::move(s));
   }
+  if (!selection.only_case.empty() && out.empty())
+    throw std::invalid_argument("no fault case named \"" + selection.only_case + "\"");
   return out;
 }
 

@@ -28,8 +28,18 @@ struct FaultCaseSummary {
   [[nodiscard]] int collisions() const;
 };
 
+/// Which runs of the matrix to make: every case (or the one named), seeds 1..n_seeds (or one).
+struct FaultMatrixSelection {
+  int n_seeds = 5;
+  std::string only_case;       ///< a case's name in the table ("" = every case)
+  std::uint64_t only_seed = 0; ///< 0 = every seed
+};
+
 /// Seeds 1..n_seeds for every case.
 [[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track, int n_seeds,
+                                                             const FaultRunOptions& options = {});
+[[nodiscard]] std::vector<FaultCaseSummary> run_fault_matrix(const sim::Track& track,
+                                                             const FaultMatrixSelection& selection,
                                                              const FaultRunOptions& options = {});
 
 /// The markdown page: how the matrix runs, then one section (a row per case) per policy.

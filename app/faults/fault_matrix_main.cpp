@@ -2,9 +2,10 @@
 // writes docs/fault_matrix.md.
 //   speedpilot_fault_matrix [--track FILE] [--seeds N] [--policy oracle|net|both]
 //                           [--lateral-track FILE]... [--lateral-seeds N] [--out FILE]
-//                           [--lateral-case NAME] [--trace FILE]
-// --seeds 0 skips the fault matrix (lateral cases only); --trace writes the per-tick CSV of
-// every lateral run (a "# track, case, seed" line before each), to see why one failed.
+//                           [--case NAME] [--lateral-case NAME] [--seed N] [--trace FILE]
+// --seeds 0 skips the fault matrix (lateral cases only); --case / --lateral-case / --seed run one
+// case or seed only; --trace writes the per-tick CSV of every run (a "# [track, ]case, seed" line
+// before each, app/faults/run_trace.h), to see why one failed.
 // Exit status 1 when any run failed (the table is written anyway, failures marked).
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -34,13 +35,16 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   cli.add_option("--lateral-seeds", lateral_seeds, "seeds per lateral case and track (0: skip)")
       ->check(CLI::Range(0, 100));
-  std::string lateral_case, trace_path;
+  std::string fault_case, lateral_case, trace_path;
+  int only_seed = 0;
   bool lateral_objects = false;
   cli.add_flag("--lateral-objects", lateral_objects,
                "lateral runs: the simulator reports its object list to the guard (off by default, as in every "
                "command: see docs/supervisor.md)");
   cli.add_option("--lateral-case", lateral_case, "run only this lateral case (its name in the table, e.g. \"random walk\")");
-  cli.add_option("--trace", trace_path, "per-tick CSV of every lateral run");
+  cli.add_option("--case", fault_case, "run only this fault case (its name in the table, e.g. \"frame drop\")");
+  cli.add_option("--seed", only_seed, "run only this seed (of 1..--seeds, 1..--lateral-seeds)")->check(CLI::Range(1, 100));
+  cli.add_option("--trace", trace_path, "per-tick CSV of every run");
   CLI11_PARSE(cli, argc, argv);
   if (lateral_tracks.empty()) {
     lateral_tracks.push_back(track_path);
@@ -61,8 +65,10 @@ int main(int argc, char** argv) {
       if (seeds == 0 || (policy != "both" && policy != p)) continue;
       sp::app::FaultRunOptions options;
       options.run.policy = p;
+      if (trace.is_open()) options.trace = &trace;
       std::cerr << "fault matrix: " << p << " perception, " << seeds << " seeds per case\n";
-      const auto matrix = sp::app::run_fault_matrix(track, seeds, options);
+      const auto matrix = sp::app::run_fault_matrix(
+          track, sp::app::FaultMatrixSelection{seeds, fault_case, static_cast<std::uint64_t>(only_seed)}, options);
       sp::app::write_fault_matrix_section(
           md, std::string("Perception: ") + (std::string(p) == "net" ? "shipped networks" : "privileged oracle"),
           matrix);
@@ -83,6 +89,7 @@ int main(int argc, char** argv) {
         for (const auto& spec : sp::app::kLateralFaults)
           for (int seed = 1; seed <= lateral_seeds; ++seed) {
             if (!lateral_case.empty() && lateral_case != spec.name) continue;
+            if (only_seed != 0 && only_seed != seed) continue;
             if (trace.is_open()) trace << "# " << f << ", " << spec.name << ", seed " << seed << "\n";
             std::cerr << "lateral fault matrix: " << p << ", " << f << ", " << spec.name << ", seed " << seed << "\n";
             results.push_back(sp::app::run_lateral_fault(t, spec.id, static_cast<std::uint64_t>(seed), options));

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/faults/fault_injector.h"
+#include "app/faults/run_trace.h"
 #include "supervisor/stop_distance.h"
 #include "track_sim/rng.h"
 
@@ -99,6 +100,7 @@ FaultRunResult run_fault_case(const sim::Track& track, FaultCaseId id, std::uint
   double t0 = 0.0, last_accel = 0.0, last_speed = 0.0;
   double safe_since = -1.0;  // < 0: not in the safe state
   double end_s = give_up_s;
+  if (options.trace) write_run_trace_header(*options.trace);
   while (run.session().clock().now_s() < end_s) {
     const double t = run.session().clock().now_s();
     const VehicleState ego = run.session().world().ego();
@@ -128,6 +130,7 @@ FaultRunResult run_fault_case(const sim::Track& track, FaultCaseId id, std::uint
       }
     }
     run.tick();
+    if (options.trace) write_run_trace_row(*options.trace, run, r.injected);
     const VehicleState k_ego = run.session().world().ego();
     for (const sim::Contact& c : run.car().last_step().contacts) {
       ++r.collisions;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,8 @@ struct FaultRunOptions {
   double min_speed_mps = 5.0;        ///< ... then the first tick at or above this speed
   double hold_s = 1.0;               ///< the safe state must last this long
   double continue_window_s = 5.0;    ///< observation window of tolerated faults
+  /// When set, one CSV row per tick from t = 0 (app/faults/run_trace.h): why a run failed.
+  std::ostream* trace = nullptr;
 };
 
 struct FaultRunResult {

@@ -6,6 +6,7 @@
 #include <map>
 #include <ostream>
 
+#include "app/faults/run_trace.h"
 #include "track_sim/rng.h"
 
 namespace sp::app {
@@ -75,18 +76,6 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-void trace_row(std::ostream& out, const rt::SimRun& run, bool injected) {
-  const sim::GroundTruth g = run.session().ground_truth();
-  const sup::SupervisorDecision& d = run.loop().outputs().decision;
-  out << fixed(g.t_s, 2) << ',' << injected << ',' << fixed(g.ego_s_m, 2) << ',' << fixed(g.lateral_m, 3) << ','
-      << fixed(g.heading_error_rad, 3) << ',' << fixed(g.ego.speed_mps, 2) << ',' << sup::state_name(d.state) << ','
-      << fixed(d.target_curvature_1pm, 4) << ',' << sup::lateral_source_name(d.lateral_source) << ','
-      << fixed(d.tracking_offset_m, 3) << ',' << sup::path_conflict_name(d.path.conflict) << ','
-      << fixed(d.path.conflict_s_m, 2) << ',' << fixed(d.path.horizon_m, 2) << ',' << fixed(d.path.corridor_end_m, 2)
-      << ',' << d.path.corridor_checked << d.path.obstacles_checked << ',' << fixed(d.caps.effective_mps, 2) << ','
-      << sup::cap_source_name(d.caps.binding) << ',' << d.faults.names() << '\n';
-}
-
 }  // namespace
 
 rt::SimRunOptions LateralFaultOptions::default_run() {
@@ -117,9 +106,7 @@ LateralFaultResult run_lateral_fault(const sim::Track& track, LateralFaultId id,
   r.seed = seed;
   r.corridor_half_width_m = 0.5 * track.lane_width_m() + ro.loop.map.corridor_margin_m;
   double end_s = options.latest_injection_s + 60.0;
-  if (options.trace)
-    *options.trace << "t_s,injected,arc_m,lateral_m,heading_err_rad,speed_mps,state,curvature_1pm,lateral_source,tracking_offset_m,conflict,conflict_s_m,"
-                      "horizon_m,corridor_end_m,checked_corridor_obstacles,cap_mps,cap_binding,faults\n";
+  if (options.trace) write_run_trace_header(*options.trace);
   double still_since = -1.0;
   while (run.session().clock().now_s() < end_s) {
     const double t = run.session().clock().now_s();
@@ -133,7 +120,7 @@ LateralFaultResult run_lateral_fault(const sim::Track& track, LateralFaultId id,
       end_s = t + options.observe_s;
     }
     run.tick();
-    if (options.trace) trace_row(*options.trace, run, r.injected);
+    if (options.trace) write_run_trace_row(*options.trace, run, r.injected);
     if (!r.injected) continue;
     r.collisions += static_cast<int>(run.car().last_step().contacts.size());
     if (const auto& lap = run.car().last_step().lap_finished)
