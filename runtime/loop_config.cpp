@@ -11,6 +11,16 @@ std::string LoopConfig::validate() const {
   if (const std::string e = map.validate(); !e.empty()) return "map." + e;
   if (const std::string e = supervisor.validate(); !e.empty()) return "supervisor." + e;
   if (const std::string e = curvature.validate(); !e.empty()) return "curvature." + e;
+  if (supervisor.path.recovery_rate_1pmps > curvature.max_rate_1pmps)
+    return "supervisor.path.recovery_rate_1pmps must not exceed curvature.max_rate_1pmps (the guard would "
+           "model a recovery faster than the car steers)";
+  if (supervisor.path.recovery_lookahead_min_m != map.follow_lookahead_min_m ||
+      supervisor.path.recovery_lookahead_s != map.follow_lookahead_s)
+    return "supervisor.path.recovery_lookahead_* must equal map.follow_lookahead_* (the guard models the "
+           "fallback the runtime runs)";
+  if (supervisor.path.recovery_edge_margin_m < map.corridor_margin_m)
+    return "supervisor.path.recovery_edge_margin_m must be >= map.corridor_margin_m (a recovery must stay on the "
+           "lane, not in the corridor's margin beyond it)";
   return "";
 }
 

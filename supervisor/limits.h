@@ -170,6 +170,28 @@ struct PathGuardLimits {
   /// fault (takeover request); farther ones only cap the speed. The margin makes a car that the
   /// guard's cap brought to a stop (it stands ~stop.margin_m short) raise the request too.
   double request_margin_m = 1.0;
+  /// Recovery (only where a lateral fallback exists to perform it, SupervisorInput::
+  /// fallback_curvature_1pm): a conflict of the command is no fault and caps nothing while the
+  /// fallback could still recover — holding the command for recovery_hold_s (the source switch,
+  /// the command's way to the wheel: one control tick and one CAN frame, and a network frame,
+  /// with margin), then steering as the fallback does (pure pursuit of the corridor's
+  /// centreline, lookahead max(recovery_lookahead_min_m, v * recovery_lookahead_s)), no faster
+  /// than recovery_rate_1pmps and within the speed-dependent curvature limit, keeps the
+  /// footprint recovery_edge_margin_m inside the corridor and clear of the obstacles up to the
+  /// horizon. A late but right lane follower (turning in at the curve, not before it) keeps the
+  /// wheel; a wrong one loses it while the fallback can still recover, as the hold covers the
+  /// reaction.
+  double recovery_hold_s = 0.2;
+  /// Must not exceed the curvature limiter's rate (controllers/curvature_limiter.h, checked by
+  /// the runtime's LoopConfig): the recovery is modelled no faster than the car can steer.
+  double recovery_rate_1pmps = 0.25;
+  /// The runtime's map follower's lookahead (runtime/map_inputs.h; LoopConfig checks they match).
+  double recovery_lookahead_min_m = 6.0;
+  double recovery_lookahead_s = 1.5;
+  /// The recovery must keep the footprint this far inside the corridor's edge: on the lane,
+  /// not in the corridor's margin beyond it (the runtime's map.corridor_margin_m, checked by
+  /// LoopConfig).
+  double recovery_edge_margin_m = 0.5;
   double stale_age_s = 0.25;           ///< t - stamp above this: stale (fault)
   double future_tolerance_s = 0.005;   ///< stamp later than t + this: invalid (fault)
   double max_point_spacing_m = 1.05;   ///< corridor centreline spacing above this: invalid

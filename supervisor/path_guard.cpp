@@ -99,6 +99,18 @@ class CorridorTrack {
 
   [[nodiscard]] int hint() const { return hint_; }
 
+  /// The centreline point `ahead_m` along the polyline from the projection of (px, py) on the
+  /// hint's segment (extended along the last segment beyond the end).
+  [[nodiscard]] Point2 point_ahead(double px, double py, double ahead_m) const {
+    const double t = std::clamp(dist(hint_, px, py).t, 0.0, 1.0);
+    const auto len = [&](int i) { return cum_[static_cast<std::size_t>(i + 1)] - cum_[static_cast<std::size_t>(i)]; };
+    double target = cum_[static_cast<std::size_t>(hint_)] + t * len(hint_) + ahead_m;
+    int i = hint_;
+    while (i + 1 < segs_ && cum_[static_cast<std::size_t>(i + 1)] < target) ++i;
+    const double u = (target - cum_[static_cast<std::size_t>(i)]) / len(i);  // > 1 beyond the end
+    return {a(i).x_m + u * (b(i).x_m - a(i).x_m), a(i).y_m + u * (b(i).y_m - a(i).y_m)};
+  }
+
   /// Moves the hint forward while the next segment is at least as near to the reference point.
   void advance(double px, double py) {
     while (hint_ + 1 < segs_ && dist(hint_ + 1, px, py).d_m <= dist(hint_, px, py).d_m) ++hint_;
@@ -180,9 +192,110 @@ double corridor_offset_m(const LaneCorridor& c) {
   return cross >= 0.0 ? d : -d;
 }
 
+namespace {
+
+/// The footprint at one pose of a prediction against the obstacles and the corridor.
+struct PoseCheck {
+  PathConflictKind conflict = PathConflictKind::kNone;
+  int obstacle_index = -1;
+  bool beyond_end = false;  ///< a corner projects beyond the corridor's last point
+};
+
+class FootprintChecker {
+ public:
+  FootprintChecker(const PerceivedObstacles* obstacles, const LaneCorridor* corridor, const PathGuardLimits& l)
+      : obstacles_(obstacles),
+        corridor_(corridor),
+        hl_(0.5 * l.footprint.length_m),
+        hw_(0.5 * l.footprint.width_m),
+        off_(l.footprint.centre_ahead_of_ref_m),
+        reach_m_(std::hypot(hl_ + std::abs(off_), hw_) + l.max_point_spacing_m),
+        clearance_m_(l.obstacle_clearance_m) {}
+
+  /// Reference point (x, y), heading (c, s); `track` (the corridor's, or nullptr once it ended)
+  /// is advanced to the pose.
+  PoseCheck check(double x, double y, double c, double s, CorridorTrack* track, double edge_margin_m = 0.0) const {
+    PoseCheck r;
+    const double cx = x + c * off_, cy = y + s * off_;  // footprint centre
+    if (obstacles_) {
+      for (int j = 0; j < obstacles_->count; ++j) {
+        const ObstacleReport& o = obstacles_->items[static_cast<std::size_t>(j)];
+        const double dx = o.x_m - cx, dy = o.y_m - cy;
+        const double ex = std::max(std::abs(dx * c + dy * s) - hl_, 0.0);
+        const double ey = std::max(std::abs(-dx * s + dy * c) - hw_, 0.0);
+        const double touch = o.radius_m + clearance_m_;
+        if (ex * ex + ey * ey <= touch * touch) {
+          r.conflict = PathConflictKind::kObstacle;
+          r.obstacle_index = j;
+          return r;
+        }
+      }
+    }
+    if (track) {
+      track->advance(x, y);
+      for (const double along : {hl_, -hl_}) {
+        for (const double across : {hw_, -hw_}) {
+          const CorridorTrack::CornerDist cd =
+              track->corner(cx + c * along - s * across, cy + s * along + c * across, reach_m_);
+          if (cd.beyond_end) {
+            r.beyond_end = true;
+          } else if (cd.d_m > corridor_->half_width_m - edge_margin_m) {
+            r.conflict = PathConflictKind::kCorridorExit;
+            return r;
+          }
+        }
+      }
+    }
+    return r;
+  }
+
+  [[nodiscard]] bool has_obstacles() const { return obstacles_ != nullptr; }
+
+ private:
+  const PerceivedObstacles* obstacles_;
+  const LaneCorridor* corridor_;
+  double hl_, hw_, off_, reach_m_, clearance_m_;
+};
+
+/// The fallback's recovery from pose (x, y, th) with curvature k0 over `length_m` (see the
+/// header): true when it stays clear (the corridor's end counts as clear). `track` is the
+/// corridor's track at the pose; without a corridor the recovery holds k0.
+bool recovery_clear(const FootprintChecker& checker, std::optional<CorridorTrack> track, double x, double y,
+                    double th, double k0, const RecoveryModel& m, double length_m, double step_m, double* k_end) {
+  const double k_max = std::abs(m.max_curvature_1pm);
+  const double dk_ds = m.rate_1pmps / std::max(m.speed_mps, 1.0);
+  double k = k0;
+  bool corridor_live = track.has_value();
+  for (double done = 0.0; done < length_m && (checker.has_obstacles() || corridor_live);) {
+    const double ds = std::min(step_m, length_m - done);
+    double k_target = k;
+    if (corridor_live) {
+      const Point2 p = track->point_ahead(x, y, m.lookahead_m);
+      const double dx = p.x_m - x, dy = p.y_m - y;
+      const double ly = -std::sin(th) * dx + std::cos(th) * dy;
+      k_target = std::clamp(2.0 * ly / std::max(dx * dx + dy * dy, 1e-6), -k_max, k_max);
+    }
+    const double k_next = k + std::clamp(k_target - k, -dk_ds * ds, dk_ds * ds);
+    const double th_mid = th + 0.5 * (k + k_next) * 0.5 * ds;
+    x += std::cos(th_mid) * ds;
+    y += std::sin(th_mid) * ds;
+    th += 0.5 * (k + k_next) * ds;
+    k = k_next;
+    done += ds;
+    const PoseCheck pc =
+        checker.check(x, y, std::cos(th), std::sin(th), corridor_live ? &*track : nullptr, m.edge_margin_m);
+    if (pc.conflict != PathConflictKind::kNone) return false;
+    if (pc.beyond_end) corridor_live = false;
+  }
+  *k_end = k;
+  return true;
+}
+
+}  // namespace
+
 SweptPath predict_swept_path(double curvature_1pm, double horizon_m,
                              const PerceivedObstacles* obstacles, const LaneCorridor* corridor,
-                             const PathGuardLimits& limits) {
+                             const PathGuardLimits& limits, const RecoveryModel* recovery) {
   SweptPath out;
   out.obstacles_checked = obstacles != nullptr;
   out.corridor_checked = corridor != nullptr;
@@ -191,61 +304,49 @@ SweptPath predict_swept_path(double curvature_1pm, double horizon_m,
   out.horizon_m = finite ? std::clamp(horizon_m, 0.0, limits.max_horizon_m) : 0.0;
   if (!obstacles && !corridor) return out;
 
-  const VehicleFootprint& fp = limits.footprint;
-  const double hl = 0.5 * fp.length_m, hw = 0.5 * fp.width_m, off = fp.centre_ahead_of_ref_m;
-  const double reach_m = std::hypot(hl + std::abs(off), hw) + limits.max_point_spacing_m;
-
+  const FootprintChecker checker(obstacles, corridor, limits);
   std::optional<CorridorTrack> track;
   bool corridor_live = corridor != nullptr;
   if (corridor_live) {
     track.emplace(*corridor);
     track->seed(0.0, 0.0);
   }
+  // The recovery starts where the hold ends: the corridor's track as it stood there.
+  const bool model_recovery = recovery != nullptr && finite && std::isfinite(recovery->speed_mps) &&
+                              std::isfinite(recovery->max_curvature_1pm);
+  const double hold_m = model_recovery ? std::max(recovery->speed_mps, 0.0) * recovery->hold_s : 0.0;
+  std::optional<CorridorTrack> track_at_hold;
+  double hold_s_m = -1.0;  // arc length of the recovery's start sample (< 0: not reached yet)
 
   const int samples = static_cast<int>(std::ceil(out.horizon_m / limits.sample_step_m));
   for (int i = 0; i <= samples && (obstacles || corridor_live); ++i) {
     const double s = std::min(i * limits.sample_step_m, out.horizon_m);
     const ArcPose p = arc_pose(out.curvature_1pm, s);
-    const double cx = p.x + p.c * off, cy = p.y + p.s * off;  // footprint centre
-
-    if (obstacles) {
-      for (int j = 0; j < obstacles->count; ++j) {
-        const ObstacleReport& o = obstacles->items[static_cast<std::size_t>(j)];
-        const double dx = o.x_m - cx, dy = o.y_m - cy;
-        const double ex = std::max(std::abs(dx * p.c + dy * p.s) - hl, 0.0);
-        const double ey = std::max(std::abs(-dx * p.s + dy * p.c) - hw, 0.0);
-        const double touch = o.radius_m + limits.obstacle_clearance_m;
-        if (ex * ex + ey * ey <= touch * touch) {
-          out.conflict = PathConflictKind::kObstacle;
-          out.conflict_s_m = s;
-          out.obstacle_index = j;
-          return out;
-        }
-      }
+    const PoseCheck pc = checker.check(p.x, p.y, p.c, p.s, corridor_live ? &*track : nullptr);
+    if (pc.conflict != PathConflictKind::kNone) {
+      out.conflict = pc.conflict;
+      out.conflict_s_m = s;
+      out.obstacle_index = pc.obstacle_index;
+      break;
     }
-
-    if (corridor_live) {
-      track->advance(p.x, p.y);
-      bool beyond = false;
-      for (const double along : {hl, -hl}) {
-        for (const double across : {hw, -hw}) {
-          const double x = cx + p.c * along - p.s * across;
-          const double y = cy + p.s * along + p.c * across;
-          const CorridorTrack::CornerDist cd = track->corner(x, y, reach_m);
-          if (cd.beyond_end) {
-            beyond = true;
-          } else if (cd.d_m > corridor->half_width_m) {
-            out.conflict = PathConflictKind::kCorridorExit;
-            out.conflict_s_m = s;
-            return out;
-          }
-        }
-      }
-      if (beyond) {
-        out.corridor_end_m = s;
-        corridor_live = false;  // nothing is known beyond the corridor's last point
-      }
+    if (pc.beyond_end) {
+      out.corridor_end_m = s;
+      corridor_live = false;  // nothing is known beyond the corridor's last point
     }
+    if (model_recovery && hold_s_m < 0.0 && s >= hold_m) {
+      hold_s_m = s;
+      if (corridor_live) track_at_hold.emplace(*track);
+    }
+  }
+  if (out.conflict == PathConflictKind::kNone || !model_recovery || hold_s_m < 0.0) return out;
+
+  // Recovery: the fallback steering from the pose at the hold's end.
+  const ArcPose start = arc_pose(out.curvature_1pm, hold_s_m);
+  double k_end = 0.0;
+  if (recovery_clear(checker, track_at_hold, start.x, start.y, std::atan2(start.s, start.c), out.curvature_1pm,
+                     *recovery, out.horizon_m - hold_s_m, limits.sample_step_m, &k_end)) {
+    out.recoverable = true;
+    out.recovery_curvature_1pm = k_end;
   }
   return out;
 }

@@ -22,6 +22,15 @@
 //     obstacle_clearance_m) and against the corridor (exit: a corner farther than half_width_m
 //     from the centreline polyline). The first sample with a conflict is reported; s = 0 means
 //     the car is in conflict now.
+//   - Recovery (predict_swept_path with a RecoveryModel): when the command's arc conflicts
+//     beyond the hold distance (v * hold_s), the fallback's recovery is predicted from the pose
+//     reached there: pure pursuit of the corridor's centreline (the point lookahead_m along it
+//     from the car's projection, curvature 2 y / d^2 in the car's frame, clamped to
+//     +-max_curvature), reached from the command at no more than rate / v per metre,
+//     integrated every sample_step_m (midpoint heading). Clear up to the horizon (the corridor
+//     narrowed by edge_margin_m; its end counts as clear) makes the conflict `recoverable`
+//     (conflict and conflict_s_m stay the command's own). A conflict within the hold distance
+//     is never recoverable.
 //   - Corridor distance: each corner is measured against the polyline segments within reach
 //     of the reference sample's nearest segment (tracked forward along the polyline), not
 //     against the whole polyline, so a hairpin's other leg never counts as "inside". The first
@@ -98,14 +107,28 @@ struct SweptPath {
   double corridor_end_m = std::numeric_limits<double>::infinity();  ///< known corridor ends (+inf: beyond the horizon)
   bool obstacles_checked = false;
   bool corridor_checked = false;
+  /// The conflict is recoverable (a RecoveryModel was given and the recovery stays clear).
+  bool recoverable = false;
+  double recovery_curvature_1pm = 0.0;  ///< the recovery's curvature at its end (when recoverable)
+};
+
+/// How the lateral fallback would recover from the command (PathGuardLimits::recovery_*).
+struct RecoveryModel {
+  double speed_mps = 0.0;          ///< the car's speed (the hold distance and the rate per metre)
+  double max_curvature_1pm = 0.0;  ///< the recovery's curvature stays within +-this
+  double hold_s = 0.2;
+  double rate_1pmps = 0.25;
+  double lookahead_m = 6.0;        ///< the fallback's pure-pursuit lookahead
+  double edge_margin_m = 0.5;      ///< the recovery keeps the footprint this far inside the corridor
 };
 
 /// nullptr for an input the guard may not use. A non-finite curvature or horizon checks s = 0
-/// only (the car as it stands).
+/// only (the car as it stands). `recovery`: nullptr = no recovery is modelled (no fallback).
 [[nodiscard]] SweptPath predict_swept_path(double curvature_1pm, double horizon_m,
                                            const PerceivedObstacles* obstacles,
                                            const LaneCorridor* corridor,
-                                           const PathGuardLimits& limits);
+                                           const PathGuardLimits& limits,
+                                           const RecoveryModel* recovery = nullptr);
 
 /// Signed offset of the vehicle frame's origin from the corridor's centreline (left positive):
 /// the distance to the nearest segment, signed by the side of that segment it lies on. NaN for

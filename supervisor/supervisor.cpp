@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -212,9 +213,20 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   const double scan_v = std::max(v, std::min(last_valid_target_mps_, limits_.speed.global_cap_mps));
   const double persistence_m =
       std::max(limits_.path.persistence_min_m, scan_v * limits_.path.lateral_persistence_s);
+  // A fallback can recover from a command that conflicts later than the recovery allows
+  // (PathGuardLimits::recovery_*): such a conflict neither caps nor raises anything. The
+  // operator's wheel is not recovered from.
+  const RecoveryModel recovery{v,
+                               c.curvature_limit_1pm,
+                               limits_.path.recovery_hold_s,
+                               limits_.path.recovery_rate_1pmps,
+                               std::max(limits_.path.recovery_lookahead_min_m, v * limits_.path.recovery_lookahead_s),
+                               limits_.path.recovery_edge_margin_m};
   c.path = predict_swept_path(predict_k, std::min(cap_stop_distance_m(scan_v, limits_.stop), persistence_m),
                               pin.obstacles_usable ? &in.obstacles : nullptr,
-                              pin.corridor_usable ? &in.corridor : nullptr, limits_.path);
+                              pin.corridor_usable ? &in.corridor : nullptr, limits_.path,
+                              have_fallback && !torque ? &recovery : nullptr);
+  const double conflict_m = c.path.recoverable ? std::numeric_limits<double>::infinity() : c.path.conflict_s_m;
   // The stop check brakes for the nearer of the obstacle in the lane and the guard's conflict.
   const double obstacle_m = std::isnan(in.obstacle_distance_m) || in.obstacle_distance_m < 0.0
                                 ? 0.0
@@ -223,9 +235,10 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   // obstacle before the one in the lane ahead. Stopping for the obstacle in the lane (a closed
   // barrier, a triangle, a stopped lead car) is the stop cap's normal job, not a fault.
   const bool steering_conflict =
-      c.path.conflict == PathConflictKind::kCorridorExit ||
-      (c.path.conflict == PathConflictKind::kObstacle &&
-       c.path.conflict_s_m + limits_.path.same_obstacle_tolerance_m < obstacle_m);
+      !c.path.recoverable &&
+      (c.path.conflict == PathConflictKind::kCorridorExit ||
+       (c.path.conflict == PathConflictKind::kObstacle &&
+        c.path.conflict_s_m + limits_.path.same_obstacle_tolerance_m < obstacle_m));
   f.set(Fault::kSweptPathConflict,
         steering_conflict &&
             c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
@@ -258,11 +271,11 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
     c.lateral_reason = conflict ? "steering_conflict" : "lane_tracking_error";
     c.curvature_1pm = fallback_k;
   }
-  c.stop = check_stop_distance(v, std::min(obstacle_m, c.path.conflict_s_m), limits_.stop);
+  c.stop = check_stop_distance(v, std::min(obstacle_m, conflict_m), limits_.stop);
   c.caps = combine_speed_caps(limits_.speed, in.zone_speed_cap_mps, in.path_curvature_1pm,
                               in.path_curvature_distance_m,
                               stop_cap_speed_mps(obstacle_m, limits_.stop),
-                              stop_cap_speed_mps(std::min(c.path.conflict_s_m, c.path.corridor_end_m),
+                              stop_cap_speed_mps(std::min(conflict_m, c.path.corridor_end_m),
                                                  limits_.stop));
   c.over_cap = over_cap(v, c.caps.effective_mps, limits_.speed);
   c.closing_in = (c.caps.binding == CapSource::kStopDistance ||

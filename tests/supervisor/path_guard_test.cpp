@@ -44,6 +44,23 @@ LaneCorridor arc_corridor(double radius_m, double half_width_m) {
   return c;
 }
 
+/// Lane straight along +x up to x = turn_at_m, then turning left on a circle of radius r, from
+/// s = -3 m in 0.9 m steps (64 points).
+LaneCorridor straight_then_arc(double turn_at_m, double radius_m, double half_width_m) {
+  LaneCorridor c;
+  c.valid = true;
+  c.half_width_m = half_width_m;
+  c.count = 64;
+  for (int i = 0; i < c.count; ++i) {
+    const double s = -3.0 + 0.9 * i;
+    const double th = std::max(s - turn_at_m, 0.0) / radius_m;
+    c.centreline[static_cast<std::size_t>(i)] =
+        s <= turn_at_m ? Point2{s, 0.0}
+                       : Point2{turn_at_m + radius_m * std::sin(th), radius_m * (1.0 - std::cos(th))};
+  }
+  return c;
+}
+
 Point2 on_arc(double k, double s) { return {std::sin(k * s) / k, (1.0 - std::cos(k * s)) / k}; }
 
 PerceivedObstacles cones(std::initializer_list<ObstacleReport> items, double t_s = 0.0) {
@@ -108,6 +125,73 @@ TEST(SupPathGuard, FollowingAHairpinStaysInsideGoingStraightLeavesIt) {
   EXPECT_EQ(wrong_way.conflict, PathConflictKind::kCorridorExit);
   EXPECT_LT(wrong_way.conflict_s_m, straight.conflict_s_m);
   EXPECT_NEAR(follow.corridor_end_m, 24.9 - 2.15, 0.5) << "the half turn ends within the horizon";
+}
+
+TEST(SupPathGuard, ALateButRightTurnInIsRecoverableOneAtTheCurveIsNot) {
+  // A lane follower that turns in at the curve, not before it: at 6 m/s, 2 m before the 8 m
+  // hairpin, its straight command leaves the runtime's corridor (4 m lane + 0.5 m margin)
+  // within the 6 m it is assumed to persist, but holding it 0.2 s (1.2 m) and then steering as
+  // the map follower does (lookahead 9 m, at the limiter's rate) still follows the curve on the
+  // lane.
+  const PathGuardLimits l{};
+  const RecoveryModel recovery{6.0, 5.0 / 36.0, l.recovery_hold_s, l.recovery_rate_1pmps, 9.0,
+                               l.recovery_edge_margin_m};
+  const double horizon_m = 6.0;
+  const LaneCorridor ahead = straight_then_arc(2.0, 8.0, 2.5);
+  const SweptPath late_follower = predict_swept_path(0.0, horizon_m, nullptr, &ahead, l, &recovery);
+  EXPECT_EQ(late_follower.conflict, PathConflictKind::kCorridorExit) << "the command's own arc leaves";
+  EXPECT_TRUE(late_follower.recoverable);
+  EXPECT_GT(late_follower.recovery_curvature_1pm, 0.1) << "recovered by turning into the curve";
+  // Without a recovery model (no fallback) the same command is a plain conflict.
+  const SweptPath no_fallback = predict_swept_path(0.0, horizon_m, nullptr, &ahead, l);
+  EXPECT_EQ(no_fallback.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_DOUBLE_EQ(no_fallback.conflict_s_m, late_follower.conflict_s_m);
+  EXPECT_FALSE(no_fallback.recoverable);
+  // The curve begins under the car: going straight, the footprint leaves the lane before the
+  // recovery can turn it.
+  const LaneCorridor now = straight_then_arc(0.0, 8.0, 2.5);
+  const SweptPath too_late = predict_swept_path(0.0, horizon_m, nullptr, &now, l, &recovery);
+  EXPECT_EQ(too_late.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_FALSE(too_late.recoverable);
+  // Turning the wrong way 2 m before the curve, or a recovery a tenth as fast as the limiter.
+  EXPECT_FALSE(predict_swept_path(-0.1, horizon_m, nullptr, &ahead, l, &recovery).recoverable);
+  RecoveryModel sluggish = recovery;
+  sluggish.rate_1pmps = 0.1 * l.recovery_rate_1pmps;
+  EXPECT_FALSE(predict_swept_path(0.0, horizon_m, nullptr, &ahead, l, &sluggish).recoverable);
+  // A recovery that may use the corridor's margin (edge margin 0) reaches farther.
+  RecoveryModel wide = recovery;
+  wide.edge_margin_m = 0.0;
+  const LaneCorridor closer = straight_then_arc(1.0, 8.0, 2.5);
+  EXPECT_FALSE(predict_swept_path(0.0, horizon_m, nullptr, &closer, l, &recovery).recoverable);
+  EXPECT_TRUE(predict_swept_path(0.0, horizon_m, nullptr, &closer, l, &wide).recoverable);
+}
+
+TEST(SupPathGuard, AConflictWithinTheHoldIsNeverRecoverable) {
+  const PathGuardLimits l{};
+  const LaneCorridor lane = straight_corridor(2.0, -3.0, 64, /*y_m=*/1.5);  // the car is off the lane now
+  const RecoveryModel recovery{8.0, 0.078, l.recovery_hold_s, l.recovery_rate_1pmps, 12.0,
+                               l.recovery_edge_margin_m};
+  const SweptPath p = predict_swept_path(0.0, 20.0, nullptr, &lane, l, &recovery);
+  EXPECT_EQ(p.conflict_s_m, 0.0);
+  EXPECT_FALSE(p.recoverable);
+  // A cone 1 m ahead, inside the 1.6 m hold: touched before any recovery begins.
+  const PerceivedObstacles cone = cones({{3.2, 0.0, 0.15}});
+  const LaneCorridor centred = straight_corridor(2.0);
+  const SweptPath c = predict_swept_path(0.0, 20.0, &cone, &centred, l, &recovery);
+  EXPECT_EQ(c.conflict, PathConflictKind::kObstacle);
+  EXPECT_FALSE(c.recoverable);
+  // A cone 10 m ahead on the lane's centre: the fallback follows the centre into it too, so
+  // it is no recovery; one beside the lane is no conflict at all.
+  const PerceivedObstacles far_cone = cones({{12.0, 0.0, 0.15}});
+  const SweptPath f = predict_swept_path(0.0, 20.0, &far_cone, &centred, l, &recovery);
+  EXPECT_EQ(f.conflict, PathConflictKind::kObstacle);
+  EXPECT_FALSE(f.recoverable);
+  // Drifting left toward a cone at the lane's left edge: the fallback's way back to the centre
+  // passes it.
+  const PerceivedObstacles edge_cone = cones({{10.0, 1.8, 0.15}});
+  const SweptPath e = predict_swept_path(0.02, 20.0, &edge_cone, &centred, l, &recovery);
+  EXPECT_EQ(e.conflict, PathConflictKind::kObstacle);
+  EXPECT_TRUE(e.recoverable);
 }
 
 TEST(SupPathGuard, ConeOnTheArcIsTouchedConeBesideItIsNot) {
@@ -393,8 +477,11 @@ TEST(SupPathGuard, CorridorOffsetIsSignedLeftPositive) {
 TEST(SupPathGuardInSupervisor, ANetworkThatSteeredIntoAConflictLosesTheWheelToTheFallbackUntilDisengaged) {
   Supervisor sup;
   int k = engage_guarded(sup, 8.0);
-  SupervisorInput in = guarded_input(k++, 8.0, 0.03);  // steers out of the lane (exit at ~7 m)
-  in.fallback_curvature_1pm = -0.002;                // the map-path follower holds the lane
+  // 0.5 m left of the lane centre and steering further left: the footprint leaves at ~4.5 m
+  // and is beyond any recovery's reach after the hold (1.6 m).
+  SupervisorInput in = guarded_input(k++, 8.0, 0.03);
+  in.corridor = straight_corridor(2.0, -3.0, 64, -0.5, in.t_s);
+  in.fallback_curvature_1pm = -0.002;  // the map-path follower holds the lane
   SupervisorDecision d = sup.step(in);
   EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
   EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
@@ -436,6 +523,34 @@ TEST(SupPathGuardInSupervisor, DisengagedAConflictingNetworkIsNotLatchedAndTheSo
     ASSERT_EQ(d.lateral_source, LateralSource::kNetwork) << "tick " << k;
     ASSERT_FALSE(has_event(d, EventKind::kLateralSourceChanged)) << "tick " << k;
   }
+}
+
+TEST(SupPathGuardInSupervisor, WithAFallbackARecoverableConflictNeitherCapsNorRequests) {
+  // The drift of DriftOutOfTheCorridor... (exit at ~7 m), with a fallback that could still
+  // bring the car back after the hold: the network keeps the wheel, nothing is capped.
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  SupervisorInput in = guarded_input(k++, 8.0, 0.03);
+  in.fallback_curvature_1pm = 0.0;
+  const SupervisorDecision d = sup.step(in);
+  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_TRUE(d.path.recoverable);
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_EQ(d.state, State::kEngaged);
+  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
+  EXPECT_NE(d.caps.binding, CapSource::kSweptPath);
+  EXPECT_FALSE(d.stop.inside);
+  EXPECT_FALSE(d.forced_accel_mps2.has_value());
+  // The operator's wheel is not recovered from: the same arc under steering torque conflicts.
+  Supervisor held;
+  int h = engage_guarded(held, 8.0);
+  SupervisorInput steer = guarded_input(h++, 8.0, 0.0);
+  steer.fallback_curvature_1pm = 0.0;
+  steer.vehicle.curvature_1pm = 0.03;
+  steer.op.steer_torque_nm = 10.0;
+  const SupervisorDecision o = held.step(steer);
+  EXPECT_EQ(o.path.conflict, PathConflictKind::kCorridorExit);
+  EXPECT_FALSE(o.path.recoverable);
 }
 
 TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuardBrakes) {
