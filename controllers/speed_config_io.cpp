@@ -46,6 +46,9 @@ void apply(const YAML::Node& map, const std::string& section,
            LineMap& lines) {
   if (!map.IsMap()) throw LoadError(source, line_of(map), "'" + section + "' must be a mapping");
   for (const auto& kv : map) {
+    // A key must be a plain name: YAML's complex keys ("? [a, b]: 1") are no field.
+    if (!kv.first.IsScalar())
+      throw LoadError(source, line_of(kv.first), "'" + section + "' has a key that is not a plain name");
     const auto key = kv.first.as<std::string>();
     const auto it = setters.find(key);
     if (it == setters.end())

@@ -55,6 +55,16 @@ TEST(SpeedConfigIo, UnknownKeyWrongTypeAndInvalidValueNameTheirLine) {
   EXPECT_NE(msg.find("anti_windup"), std::string::npos) << msg;
 }
 
+TEST(SpeedConfigIo, FuzzFindingAComplexKeyIsRefusedWithItsLine) {
+  // fuzz_controller_config (21 Dec 2026): "? kd: 0.3" makes a mapping the key; reading it as a
+  // name threw yaml-cpp's TypedBadConversion past the loader (std::terminate).
+  std::string msg;
+  EXPECT_EQ(error_line("pid:\n  kp: 1.3\n? kd: 0.3\n", &msg), 3);
+  EXPECT_NE(msg.find("not a plain name"), std::string::npos) << msg;
+  EXPECT_EQ(error_line("pid:\n  ? [kp, ki]\n  : 1.0\n", &msg), 2);
+  EXPECT_NE(msg.find("'pid.' has a key that is not a plain name"), std::string::npos) << msg;
+}
+
 TEST(SpeedConfigIo, AdaptationWithoutARuleBaseIsRefused) {
   std::string msg;
   EXPECT_EQ(error_line("fuzzy:\n  enabled: true\n", &msg), 1);
