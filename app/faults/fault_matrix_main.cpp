@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   cli.add_option("--policy", policy, "perception: oracle, net (shipped models) or both")
       ->check(CLI::IsMember({"oracle", "net", "both"}));
   std::vector<std::string> lateral_tracks;
-  int lateral_seeds = 3;
+  int lateral_seeds = 2;
   cli.add_option("--lateral-track", lateral_tracks,
                  "tracks of the lateral-fault matrix (default: --track and assets/tracks/heldout/gen_9001.yaml, "
                  "gen_9002.yaml when present)")
