@@ -124,6 +124,13 @@ TEST(FuzzyGainScheduler, BadDefuzzifierParameterNamesItsLine) {
   EXPECT_NE(msg.find("rules.fll:13: defuzzifier WeightedAverage: unexpected 'extra'"), std::string::npos) << msg;
 }
 
+TEST(FuzzyGainScheduler, FuzzFindingAFunctionTermThatDoesNotParseIsRefusedWithItsLine) {
+  // fuzz_controller_config (21 Dec 2026): a Function term whose formula is three numbers; the
+  // refusal stands (fuzzylite's own leak on that path is suppressed in tests/fuzz/lsan.supp).
+  const std::string msg = load_error(replace_line(kMinimal, 5, "  term: N Function 0.000 0.500 2.000"));
+  EXPECT_NE(msg.find("rules.fll:5:"), std::string::npos) << msg;
+}
+
 TEST(FuzzyGainScheduler, BadNumberAndUnknownKeyNameTheirLines) {
   EXPECT_NE(load_error(replace_line(kMinimal, 5, "  term: N Ramp 0 minus1")).find("rules.fll:5:"),
             std::string::npos);
