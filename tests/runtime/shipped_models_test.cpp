@@ -1,51 +1,75 @@
 // The CI drive with the shipped models: SpeedNet and LateralNet (assets/models) drive 2 laps
-// closed loop on the default track, forward camera, under the supervisor, with the endurance
+// closed loop on the default track and on a held-out generated track, forward camera, under the supervisor, with the endurance
 // safety driver: 0 failed laps, no collision, no off-track, no emergency brake, no takeover
 // request, and the system engaged for the whole run after the operator's engage at 1 s.
 // Skipped only when the build has no networks; the model files are part of the repository, so
 // their absence is a failure.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "runtime/sim/sim_run.h"
 
 namespace sp::rt {
 namespace {
 
-TEST(ShippedModels, DriveTwoLapsClosedLoopEngagedWithoutAFailedLap) {
-  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
-  ASSERT_TRUE(std::filesystem::exists("assets/models/speednet.json")) << "shipped SpeedNet missing";
-  ASSERT_TRUE(std::filesystem::exists("assets/models/lateralnet.json")) << "shipped LateralNet missing";
-  const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
+struct Drive {
+  sim::RunSummary summary;
+  double engaged_fraction = 0.0;
+  int requests = 0;
+};
+
+Drive drive_two_laps(const std::string& track_file) {
+  const sim::Track track = sim::Track::load(track_file);
   SimRunOptions opt;
   opt.policy = "net";
   opt.car.op.expert_longitudinal = true;
   opt.car.op.engage_at_s = 1.0;
   opt.car.op.auto_engage_after_s = 3.0;
   opt.car.op.takeover_after_s = 1.0;
-  opt.car.sim.max_lap_time_s = 120.0;  // the expert needs 40-70 s; a stuck or lost car fails fast
+  opt.car.sim.max_lap_time_s = 180.0;  // the expert needs 40-90 s; a stuck or lost car fails fast
   SimRun run(track, opt);
-  sim::RunSummary summary;
-  int ticks = 0, engaged = 0, requests = 0;
-  while (summary.laps.size() < 2) {
+  Drive out;
+  int ticks = 0, engaged = 0;
+  while (out.summary.laps.size() < 2) {
     run.tick();
     ++ticks;
     const sup::SupervisorDecision& d = run.loop().outputs().decision;
     if (d.active) ++engaged;
-    for (const sup::Event& e : d.events) requests += e.kind == sup::EventKind::kTakeoverRequest;
-    if (const auto& l = run.car().last_step().lap_finished) summary.laps.push_back(*l);
+    for (const sup::Event& e : d.events) out.requests += e.kind == sup::EventKind::kTakeoverRequest;
+    if (const auto& l = run.car().last_step().lap_finished) out.summary.laps.push_back(*l);
   }
-  std::printf("%s", sim::format_lap_table(summary).c_str());
-  const double engaged_fraction = static_cast<double>(engaged) / ticks;
-  std::printf("engaged %.1f %% of %d ticks, %d takeover requests\n", 100.0 * engaged_fraction, ticks, requests);
-  EXPECT_EQ(summary.laps_failed(), 0);
-  EXPECT_EQ(summary.count(sim::LapEvent::Kind::Collision), 0);
-  EXPECT_EQ(summary.count(sim::LapEvent::Kind::OffTrack), 0);
-  EXPECT_EQ(summary.count(sim::LapEvent::Kind::EmergencyBrake), 0);
-  EXPECT_EQ(summary.count(sim::LapEvent::Kind::Takeover), 0);
-  EXPECT_EQ(requests, 0);
-  EXPECT_GE(engaged_fraction, 0.95);
+  std::printf("%s: %s", track_file.c_str(), sim::format_lap_table(out.summary).c_str());
+  out.engaged_fraction = static_cast<double>(engaged) / ticks;
+  std::printf("engaged %.1f %% of %d ticks, %d takeover requests\n", 100.0 * out.engaged_fraction, ticks,
+              out.requests);
+  return out;
+}
+
+void expect_clean(const Drive& d) {
+  EXPECT_EQ(d.summary.laps_failed(), 0);
+  EXPECT_EQ(d.summary.count(sim::LapEvent::Kind::Collision), 0);
+  EXPECT_EQ(d.summary.count(sim::LapEvent::Kind::OffTrack), 0);
+  EXPECT_EQ(d.summary.count(sim::LapEvent::Kind::EmergencyBrake), 0);
+  EXPECT_EQ(d.summary.count(sim::LapEvent::Kind::Takeover), 0);
+  EXPECT_EQ(d.requests, 0);
+  EXPECT_GE(d.engaged_fraction, 0.95);
+}
+
+TEST(ShippedModels, DriveTwoLapsClosedLoopEngagedWithoutAFailedLap) {
+  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
+  ASSERT_TRUE(std::filesystem::exists("assets/models/speednet.json")) << "shipped SpeedNet missing";
+  ASSERT_TRUE(std::filesystem::exists("assets/models/lateralnet.json")) << "shipped LateralNet missing";
+  expect_clean(drive_two_laps("assets/tracks/test_track.yaml"));
+}
+
+// The first track of the held-out suite (assets/tracks/heldout/README.md: generated, never
+// trained on): the same drive and the same checks as on the replica.
+TEST(ShippedModels, DriveTwoLapsOnAHeldOutGeneratedTrack) {
+  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
+  expect_clean(drive_two_laps("assets/tracks/heldout/gen_9001.yaml"));
 }
 
 }  // namespace
