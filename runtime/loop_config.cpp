@@ -14,6 +14,11 @@ std::string LoopConfig::validate() const {
   if (supervisor.path.recovery_rate_1pmps > curvature.max_rate_1pmps)
     return "supervisor.path.recovery_rate_1pmps must not exceed curvature.max_rate_1pmps (the guard would "
            "model a recovery faster than the car steers)";
+  if (supervisor.path.recovery_max_curvature_1pm != curvature.max_curvature_1pm ||
+      supervisor.path.recovery_max_lateral_accel_mps2 != curvature.max_lateral_accel_mps2 ||
+      supervisor.path.recovery_min_speed_mps != curvature.min_speed_mps)
+    return "supervisor.path.recovery_max_* / recovery_min_speed_mps must equal the curvature limiter's bounds "
+           "(the guard models the wheel the limiter lets through)";
   if (supervisor.path.recovery_lookahead_min_m != map.follow_lookahead_min_m ||
       supervisor.path.recovery_lookahead_s != map.follow_lookahead_s)
     return "supervisor.path.recovery_lookahead_* must equal map.follow_lookahead_* (the guard models the "

@@ -24,6 +24,8 @@ for area in "${AREAS[@]}"; do TARGETS+=("tests/$area/all"); done
 cmake --build "$BUILD_DIR" -j "$JOBS" --target "${TARGETS[@]}"
 find "$BUILD_DIR" -name '*.gcda' -delete  # count this run only
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
+# Third-party leaks on refusal paths, each with its reason (the fuzz runs' list).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # The supervisor property suite at a tenth of its sequences (1 200): the full 12 000 run in the
 # Release test run; here the point is the sanitizers and the lines over the same code paths.

@@ -176,7 +176,7 @@ struct PathGuardLimits {
   /// the command's way to the wheel: one control tick and one CAN frame, and a network frame,
   /// with margin), then steering as the fallback does (pure pursuit of the corridor's
   /// centreline, lookahead max(recovery_lookahead_min_m, v * recovery_lookahead_s)), no faster
-  /// than recovery_rate_1pmps and within the speed-dependent curvature limit, keeps the
+  /// than recovery_rate_1pmps and within the curvature limiter's bound at the speed, keeps the
   /// footprint recovery_edge_margin_m inside the corridor and clear of the obstacles up to the
   /// horizon. A late but right lane follower (turning in at the curve, not before it) keeps the
   /// wheel; a wrong one loses it while the fallback can still recover, as the hold covers the
@@ -185,6 +185,13 @@ struct PathGuardLimits {
   /// Must not exceed the curvature limiter's rate (controllers/curvature_limiter.h, checked by
   /// the runtime's LoopConfig): the recovery is modelled no faster than the car can steer.
   double recovery_rate_1pmps = 0.25;
+  /// What the curvature limiter lets the wheel do (controllers/curvature_limiter.h: its
+  /// geometric bound, lateral-acceleration bound and low-speed floor; LoopConfig checks they
+  /// match): the recovery steers within min(max, a_lat / max(v, floor)^2), not within the
+  /// supervisor's looser command clamp (speed.a_lat_command_mps2).
+  double recovery_max_curvature_1pm = 0.25;
+  double recovery_max_lateral_accel_mps2 = 3.0;
+  double recovery_min_speed_mps = 2.0;
   /// The runtime's map follower's lookahead (runtime/map_inputs.h; LoopConfig checks they match).
   double recovery_lookahead_min_m = 6.0;
   double recovery_lookahead_s = 1.5;
