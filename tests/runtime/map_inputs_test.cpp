@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "runtime/loop_config.h"
 #include "runtime/map_inputs.h"
 
 namespace sp::rt {
@@ -55,6 +57,25 @@ TEST(MapInputs, WithoutAMapOrAValidLocalisationNothingIsKnown) {
     EXPECT_EQ(m.path_curvature_1pm, 0.0);
     EXPECT_TRUE(std::isnan(m.map_follow_curvature_1pm));
   }
+}
+
+// The swept-path guard models the fallback's recovery with the map follower's lookahead and the
+// curvature limiter's bounds: a config where they differ is refused, naming both.
+TEST(LoopConfigRecoveryModel, MustMatchTheFollowerAndTheLimiter) {
+  LoopConfig ok;
+  ok.tree_file = "t.xml";
+  ok.speed_controller_file = "s.yaml";
+  EXPECT_EQ(ok.validate(), "");
+  auto refused = [&](auto&& change, const std::string& names) {
+    LoopConfig c = ok;
+    change(c);
+    const std::string e = c.validate();
+    EXPECT_NE(e.find(names), std::string::npos) << e;
+  };
+  refused([](LoopConfig& c) { c.map.follow_lookahead_s = 2.0; }, "map.follow_lookahead_*");
+  refused([](LoopConfig& c) { c.curvature.max_lateral_accel_mps2 = 2.0; }, "curvature limiter's bounds");
+  refused([](LoopConfig& c) { c.curvature.max_rate_1pmps = 0.2; }, "curvature.max_rate_1pmps");
+  refused([](LoopConfig& c) { c.map.corridor_margin_m = 0.8; }, "map.corridor_margin_m");
 }
 
 }  // namespace
