@@ -1,5 +1,7 @@
 #include "bt/tree.h"
 
+#include <cstdio>
+#include <exception>
 #include <utility>
 
 namespace sp::bt {
@@ -13,7 +15,7 @@ Tree::Tree(Tree&& other) noexcept
 
 Tree& Tree::operator=(Tree&& other) noexcept {
   if (this != &other) {
-    if (root_ != nullptr) root_->haltNode();
+    halt_noexcept();
     context_ = std::move(other.context_);
     nodes_ = std::move(other.nodes_);
     subtrees_ = std::move(other.subtrees_);
@@ -24,7 +26,18 @@ Tree& Tree::operator=(Tree&& other) noexcept {
 
 Tree::~Tree() {
   // Give RUNNING stateful actions their onHalted() (BT.CPP does the same on destruction).
-  if (root_ != nullptr) root_->haltNode();
+  halt_noexcept();
+}
+
+void Tree::halt_noexcept() noexcept {
+  if (root_ == nullptr) return;
+  try {
+    root_->haltNode();
+  } catch (const std::exception& e) {
+    // A destructor must not throw (fuzz_tree_xml: an _onHalted script naming a missing entry
+    // ended the program); the error is not lost.
+    std::fprintf(stderr, "bt: halting the tree on destruction: %s\n", e.what());
+  }
 }
 
 NodeStatus Tree::tickOnce() {

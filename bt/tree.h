@@ -6,7 +6,9 @@
 //   - tickWhileRunning() ticks until the root completes or max_ticks ticks were done (RUNNING is
 //     returned then). It never sleeps: between_ticks (e.g. advancing a SimClock) runs between
 //     consecutive ticks.
-//   - haltTree() halts the running nodes; afterwards every node is IDLE.
+//   - haltTree() halts the running nodes; afterwards every node is IDLE. A halt script
+//     (_onHalted) that fails throws out of haltTree(); destruction and move-assignment halt
+//     too but never throw: the error is written to stderr and the nodes are destroyed.
 //   - Time comes from the clock given to the factory; the Tree holds no threads.
 // Exceptions from nodes (RuntimeError, LogicError) propagate out of tickOnce().
 #pragma once
@@ -54,6 +56,7 @@ class Tree {
 
  private:
   friend class TreeBuilder;
+  void halt_noexcept() noexcept;
 
   std::unique_ptr<TreeContext> context_;
   std::vector<std::unique_ptr<TreeNode>> nodes_;

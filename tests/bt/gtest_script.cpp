@@ -202,6 +202,33 @@ TEST_F(BtScriptNodes, WhileHaltsARunningNodeWhenFalse) {
   EXPECT_EQ(counters["work"].starts, 2);
 }
 
+TEST_F(BtScriptNodes, FuzzFindingAFailingHaltScriptThrowsFromHaltTreeButNotFromTheDestructor) {
+  // fuzz_tree_xml (21 Dec 2026): a RUNNING node whose _onHalted assigns to a missing entry; the
+  // tree's destructor halted it and the RuntimeError ended the program (std::terminate).
+  auto xml = [](const std::string& id) {
+    return R"(<root BTCPP_format="4" main_tree_to_execute=")" + id + R"("><BehaviorTree ID=")" + id +
+           R"("><Busy name="work" ticks="5" _onHalted="missing = 1"/></BehaviorTree></root>)";
+  };
+  {
+    Tree tree = load(xml("A"));
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+    EXPECT_THROW(tree.haltTree(), RuntimeError);
+    testing::internal::CaptureStderr();
+  }
+  testing::internal::GetCapturedStderr();
+  {
+    Tree tree = load(xml("B"));
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+    testing::internal::CaptureStderr();
+  }  // destroyed while RUNNING: the halt script fails, reported, no throw
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("halting the tree on destruction"), std::string::npos);
+  Tree moved_into = load(xml("C"));
+  EXPECT_EQ(moved_into.tickOnce(), NodeStatus::RUNNING);
+  testing::internal::CaptureStderr();
+  moved_into = load(xml("D"));  // move-assignment halts the old tree: no throw either
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("halting the tree on destruction"), std::string::npos);
+}
+
 TEST_F(BtScriptNodes, WhileFalseSkipsAnIdleNode) {
   Tree tree = load(R"(<root BTCPP_format="4"><BehaviorTree ID="T">
     <Busy name="work" ticks="0" _while="false"/></BehaviorTree></root>)");
