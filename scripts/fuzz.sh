@@ -28,7 +28,9 @@ for bin in "$BUILD_DIR"/bin/fuzz_*; do
   [ -n "${FUZZ_RUNS:-}" ] && rm -rf "$work"  # fixed runs start from the committed corpus only
   mkdir -p "$work"
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true
-  echo "[fuzz] $name: ${FUZZ_RUNS:+$FUZZ_RUNS runs (seed ${FUZZ_SEED:-1})}${FUZZ_RUNS:-${SECONDS_PER_TARGET}s} over $(ls "$work" | wc -l) inputs"
+  budget_text="${SECONDS_PER_TARGET}s"
+  [ -n "${FUZZ_RUNS:-}" ] && budget_text="$FUZZ_RUNS runs (seed ${FUZZ_SEED:-1})"
+  echo "[fuzz] $name: $budget_text over $(ls "$work" | wc -l) inputs"
   if [ -n "${FUZZ_RUNS:-}" ]; then budget=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}"); else budget=(-max_total_time="$SECONDS_PER_TARGET"); fi
   if ! "$bin" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$BUILD_DIR/fuzz-artifacts/$name-" "$work" > "$BUILD_DIR/fuzz-$name.log" 2>&1; then
