@@ -293,6 +293,17 @@ bool recovery_clear(const FootprintChecker& checker, std::optional<CorridorTrack
 
 }  // namespace
 
+RecoveryModel recovery_model(const PathGuardLimits& l, double speed_mps, double command_limit_1pm) {
+  const double v_floor = std::max(speed_mps, l.recovery_min_speed_mps);
+  return {speed_mps,
+          std::min({l.recovery_max_curvature_1pm, command_limit_1pm,
+                    l.recovery_max_lateral_accel_mps2 / (v_floor * v_floor)}),
+          l.recovery_hold_s,
+          l.recovery_rate_1pmps,
+          std::max(l.recovery_lookahead_min_m, speed_mps * l.recovery_lookahead_s),
+          l.recovery_edge_margin_m};
+}
+
 SweptPath predict_swept_path(double curvature_1pm, double horizon_m,
                              const PerceivedObstacles* obstacles, const LaneCorridor* corridor,
                              const PathGuardLimits& limits, const RecoveryModel* recovery) {

@@ -122,6 +122,12 @@ struct RecoveryModel {
   double edge_margin_m = 0.5;      ///< the recovery keeps the footprint this far inside the corridor
 };
 
+/// The fallback's recovery at speed v (PathGuardLimits::recovery_*): its curvature within the
+/// limiter's bound at v and `command_limit_1pm` (the supervisor's clamp), its lookahead the
+/// follower's at v.
+[[nodiscard]] RecoveryModel recovery_model(const PathGuardLimits& limits, double speed_mps,
+                                           double command_limit_1pm);
+
 /// nullptr for an input the guard may not use. A non-finite curvature or horizon checks s = 0
 /// only (the car as it stands). `recovery`: nullptr = no recovery is modelled (no fallback).
 [[nodiscard]] SweptPath predict_swept_path(double curvature_1pm, double horizon_m,

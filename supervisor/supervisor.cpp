@@ -216,14 +216,7 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   // A fallback can recover from a command that conflicts later than the recovery allows
   // (PathGuardLimits::recovery_*): such a conflict neither caps nor raises anything. The
   // operator's wheel is not recovered from.
-  const double recovery_v = std::max(v, limits_.path.recovery_min_speed_mps);
-  const RecoveryModel recovery{v,
-                               std::min({limits_.path.recovery_max_curvature_1pm, c.curvature_limit_1pm,
-                                         limits_.path.recovery_max_lateral_accel_mps2 / (recovery_v * recovery_v)}),
-                               limits_.path.recovery_hold_s,
-                               limits_.path.recovery_rate_1pmps,
-                               std::max(limits_.path.recovery_lookahead_min_m, v * limits_.path.recovery_lookahead_s),
-                               limits_.path.recovery_edge_margin_m};
+  const RecoveryModel recovery = recovery_model(limits_.path, v, c.curvature_limit_1pm);
   c.path = predict_swept_path(predict_k, std::min(cap_stop_distance_m(scan_v, limits_.stop), persistence_m),
                               pin.obstacles_usable ? &in.obstacles : nullptr,
                               pin.corridor_usable ? &in.corridor : nullptr, limits_.path,

@@ -11,6 +11,7 @@ sp_add_test(supervisor_unit_tests
     minimal_risk_profile_test.cpp
     network_watchdog_test.cpp
     path_guard_test.cpp
+    path_guard_supervisor_test.cpp
     speed_agreement_test.cpp
     speed_caps_test.cpp
     stop_distance_test.cpp

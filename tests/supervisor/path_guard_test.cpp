@@ -1,75 +1,24 @@
-// Swept-path and corridor guard: geometry with hand-built lanes and cones, the input watchdog,
-// and its wiring in the Supervisor (cap, emergency brake, takeover request, event).
+// Swept-path and corridor guard: geometry with hand-built lanes and cones (the constant arc, the
+// fallback's recovery, the corridor offset) and the input watchdog. Its wiring in the Supervisor:
+// path_guard_supervisor_test.cpp.
 #include "supervisor/path_guard.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <numbers>
 
-#include "support/harness.h"
-#include "supervisor/supervisor.h"
+#include "corridor_fixtures.h"
 
 namespace sp::sup {
 namespace {
 
-using test::healthy_input;
+using test::arc_corridor;
+using test::cones;
+using test::on_arc;
+using test::straight_corridor;
+using test::straight_then_arc;
 
 const PathGuardLimits kLimits{};  // 4.3 x 1.8 m footprint centred on the reference point
-
-/// Straight lane along +x, from x = x0 in 1 m steps (64 points: x0 .. x0 + 63).
-LaneCorridor straight_corridor(double half_width_m, double x0_m = -3.0, int count = 64,
-                               double y_m = 0.0, double t_s = 0.0) {
-  LaneCorridor c;
-  c.valid = true;
-  c.stamp_s = t_s;
-  c.half_width_m = half_width_m;
-  c.count = count;
-  for (int i = 0; i < count; ++i) c.centreline[static_cast<std::size_t>(i)] = {x0_m + i, y_m};
-  return c;
-}
-
-/// Lane turning left on a circle of radius r tangent to +x at the origin, from s = -3 m to
-/// s = 24.9 m (half a turn of the track's 8 m hairpin), 0.9 m apart.
-LaneCorridor arc_corridor(double radius_m, double half_width_m) {
-  LaneCorridor c;
-  c.valid = true;
-  c.half_width_m = half_width_m;
-  c.count = 32;
-  for (int i = 0; i < c.count; ++i) {
-    const double th = (-3.0 + 0.9 * i) / radius_m;
-    c.centreline[static_cast<std::size_t>(i)] = {radius_m * std::sin(th), radius_m * (1.0 - std::cos(th))};
-  }
-  return c;
-}
-
-/// Lane straight along +x up to x = turn_at_m, then turning left on a circle of radius r, from
-/// s = -3 m in 0.9 m steps (64 points).
-LaneCorridor straight_then_arc(double turn_at_m, double radius_m, double half_width_m) {
-  LaneCorridor c;
-  c.valid = true;
-  c.half_width_m = half_width_m;
-  c.count = 64;
-  for (int i = 0; i < c.count; ++i) {
-    const double s = -3.0 + 0.9 * i;
-    const double th = std::max(s - turn_at_m, 0.0) / radius_m;
-    c.centreline[static_cast<std::size_t>(i)] =
-        s <= turn_at_m ? Point2{s, 0.0}
-                       : Point2{turn_at_m + radius_m * std::sin(th), radius_m * (1.0 - std::cos(th))};
-  }
-  return c;
-}
-
-Point2 on_arc(double k, double s) { return {std::sin(k * s) / k, (1.0 - std::cos(k * s)) / k}; }
-
-PerceivedObstacles cones(std::initializer_list<ObstacleReport> items, double t_s = 0.0) {
-  PerceivedObstacles o;
-  o.valid = true;
-  o.stamp_s = t_s;
-  for (const ObstacleReport& r : items) o.items[static_cast<std::size_t>(o.count++)] = r;
-  return o;
-}
 
 // --- geometry -------------------------------------------------------------------------------
 
@@ -164,6 +113,22 @@ TEST(SupPathGuard, ALateButRightTurnInIsRecoverableOneAtTheCurveIsNot) {
   const LaneCorridor closer = straight_then_arc(1.0, 8.0, 2.5);
   EXPECT_FALSE(predict_swept_path(0.0, horizon_m, nullptr, &closer, l, &recovery).recoverable);
   EXPECT_TRUE(predict_swept_path(0.0, horizon_m, nullptr, &closer, l, &wide).recoverable);
+}
+
+TEST(SupPathGuard, TheRecoveryModelSteersWithinTheLimitersBoundAndTheFollowersLookahead) {
+  const PathGuardLimits l{};
+  // 5.6 m/s (held-out gen_9010): the limiter lets through 3 / 5.6^2 = 0.096 1/m, tighter than the
+  // supervisor's 5 m/s^2 clamp (0.159 1/m).
+  const RecoveryModel m = recovery_model(l, 5.6, 5.0 / (5.6 * 5.6));
+  EXPECT_NEAR(m.max_curvature_1pm, 3.0 / (5.6 * 5.6), 1e-12);
+  EXPECT_NEAR(m.lookahead_m, 1.5 * 5.6, 1e-12);
+  EXPECT_DOUBLE_EQ(m.hold_s, l.recovery_hold_s);
+  EXPECT_DOUBLE_EQ(m.edge_margin_m, l.recovery_edge_margin_m);
+  // Slow: the geometric bound and the follower's minimum lookahead; a tighter command clamp wins.
+  const RecoveryModel slow = recovery_model(l, 1.0, 0.3);
+  EXPECT_DOUBLE_EQ(slow.max_curvature_1pm, l.recovery_max_curvature_1pm);
+  EXPECT_DOUBLE_EQ(slow.lookahead_m, l.recovery_lookahead_min_m);
+  EXPECT_DOUBLE_EQ(recovery_model(l, 1.0, 0.1).max_curvature_1pm, 0.1);
 }
 
 TEST(SupPathGuard, AConflictWithinTheHoldIsNeverRecoverable) {
@@ -307,161 +272,6 @@ TEST(SupPathGuardInputs, UnavailableUnlessRequiredStaleFutureAndMalformedAreFaul
   }
 }
 
-// --- in the supervisor -----------------------------------------------------------------------
-
-/// Healthy input plus a fresh straight corridor (half width 2.0 m) and an obstacle report.
-SupervisorInput guarded_input(int tick, double speed_mps, double curvature_1pm,
-                              std::initializer_list<ObstacleReport> obstacles = {}) {
-  SupervisorInput in = healthy_input(tick, speed_mps);
-  in.nets.curvature_1pm = curvature_1pm;
-  in.corridor = straight_corridor(2.0, -3.0, 64, 0.0, in.t_s);
-  in.obstacles = cones(obstacles, in.t_s);
-  return in;
-}
-
-bool has_event(const SupervisorDecision& d, EventKind k, std::string_view part = "") {
-  return std::any_of(d.events.begin(), d.events.end(), [&](const Event& e) {
-    return e.kind == k && e.detail.find(part) != std::string::npos;
-  });
-}
-
-int engage_guarded(Supervisor& sup, double v) {
-  int tick = 0;
-  for (; tick < 10; ++tick) sup.step(guarded_input(tick, v, 0.0));
-  SupervisorInput in = guarded_input(tick++, v, 0.0);
-  in.op.engage = true;
-  EXPECT_EQ(sup.step(in).state, State::kEngaged);
-  return tick;
-}
-
-TEST(SupPathGuardInSupervisor, DriftOutOfTheCorridorInsideTheStopDistanceBrakesAndRequestsTakeover) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  // A wrong lateral network: 0.03 1/m on a straight lane leaves it at s ~ 7.0 m, inside the
-  // 8 m the command is assumed to persist at 8 m/s (1 s); the car needs 8 * 0.5 + 64 / 8 + 1.5
-  // = 13.5 m to stop.
-  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.03));
-  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_NEAR(d.path.conflict_s_m, 7.0, 0.5);
-  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
-  EXPECT_EQ(d.state, State::kSoftDisabling);
-  EXPECT_TRUE(d.takeover_request);
-  EXPECT_TRUE(d.stop.inside);
-  EXPECT_EQ(d.forced_accel_mps2.value_or(0.0), sup.limits().accel.emergency_decel_mps2);
-  EXPECT_TRUE(has_event(d, EventKind::kPathConflict, "corridor_exit s_m="));
-  EXPECT_TRUE(has_event(d, EventKind::kTakeoverRequest, "swept_path_conflict"));
-  EXPECT_EQ(sup.counters().path_conflicts, 1u);
-  EXPECT_EQ(d.caps.binding, CapSource::kSweptPath);
-}
-
-TEST(SupPathGuardInSupervisor, AFarConflictOnlyCapsTheSpeedToStopShortOfIt) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 3.0);
-  // 0.03 1/m at 3 m/s: exit at s ~ 7.0 m, beyond required(3) + 1 m = 5.1 m, but inside the
-  // 8 m the command persists at the requested 8 m/s (1 s).
-  const SupervisorDecision d = sup.step(guarded_input(k++, 3.0, 0.03));
-  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_FALSE(d.faults.any());
-  EXPECT_EQ(d.state, State::kEngaged);
-  EXPECT_EQ(d.caps.binding, CapSource::kSweptPath);
-  EXPECT_NEAR(d.target_speed_mps, stop_cap_speed_mps(d.path.conflict_s_m, sup.limits().stop), 1e-9);
-  EXPECT_LT(d.target_speed_mps, 5.0);
-  EXPECT_FALSE(d.stop.inside);
-}
-
-TEST(SupPathGuardInSupervisor, ConeOnTheCommandedArcInClosedLoopStopsShortAndRequestsTakeover) {
-  // Closed loop: the network steers 0.05 1/m toward a cone on that arc 25 m ahead. The car
-  // (starting at 6 m/s) must stop before touching it and raise the takeover request.
-  Supervisor sup;
-  test::Plant plant;
-  plant.speed_mps = 6.0;
-  const double k_net = 0.05;
-  const Point2 cone = on_arc(k_net, 25.0);
-  double travelled_at_request = -1.0;
-  int tick = 0;
-  auto frame_input = [&](int t) {
-    // The cone in the vehicle frame: the car has driven plant.distance_m along the same arc.
-    const double s = plant.distance_m, th = k_net * s;
-    const Point2 car = on_arc(k_net, s);
-    const double dx = cone.x_m - car.x_m, dy = cone.y_m - car.y_m;
-    SupervisorInput in = healthy_input(t, plant.speed_mps);
-    in.nets.curvature_1pm = k_net;
-    in.obstacles = cones({{dx * std::cos(th) + dy * std::sin(th), -dx * std::sin(th) + dy * std::cos(th), 0.2}}, in.t_s);
-    return in;
-  };
-  for (; tick < 10; ++tick) sup.step(frame_input(tick));
-  SupervisorInput in = frame_input(tick++);
-  in.op.engage = true;
-  ASSERT_EQ(sup.step(in).state, State::kEngaged);
-  int touching_ticks = 0;
-  for (int i = 0; i < 1500; ++i, ++tick) {
-    const SupervisorInput now = frame_input(tick);
-    const SupervisorDecision d = sup.step(now);
-    if (d.takeover_request && travelled_at_request < 0) travelled_at_request = plant.distance_m;
-    const ActuatorCommand cmd = sup.gate(d, test::simple_controller(d, plant.speed_mps));
-    plant.step(d.longitudinal_active ? cmd.accel_mps2 : 0.0);
-    // Touching now (with the clearance): the footprint as it stands.
-    touching_ticks += predict_swept_path(k_net, 0.0, &now.obstacles, nullptr, kLimits).conflict ==
-                      PathConflictKind::kObstacle;
-  }
-  EXPECT_EQ(plant.speed_mps, 0.0);
-  EXPECT_GT(travelled_at_request, 0.0) << "takeover requested";
-  EXPECT_EQ(touching_ticks, 0) << "the footprint never came within the clearance of the cone";
-  EXPECT_LT(plant.distance_m, 25.0 - 2.15 - 0.4);
-  EXPECT_GE(sup.counters().path_conflicts, 1u);
-}
-
-TEST(SupPathGuardInSupervisor, InputsAreRequiredOnceSeenOrWhenConfigured) {
-  Supervisor sup;
-  int k = 0;
-  SupervisorDecision d = sup.step(healthy_input(k++, 5.0));
-  EXPECT_FALSE(d.path.corridor_checked || d.path.obstacles_checked);
-  EXPECT_FALSE(d.faults.any()) << "a car without a map: guard unavailable, no fault";
-  d = sup.step(guarded_input(k++, 5.0, 0.0));
-  EXPECT_TRUE(d.path.corridor_checked && d.path.obstacles_checked);
-  EXPECT_FALSE(d.faults.any());
-  // The corridor stops coming (stale: same stamp) and the obstacles vanish: faults now.
-  SupervisorInput stale = guarded_input(k++, 5.0, 0.0);
-  for (int i = 0; i < 30; ++i) {
-    stale = guarded_input(k++, 5.0, 0.0);
-    stale.corridor.stamp_s = 0.01;
-    stale.obstacles.valid = false;
-    d = sup.step(stale);
-  }
-  EXPECT_TRUE(d.faults.test(Fault::kCorridorInputInvalid));
-  EXPECT_TRUE(d.faults.test(Fault::kObstaclesInputInvalid));
-  EXPECT_FALSE(d.path.corridor_checked);
-
-  SupervisorLimits required;
-  required.path.corridor_required = true;
-  Supervisor strict(required);
-  d = strict.step(healthy_input(0, 5.0));
-  EXPECT_TRUE(d.faults.test(Fault::kCorridorInputInvalid));
-  EXPECT_FALSE(d.faults.test(Fault::kObstaclesInputInvalid));
-  SupervisorInput press = healthy_input(1, 5.0);
-  press.op.engage = true;
-  EXPECT_TRUE(has_event(strict.step(press), EventKind::kEngageRefused, "corridor_input_invalid"));
-}
-
-TEST(SupPathGuardInSupervisor, OverriddenWheelPredictsAlongTheMeasuredCurvature) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  SupervisorInput in = guarded_input(k++, 8.0, 0.02);  // the network would drift out...
-  in.op.steer_torque_nm = 3.0;                       // ...but the driver holds the lane
-  in.vehicle.curvature_1pm = 0.0;
-  SupervisorDecision d = sup.step(in);
-  EXPECT_EQ(d.path.conflict, PathConflictKind::kNone);
-  EXPECT_EQ(d.state, State::kOverriding);
-  in = guarded_input(k++, 8.0, 0.0);
-  in.op.steer_torque_nm = 3.0;
-  in.vehicle.curvature_1pm = -0.05;  // the driver steers out of the lane
-  d = sup.step(in);
-  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_DOUBLE_EQ(d.path.curvature_1pm, -0.05);
-}
-
-// --- lateral source and lane tracking ----------------------------------------------------------
-
 TEST(SupPathGuard, CorridorOffsetIsSignedLeftPositive) {
   EXPECT_NEAR(corridor_offset_m(straight_corridor(2.0, -3.0, 64, /*y_m=*/-0.7)), 0.7, 1e-12);
   EXPECT_NEAR(corridor_offset_m(straight_corridor(2.0, -3.0, 64, /*y_m=*/0.4)), -0.4, 1e-12);
@@ -472,165 +282,6 @@ TEST(SupPathGuard, CorridorOffsetIsSignedLeftPositive) {
   EXPECT_GT(corridor_offset_m(arc_corridor(8.0, 2.0)), -sagitta);
   LaneCorridor one = straight_corridor(2.0, -3.0, 1);
   EXPECT_TRUE(std::isnan(corridor_offset_m(one)));
-}
-
-TEST(SupPathGuardInSupervisor, ANetworkThatSteeredIntoAConflictLosesTheWheelToTheFallbackUntilDisengaged) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  // 0.5 m left of the lane centre and steering further left: the footprint leaves at ~4.5 m
-  // and is beyond any recovery's reach after the hold (1.6 m).
-  SupervisorInput in = guarded_input(k++, 8.0, 0.03);
-  in.corridor = straight_corridor(2.0, -3.0, 64, -0.5, in.t_s);
-  in.fallback_curvature_1pm = -0.002;  // the map-path follower holds the lane
-  SupervisorDecision d = sup.step(in);
-  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
-  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
-  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, -0.002);
-  EXPECT_TRUE(has_event(d, EventKind::kLateralSourceChanged, "network->fallback (steering_conflict)"));
-  // Along the fallback there is no conflict, yet the network does not get the wheel back.
-  for (int i = 0; i < 50; ++i) {
-    in = guarded_input(k++, 8.0, 0.03);
-    in.fallback_curvature_1pm = 0.0;
-    d = sup.step(in);
-    EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
-    EXPECT_EQ(d.path.conflict, PathConflictKind::kNone);
-    EXPECT_DOUBLE_EQ(d.path.curvature_1pm, 0.0) << "the guard predicts along what steers";
-  }
-  EXPECT_EQ(d.state, State::kSoftDisabling);
-  EXPECT_TRUE(d.takeover_request);
-  // The operator brakes: disengaged, and a fresh engage trusts the network again.
-  in = guarded_input(k++, 8.0, 0.0);
-  in.op.brake_pressed = true;
-  d = sup.step(in);
-  EXPECT_EQ(d.state, State::kDisengaged);
-  for (int i = 0; i < 5; ++i) sup.step(guarded_input(k++, 8.0, 0.0));
-  in = guarded_input(k++, 8.0, 0.001);
-  in.fallback_curvature_1pm = 0.0;
-  in.op.engage = true;
-  d = sup.step(in);
-  EXPECT_EQ(d.state, State::kEngaged);
-  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
-  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, 0.001);
-}
-
-TEST(SupPathGuardInSupervisor, DisengagedAConflictingNetworkIsNotLatchedAndTheSourceDoesNotFlap) {
-  Supervisor sup;
-  for (int k = 0; k < 50; ++k) {
-    SupervisorInput in = guarded_input(k, 8.0, k % 2 == 0 ? 0.03 : 0.0);  // the operator drives
-    in.fallback_curvature_1pm = 0.0;
-    const SupervisorDecision d = sup.step(in);
-    ASSERT_EQ(d.state, State::kDisengaged);
-    ASSERT_EQ(d.lateral_source, LateralSource::kNetwork) << "tick " << k;
-    ASSERT_FALSE(has_event(d, EventKind::kLateralSourceChanged)) << "tick " << k;
-  }
-}
-
-TEST(SupPathGuardInSupervisor, WithAFallbackARecoverableConflictNeitherCapsNorRequests) {
-  // The drift of DriftOutOfTheCorridor... (exit at ~7 m), with a fallback that could still
-  // bring the car back after the hold: the network keeps the wheel, nothing is capped.
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  SupervisorInput in = guarded_input(k++, 8.0, 0.03);
-  in.fallback_curvature_1pm = 0.0;
-  const SupervisorDecision d = sup.step(in);
-  EXPECT_EQ(d.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_TRUE(d.path.recoverable);
-  EXPECT_FALSE(d.faults.any());
-  EXPECT_EQ(d.state, State::kEngaged);
-  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
-  EXPECT_NE(d.caps.binding, CapSource::kSweptPath);
-  EXPECT_FALSE(d.stop.inside);
-  EXPECT_FALSE(d.forced_accel_mps2.has_value());
-  // The operator's wheel is not recovered from: the same arc under steering torque conflicts.
-  Supervisor held;
-  int h = engage_guarded(held, 8.0);
-  SupervisorInput steer = guarded_input(h++, 8.0, 0.0);
-  steer.fallback_curvature_1pm = 0.0;
-  steer.vehicle.curvature_1pm = 0.03;
-  steer.op.steer_torque_nm = 10.0;
-  const SupervisorDecision o = held.step(steer);
-  EXPECT_EQ(o.path.conflict, PathConflictKind::kCorridorExit);
-  EXPECT_FALSE(o.path.recoverable);
-}
-
-TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuardBrakes) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  const SupervisorDecision d = sup.step(guarded_input(k++, 8.0, 0.03));  // fallback NaN: no map
-  EXPECT_TRUE(d.faults.test(Fault::kSweptPathConflict));
-  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
-  EXPECT_TRUE(d.stop.inside);
-}
-
-/// Engaged on a straight lane whose centre is `offset_m` to the car's right (the car sits
-/// offset_m left of it) for `ticks` ticks; returns the last decision. Half width 2.5 m: the
-/// runtime's corridor of a 4 m lane (lane / 2 + 0.5 m).
-SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks, double half_width_m = 2.5) {
-  SupervisorDecision d;
-  for (int i = 0; i < ticks; ++i) {
-    SupervisorInput in = guarded_input(k++, 8.0, 0.0);
-    in.corridor = straight_corridor(half_width_m, -3.0, 64, -offset_m, in.t_s);
-    in.fallback_curvature_1pm = -0.004;
-    d = sup.step(in);
-  }
-  return d;
-}
-
-TEST(SupLaneTracking, ASteadyOffsetBeyondTheToleranceIsAFaultAndTheFallbackSteers) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  // 0.6 m left of the centre: the first-order filter (tau 1 s) passes 0.4 m after
-  // tau * ln(0.6 / 0.2) = 1.10 s.
-  SupervisorDecision d = drive_offset(sup, k, 0.6, 105);
-  EXPECT_FALSE(d.faults.test(Fault::kLaneTrackingError));
-  EXPECT_NEAR(d.tracking_offset_m, 0.6 * (1.0 - std::exp(-1.05)), 0.01);
-  d = drive_offset(sup, k, 0.6, 10);
-  EXPECT_TRUE(d.faults.test(Fault::kLaneTrackingError));
-  EXPECT_EQ(d.state, State::kSoftDisabling);
-  EXPECT_TRUE(d.takeover_request);
-  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
-  EXPECT_DOUBLE_EQ(d.target_curvature_1pm, -0.004);
-}
-
-TEST(SupLaneTracking, ADriftToTheLaneEdgeIsAFaultAtOnceWhateverTheFilter) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  // Corridor half width 2.5: the footprint's side (offset + 0.9 m) within 0.6 m of its edge
-  // means an offset above 1.0 m; 0.95 m is not, 1.05 m is, on the first tick.
-  SupervisorDecision d = drive_offset(sup, k, 0.95, 1);
-  EXPECT_FALSE(d.faults.test(Fault::kLaneTrackingError));
-  d = drive_offset(sup, k, 1.05, 1);
-  EXPECT_TRUE(d.faults.test(Fault::kLaneTrackingError));
-  EXPECT_LT(std::abs(d.tracking_offset_m), 0.1) << "the filter had no time: the raw bound raised it";
-  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
-}
-
-TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  SupervisorDecision d = drive_offset(sup, k, 0.35, 1000);  // 10 s at 0.35 m
-  EXPECT_FALSE(d.faults.any());
-  EXPECT_NEAR(d.tracking_offset_m, 0.35, 1e-3);
-  Supervisor sup2;
-  k = engage_guarded(sup2, 8.0);
-  d = drive_offset(sup2, k, 0.9, 40);  // a short excursion: 0.9 m for 0.4 s ...
-  EXPECT_FALSE(d.faults.any());
-  d = drive_offset(sup2, k, 0.0, 300);  // ... then centred again
-  EXPECT_FALSE(d.faults.any());
-  EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
-}
-
-TEST(SupLaneTracking, TheFilterRestartsWhileTheOperatorSteers) {
-  Supervisor sup;
-  int k = engage_guarded(sup, 8.0);
-  for (int i = 0; i < 500; ++i) {  // 5 s at 1 m while the driver holds the wheel
-    SupervisorInput in = guarded_input(k++, 8.0, 0.0);
-    in.corridor = straight_corridor(2.0, -3.0, 64, -1.0, in.t_s);
-    in.op.steer_torque_nm = 3.0;
-    const SupervisorDecision d = sup.step(in);
-    ASSERT_FALSE(d.faults.test(Fault::kLaneTrackingError));
-    ASSERT_EQ(d.tracking_offset_m, 0.0);
-  }
 }
 
 }  // namespace
