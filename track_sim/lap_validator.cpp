@@ -1,6 +1,8 @@
 #include "track_sim/lap_validator.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace sp::sim {
 namespace {
@@ -24,6 +26,14 @@ const char* to_string(LapEvent::Kind k) {
   return "?";
 }
 
+std::optional<LapEvent::Kind> lap_event_kind(const std::string& name) {
+  for (LapEvent::Kind k : {LapEvent::Kind::Collision, LapEvent::Kind::OffTrack, LapEvent::Kind::BarrierViolation,
+                           LapEvent::Kind::Timeout, LapEvent::Kind::StopDistanceViolation,
+                           LapEvent::Kind::Intervention, LapEvent::Kind::EmergencyBrake, LapEvent::Kind::Takeover})
+    if (name == to_string(k)) return k;
+  return std::nullopt;
+}
+
 bool fails_lap(LapEvent::Kind k) {
   return k == LapEvent::Kind::Collision || k == LapEvent::Kind::OffTrack ||
          k == LapEvent::Kind::BarrierViolation || k == LapEvent::Kind::Timeout;
@@ -42,7 +52,8 @@ int LapRecord::count(LapEvent::Kind k) const {
 LapValidator::LapValidator(const Track& track, double max_lap_time_s)
     : track_(track), max_lap_time_s_(max_lap_time_s), checkpoints_(track.checkpoint_s()) {}
 
-void LapValidator::start(double t_s, double s_m) {
+void LapValidator::start(double t_s, double s_m, int first_lap) {
+  if (first_lap < 1) throw std::invalid_argument("LapValidator: first lap " + std::to_string(first_lap) + " < 1");
   started_ = true;
   last_s_m_ = s_m;
   progress_m_ = 0.0;
@@ -50,7 +61,7 @@ void LapValidator::start(double t_s, double s_m) {
   const double to_line = track_.centreline().forward_distance(s_m, 0.0);
   lap_origin_m_ = to_line >= 0 ? to_line : to_line + track_.length_m();
   if (lap_origin_m_ > track_.length_m() / 2) lap_origin_m_ -= track_.length_m();
-  laps_done_ = 0;
+  laps_done_ = first_lap - 1;
   open_lap(t_s);
 }
 

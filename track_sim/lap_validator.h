@@ -30,6 +30,8 @@ struct LapEvent {
   std::string detail;
 };
 const char* to_string(LapEvent::Kind k);
+/// The kind named `name` (to_string's inverse), or nullopt.
+std::optional<LapEvent::Kind> lap_event_kind(const std::string& name);
 /// True for the kinds that fail a lap.
 bool fails_lap(LapEvent::Kind k);
 
@@ -51,8 +53,9 @@ class LapValidator {
  public:
   LapValidator(const Track& track, double max_lap_time_s);
 
-  /// Starts counting; `s_m` is where the ego is now (normally just before the line).
-  void start(double t_s, double s_m);
+  /// Starts counting at lap `first_lap` (1-based); `s_m` is where the ego is now (normally just
+  /// before the line).
+  void start(double t_s, double s_m, int first_lap = 1);
 
   struct Sample {
     double t_s = 0.0;
@@ -69,6 +72,7 @@ class LapValidator {
   void barrier_crossed(double t_s, std::size_t index, bool open);
 
   [[nodiscard]] const LapRecord& current() const { return current_; }
+  /// The index of the lap before the current one (laps done when the run began at lap 1).
   [[nodiscard]] int laps_done() const { return laps_done_; }
   [[nodiscard]] int next_checkpoint() const { return next_cp_; }
   /// Unwrapped distance driven along the centreline since start().

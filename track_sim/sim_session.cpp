@@ -21,16 +21,16 @@ SimSession::SimSession(const Track& track, const SimConfig& config)
       laps_(track, config.max_lap_time_s) {
   double s0 = -1.5, lat0 = 0.0, yaw0 = 0.0;
   if (config_.randomize_start) {
-    Rng rng(mix_seed(config_.seed, 0xC0FFEEull));
+    Rng rng(mix_seed(config_.seed, 0xC0FFEEull + static_cast<std::uint64_t>(config_.first_lap - 1)));
     s0 = -rng.uniform(1.0, 4.0);
     lat0 = rng.uniform(-0.4, 0.4);
     yaw0 = rng.uniform(-0.04, 0.04);
   }
   s0 = track_.centreline().wrap(s0);
   world_.reset_ego(s0, track_.lane_offset_m(s0) + lat0, yaw0);
-  laps_.start(0.0, s0);
+  laps_.start(0.0, s0, config_.first_lap);
   last_front_s_m_ = s0;
-  scenario_.begin_lap(1, world_, s0, 0.0);
+  scenario_.begin_lap(config_.first_lap, world_, s0, 0.0);
 }
 
 StepResult SimSession::step(const ActuatorCommand& cmd) {

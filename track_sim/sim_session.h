@@ -24,6 +24,10 @@ struct SimConfig {
   double physics_dt_s = 0.01;      ///< 100 Hz
   double max_lap_time_s = 240.0;   ///< a lap longer than this fails (stuck car)
   bool randomize_start = true;     ///< start offset: a little before the line, off centre
+  /// The lap the run begins with: its scenario, its camera appearance and its start offset
+  /// (drawn from mix_seed(seed, 0xC0FFEE + first_lap - 1)) are those of lap `first_lap` of the
+  /// seed, so one lap is an episode that needs no earlier lap (sharded endurance runs).
+  int first_lap = 1;
   /// After a collision, a car that stands still for this long is towed back onto the lane's
   /// centre (a marshal's recovery), so one crash does not end an endurance run.
   double recover_after_s = 3.0;

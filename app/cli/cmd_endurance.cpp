@@ -1,5 +1,6 @@
 // `speedpilot endurance`: the full stack over randomized laps; lap table, JSON, plots; exit
-// non-zero when any lap fails.
+// non-zero when any lap fails. `--shard I/N` drives laps I, I+N, ... of the run;
+// `speedpilot endurance merge F...` joins the shards' JSON summaries into the run's.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +29,12 @@ struct EnduranceArgs {
   std::string log;
   std::string camera = "forward";
   bool over_can = false;
-  std::string candump;
+  std::string shard = "1/1";
+};
+
+struct MergeArgs {
+  std::vector<std::string> files;
+  std::string json;
 };
 
 void write_plots(const EnduranceResult& r, const std::string& dir) {
@@ -65,11 +71,55 @@ void write_plots(const EnduranceResult& r, const std::string& dir) {
   ft.save(dir + "/lap_times.png");
 }
 
+/// What a run and a merge print: the lap table and the run's figures.
+void print_result(const EnduranceResult& r) {
+  std::printf("%s", endurance_table(r).c_str());
+  using K = sim::LapEvent::Kind;
+  std::printf("summary: %d laps completed, %d failed, collisions %d, off-track %d, barrier violations %d, "
+              "interventions %d, emergency brakes %d, takeover requests %d, takeovers %d\n",
+              r.run.laps_completed(), r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack),
+              r.run.count(K::BarrierViolation), r.run.count(K::Intervention), r.run.count(K::EmergencyBrake),
+              r.takeover_requests(), r.run.count(K::Takeover));
+  std::printf("engaged %.1f%% of the run; longest stand at rest while engaged %.1f s\n", 100.0 * r.engaged_fraction,
+              r.max_standing_engaged_s);
+  if (r.can) {
+    std::printf("CAN: %llu frames, counter errors %llu, checksum errors %llu, timeouts %llu\n",
+                static_cast<unsigned long long>(r.can->frames), static_cast<unsigned long long>(r.can->counter_errors),
+                static_cast<unsigned long long>(r.can->checksum_errors),
+                static_cast<unsigned long long>(r.can->timeouts));
+  }
+  std::printf("comfort: accel %.2f .. %.2f m/s^2 outside emergencies, filtered jerk p99 %.2f m/s^3; "
+              "lap time %.1f%% of the expert's\n",
+              r.accel_min_mps2, r.accel_max_mps2, r.jerk_p99_mps3, 100.0 * r.lap_time_ratio);
+}
+
+void write_json(const EnduranceResult& r, const std::string& path) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << endurance_json(r) << "\n";
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  std::printf("json: %s\n", path.c_str());
+}
+
+int merge(const MergeArgs& a) {
+  std::vector<EnduranceResult> shards;
+  for (const std::string& f : a.files) shards.push_back(read_endurance_json(f));
+  const EnduranceResult r = merge_endurance(shards, a.files);
+  std::printf("endurance merge: track %s, %d laps from %zu summaries, seed %llu, policy %s%s\n", r.track.c_str(),
+              r.laps_total, a.files.size(), static_cast<unsigned long long>(r.seed), r.policy.c_str(),
+              r.over_can ? " over CAN" : "");
+  print_result(r);
+  write_json(r, a.json);
+  return r.run.laps_failed() == 0 ? 0 : 1;
+}
+
 int run(const EnduranceArgs& a) {
   const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
   const sim::Track track = sim::Track::load(track_file);
   EnduranceOptions opt;
   opt.laps = a.laps;
+  opt.shard = EnduranceShard::parse(a.shard);
   rt::SimRunOptions& ro = opt.run;
   ro.seed = a.seed;
   ro.policy = a.policy;
@@ -93,38 +143,17 @@ int run(const EnduranceArgs& a) {
     log = std::make_unique<runlog::RunLogWriter>(a.log, h);
     opt.observer = [&](const rt::TickRecord& r) { log->write(r); };
   }
-  std::printf("endurance: track %s, %d laps, seed %llu, policy %s%s%s%s, camera %s\n", track.name().c_str(),
-              a.laps, a.seed, a.policy.c_str(), a.no_lateral_net ? " (lateral: oracle)" : "",
-              a.no_speed_net ? " (speed: oracle)" : "", a.over_can ? " over CAN" : "", a.camera.c_str());
+  std::printf("endurance: track %s, %d laps%s, seed %llu, policy %s%s%s%s, camera %s\n", track.name().c_str(),
+              a.laps, opt.shard.whole() ? "" : (" (shard " + a.shard + ")").c_str(), a.seed, a.policy.c_str(),
+              a.no_lateral_net ? " (lateral: oracle)" : "", a.no_speed_net ? " (speed: oracle)" : "",
+              a.over_can ? " over CAN" : "", a.camera.c_str());
   opt.on_lap = [](int done, int total, const sim::LapRecord& l) {
     std::fprintf(stderr, "\r  lap %d/%d  %.1f s  %s   ", done, total, l.time_s(), l.valid() ? "ok" : "FAIL");
     if (done == total) std::fprintf(stderr, "\n");
   };
   const EnduranceResult r = run_endurance(track, opt);
-  std::printf("%s", endurance_table(r).c_str());
-  using K = sim::LapEvent::Kind;
-  std::printf("summary: %d laps completed, %d failed, collisions %d, off-track %d, barrier violations %d, "
-              "interventions %d, emergency brakes %d, takeover requests %d, takeovers %d\n",
-              r.run.laps_completed(), r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack),
-              r.run.count(K::BarrierViolation), r.run.count(K::Intervention), r.run.count(K::EmergencyBrake),
-              r.takeover_requests(), r.run.count(K::Takeover));
-  std::printf("engaged %.1f%% of the run; longest stand at rest while engaged %.1f s\n", 100.0 * r.engaged_fraction,
-              r.max_standing_engaged_s);
-  if (r.can) {
-    std::printf("CAN: %llu frames, counter errors %llu, checksum errors %llu, timeouts %llu\n",
-                static_cast<unsigned long long>(r.can->frames), static_cast<unsigned long long>(r.can->counter_errors),
-                static_cast<unsigned long long>(r.can->checksum_errors),
-                static_cast<unsigned long long>(r.can->timeouts));
-  }
-  std::printf("comfort: accel %.2f .. %.2f m/s^2 outside emergencies, filtered jerk p99 %.2f m/s^3; "
-              "lap time %.1f%% of the expert's\n",
-              r.accel_min_mps2, r.accel_max_mps2, r.jerk_p99_mps3, 100.0 * r.lap_time_ratio);
-  if (!a.json.empty()) {
-    std::ofstream out(a.json);
-    if (!out) throw std::runtime_error("cannot write " + a.json);
-    out << endurance_json(r, track, a.seed) << "\n";
-    std::printf("json: %s\n", a.json.c_str());
-  }
+  print_result(r);
+  write_json(r, a.json);
   if (!a.plots.empty()) {
     write_plots(r, a.plots);
     std::printf("plots: %s/speed_vs_s.png, %s/lap_times.png\n", a.plots.c_str(), a.plots.c_str());
@@ -154,8 +183,29 @@ void register_endurance(CLI::App& app) {
                 "Drive the simulated car behind the CAN link (assets/can/speedpilot.dbc, virtual bus)");
   cmd->add_option("--json", a->json, "Write the summary JSON");
   cmd->add_option("--plots", a->plots, "Write speed-vs-s and lap-time plots into this folder");
-  cmd->add_option("--log", a->log, "Write the run log (JSON lines, see docs/demo.md)");
-  cmd->callback([a] {
+  cmd->add_option("--log", a->log, "Write the run log (JSON lines, see docs/demo.md; one episode per lap)");
+  cmd->add_option("--shard", a->shard,
+                  "Drive laps I, I+N, I+2N, ... of the run (1 <= I <= N); `endurance merge` joins the shards' --json")
+      ->check([](const std::string& s) {
+        try {
+          EnduranceShard::parse(s);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      })
+      ->capture_default_str();
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge_cmd = cmd->add_subcommand("merge", "Join the --json summaries of the shards of one run into the run's");
+  merge_cmd->add_option("FILES", m->files, "Shard summaries (endurance --shard I/N --json F)")
+      ->required()->check(CLI::ExistingFile);
+  merge_cmd->add_option("--json", m->json, "Write the merged summary JSON");
+  merge_cmd->callback([m] {
+    const int rc = merge(*m);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+  cmd->callback([a, merge_cmd] {
+    if (merge_cmd->parsed()) return;
     const int rc = run(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

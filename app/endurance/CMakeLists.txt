@@ -4,5 +4,5 @@
 add_library(speedpilot_endurance comfort.cpp endurance.cpp)
 target_link_libraries(speedpilot_endurance
   PUBLIC sp::runtime_sim
-  PRIVATE nlohmann_json::nlohmann_json speedpilot_warnings)
+  PRIVATE sp::dataset nlohmann_json::nlohmann_json speedpilot_warnings)
 add_library(sp::endurance ALIAS speedpilot_endurance)

@@ -40,23 +40,39 @@ void ComfortMeter::add(double accel_mps2, bool counted) {
   const double jerk = (f - last_filtered_) / dt_s_;
   last_filtered_ = f;
   if (!counted) return;
-  if (jerks_.empty()) min_ = max_ = accel_mps2;
+  if (jerk_.count() == 0) min_ = max_ = accel_mps2;
   min_ = std::min(min_, accel_mps2);
   max_ = std::max(max_, accel_mps2);
   max_jerk_ = std::max(max_jerk_, std::abs(jerk));
-  jerks_.push_back(std::abs(jerk));
+  jerk_.add(std::abs(jerk));
 }
 
-double ComfortMeter::jerk_percentile_mps3(double p) const {
-  if (jerks_.empty()) return 0.0;
-  std::vector<double> v = jerks_;
-  const auto idx = static_cast<std::size_t>(std::clamp(p / 100.0, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(idx), v.end());
-  return v[idx];
+void JerkHistogram::add(double abs_jerk_mps3) {
+  add_count(static_cast<std::int64_t>(std::floor(std::abs(abs_jerk_mps3) / kBin_mps3)), 1);
+}
+
+void JerkHistogram::add_count(std::int64_t bin, std::uint64_t count) {
+  bins_[bin] += count;
+  count_ += count;
+}
+
+void JerkHistogram::merge(const JerkHistogram& other) {
+  for (const auto& [bin, n] : other.bins_) add_count(bin, n);
+}
+
+double JerkHistogram::percentile_mps3(double p) const {
+  if (count_ == 0) return 0.0;
+  const auto rank = static_cast<std::uint64_t>(std::clamp(p / 100.0, 0.0, 1.0) * static_cast<double>(count_ - 1));
+  std::uint64_t seen = 0;
+  for (const auto& [bin, n] : bins_) {
+    seen += n;
+    if (seen > rank) return static_cast<double>(bin + 1) * kBin_mps3;
+  }
+  return static_cast<double>(bins_.rbegin()->first + 1) * kBin_mps3;
 }
 
 void ComfortMeter::clear_figures() {
-  jerks_.clear();
+  jerk_.clear();
   min_ = max_ = max_jerk_ = 0.0;
 }
 

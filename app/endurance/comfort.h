@@ -8,9 +8,30 @@
 // (so its state stays continuous).
 #pragma once
 
-#include <vector>
+#include <cstdint>
+#include <map>
 
 namespace sp::app {
+
+/// |filtered jerk| counted in bins of 0.01 m/s^3: the distribution of a lap, summed exactly over
+/// laps (a run's percentile is that of its laps' histograms merged, whichever process drove them).
+class JerkHistogram {
+ public:
+  static constexpr double kBin_mps3 = 0.01;
+  void add(double abs_jerk_mps3);
+  void add_count(std::int64_t bin, std::uint64_t count);
+  void merge(const JerkHistogram& other);
+  /// Nearest rank on the sorted samples (rank floor(p/100 * (n - 1)), 0-based), reported as the
+  /// upper edge of its bin; 0 when empty.
+  [[nodiscard]] double percentile_mps3(double p) const;
+  [[nodiscard]] std::uint64_t count() const { return count_; }
+  [[nodiscard]] const std::map<std::int64_t, std::uint64_t>& bins() const { return bins_; }
+  void clear() { bins_.clear(), count_ = 0; }
+
+ private:
+  std::map<std::int64_t, std::uint64_t> bins_;
+  std::uint64_t count_ = 0;
+};
 
 class ButterworthLowPass2 {
  public:
@@ -32,9 +53,9 @@ class ComfortMeter {
   [[nodiscard]] double min_accel_mps2() const { return min_; }
   [[nodiscard]] double max_accel_mps2() const { return max_; }
   [[nodiscard]] double max_abs_jerk_mps3() const { return max_jerk_; }
-  /// p-th percentile (0..100) of |filtered jerk| over the counted samples (0 if none).
-  [[nodiscard]] double jerk_percentile_mps3(double p) const;
-  [[nodiscard]] std::size_t samples() const { return jerks_.size(); }
+  /// The counted samples' |filtered jerk| (JerkHistogram::percentile_mps3 for a percentile).
+  [[nodiscard]] const JerkHistogram& jerk() const { return jerk_; }
+  [[nodiscard]] std::uint64_t samples() const { return jerk_.count(); }
   void clear_figures();
 
  private:
@@ -43,7 +64,7 @@ class ComfortMeter {
   bool primed_ = false;
   double last_filtered_ = 0.0;
   double min_ = 0.0, max_ = 0.0, max_jerk_ = 0.0;
-  std::vector<double> jerks_;
+  JerkHistogram jerk_;
 };
 
 }  // namespace sp::app

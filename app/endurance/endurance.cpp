@@ -2,12 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <stdexcept>
 
-#include "app/endurance/comfort.h"
+#include "nets/dataset/json_doc.h"
 #include "track_sim/expert_driver.h"
 
 namespace sp::app {
@@ -25,26 +27,114 @@ struct Profile {
   }
 };
 
-/// The expert over the same seed: per-lap speed by arc length and lap times.
-std::vector<std::pair<double, std::vector<double>>> expert_reference(const sim::Track& track, int laps,
-                                                                     const sim::SimConfig& sc,
-                                                                     const std::string& style) {
+/// The expert on lap `lap` of the same seed, as its own episode: lap time and speed by arc length.
+std::pair<double, std::vector<double>> expert_lap(const sim::Track& track, sim::SimConfig sc, int lap,
+                                                  const std::string& style) {
+  sc.first_lap = lap;
   sim::SimSession session(track, sc);
   sim::ExpertDriver expert(track, sim::driver_style(style));
-  std::vector<std::pair<double, std::vector<double>>> out;
   Profile prof(track.length_m());
-  while (static_cast<int>(out.size()) < laps) {
+  for (;;) {
     const sim::StepResult r = session.step(expert.drive(session.ground_truth(), sc.physics_dt_s));
     prof.add(session.world().ego_s_m(), session.world().ego().speed_mps);
-    if (r.lap_finished) {
-      out.emplace_back(r.lap_finished->time_s(), prof.bins);
-      prof = Profile(track.length_m());
-    }
+    if (r.lap_finished) return {r.lap_finished->time_s(), prof.bins};
   }
-  return out;
 }
 
+/// Lap `lap` of the run as an episode: a fresh run from the standing start of that lap.
+LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, int lap, std::string& policy) {
+  rt::SimRunOptions ro = options.run;
+  ro.car.sim.first_lap = lap;
+  const sim::SimConfig& sc = ro.car.sim;
+  rt::SimRun run(track, ro);
+  policy = run.policy_name();
+  LapMetrics m;
+  ComfortMeter comfort(sc.physics_dt_s);
+  Profile prof(track.length_m());
+  std::vector<bool> stale;  // per watched message, over CAN
+  if (run.can() != nullptr) m.can = CanLinkFigures{};
+  double standing_s = 0.0;
+  run.loop().set_observer([&](const rt::TickRecord& r) {
+    const auto& d = r.outputs->decision;
+    const VehicleState& v = r.inputs->supervisor.vehicle;
+    comfort.add(v.accel_mps2, d.longitudinal_active && !d.forced_accel_mps2);
+    prof.add(run.session().world().ego_s_m(), v.speed_mps);
+    ++m.ticks;
+    if (d.active) ++m.engaged_ticks;
+    standing_s = (d.engaged && v.speed_mps < 0.1) ? standing_s + r.inputs->supervisor.dt_s : 0.0;
+    m.standing_engaged_s = std::max(m.standing_engaged_s, standing_s);
+    m.max_tracking_offset_m = std::max(m.max_tracking_offset_m, std::abs(d.tracking_offset_m));
+    if (m.can && r.inputs->supervisor.t_s >= 1.0) {  // after the link has come up
+      const can::BusHealth h = run.can()->app().health();
+      stale.resize(h.messages.size(), false);
+      for (std::size_t i = 0; i < h.messages.size(); ++i) {
+        if (h.messages[i].timed_out && !stale[i]) ++m.can->timeouts;
+        stale[i] = h.messages[i].timed_out;
+      }
+    }
+    if (options.observer) options.observer(r);
+  });
+  for (;;) {
+    run.tick();
+    if (const auto& done = run.car().last_step().lap_finished) {
+      m.record = *done;
+      break;
+    }
+  }
+  sim::SimConfig expert_config = sc;
+  expert_config.seed = ro.seed;  // SimRun replaces car.sim.seed by the run's seed
+  const auto [expert_time, expert_bins] = expert_lap(track, expert_config, lap, ro.style);
+  m.expert_time_s = expert_time;
+  m.speed_by_s_mps = prof.bins;
+  m.expert_by_s_mps = expert_bins;
+  double err = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < prof.bins.size(); ++i) {
+    if (std::isnan(prof.bins[i]) || std::isnan(expert_bins[i])) continue;
+    err += std::abs(prof.bins[i] - expert_bins[i]);
+    ++n;
+  }
+  m.speed_error_mps = n > 0 ? err / n : kNaN;
+  m.max_jerk_mps3 = comfort.max_abs_jerk_mps3();
+  m.jerk = comfort.jerk();
+  m.accel_min_mps2 = comfort.min_accel_mps2();
+  m.accel_max_mps2 = comfort.max_accel_mps2();
+  m.interventions = m.record.count(sim::LapEvent::Kind::Intervention);
+  m.emergency_brakes = m.record.count(sim::LapEvent::Kind::EmergencyBrake);
+  m.takeovers = m.record.count(sim::LapEvent::Kind::Takeover);
+  for (const auto& e : m.record.events)
+    if (e.kind == sim::LapEvent::Kind::Intervention && e.detail.rfind("takeover_request", 0) == 0)
+      ++m.takeover_requests;
+  if (m.can) {
+    const can::BusHealth h = run.can()->app().health();
+    for (const can::MessageHealth& mh : h.messages) {
+      m.can->counter_errors += mh.counter_errors;
+      m.can->checksum_errors += mh.checksum_errors;
+    }
+    m.can->frames = run.can()->bus().frames_carried();
+  }
+  return m;
+}
+
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
 }  // namespace
+
+EnduranceShard EnduranceShard::parse(const std::string& text) {
+  EnduranceShard s;
+  const auto slash = text.find('/');
+  std::size_t used_i = 0, used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no '/'");
+    s.index = std::stoi(text.substr(0, slash), &used_i);
+    s.count = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("shard '" + text + "': expected I/N with 1 <= I <= N, e.g. 2/4");
+  }
+  if (used_i != slash || used_n != text.size() - slash - 1 || s.count < 1 || s.index < 1 || s.index > s.count)
+    throw std::invalid_argument("shard '" + text + "': expected I/N with 1 <= I <= N, e.g. 2/4");
+  return s;
+}
 
 rt::OperatorConfig endurance_operator() {
   rt::OperatorConfig op;
@@ -56,100 +146,100 @@ rt::OperatorConfig endurance_operator() {
 }
 
 EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& options) {
-  const sim::SimConfig& sc = options.run.car.sim;
-  sim::SimConfig reference_config = sc;
-  reference_config.seed = options.run.seed;
-  const auto reference = expert_reference(track, options.laps, reference_config, options.run.style);
-
-  rt::SimRun run(track, options.run);
+  if (options.laps < 1) throw std::invalid_argument("endurance: laps must be >= 1");
+  if (options.shard.count < 1 || options.shard.index < 1 || options.shard.index > options.shard.count)
+    throw std::invalid_argument("endurance: bad shard");
   EnduranceResult res;
-  res.policy = run.policy_name();
-  ComfortMeter run_comfort(sc.physics_dt_s), lap_comfort(sc.physics_dt_s);
-  Profile prof(track.length_m());
-  const auto decimate = static_cast<std::uint64_t>(0.1 / sc.physics_dt_s + 0.5);
-  std::uint64_t ticks = 0, engaged_ticks = 0;
-  std::vector<bool> stale;  // per watched message, over CAN
-  if (run.can() != nullptr) res.can = CanLinkFigures{};
-  double standing_s = 0.0, lap_standing_max_s = 0.0, lap_tracking_max_m = 0.0;
-  run.loop().set_observer([&](const rt::TickRecord& r) {
-    const auto& d = r.outputs->decision;
-    const VehicleState& v = r.inputs->supervisor.vehicle;
-    const double a = v.accel_mps2;
-    const bool counted = d.longitudinal_active && !d.forced_accel_mps2;
-    run_comfort.add(a, counted);
-    lap_comfort.add(a, counted);
-    prof.add(run.session().world().ego_s_m(), v.speed_mps);
-    ++ticks;
-    if (d.active) ++engaged_ticks;
-    standing_s = (d.engaged && v.speed_mps < 0.1) ? standing_s + r.inputs->supervisor.dt_s : 0.0;
-    lap_standing_max_s = std::max(lap_standing_max_s, standing_s);
-    lap_tracking_max_m = std::max(lap_tracking_max_m, std::abs(d.tracking_offset_m));
-    if (r.inputs->tick % decimate == 0)
-      res.run.trajectory.push_back({r.inputs->supervisor.t_s, v.pose.x_m, v.pose.y_m, v.speed_mps});
-    if (res.can && r.inputs->supervisor.t_s >= 1.0) {  // after the link has come up
-      const can::BusHealth h = run.can()->app().health();
-      stale.resize(h.messages.size(), false);
-      for (std::size_t i = 0; i < h.messages.size(); ++i) {
-        if (h.messages[i].timed_out && !stale[i]) ++res.can->timeouts;
-        stale[i] = h.messages[i].timed_out;
-      }
-    }
-    if (options.observer) options.observer(r);
-  });
-  double t_sum = 0.0, e_sum = 0.0;
-  while (static_cast<int>(res.laps.size()) < options.laps) {
-    run.tick();
-    const sim::StepResult& step = run.car().last_step();
-    if (!step.lap_finished) continue;
-    LapMetrics m;
-    m.record = *step.lap_finished;
-    const auto& [expert_time, expert_bins] = reference[res.laps.size()];
-    m.expert_time_s = expert_time;
-    m.speed_by_s_mps = prof.bins;
-    m.expert_by_s_mps = expert_bins;
-    double err = 0.0;
-    int n = 0;
-    for (std::size_t i = 0; i < prof.bins.size(); ++i) {
-      if (std::isnan(prof.bins[i]) || std::isnan(expert_bins[i])) continue;
-      err += std::abs(prof.bins[i] - expert_bins[i]);
-      ++n;
-    }
-    m.speed_error_mps = n > 0 ? err / n : kNaN;
-    m.max_jerk_mps3 = lap_comfort.max_abs_jerk_mps3();
-    m.interventions = m.record.count(sim::LapEvent::Kind::Intervention);
-    m.emergency_brakes = m.record.count(sim::LapEvent::Kind::EmergencyBrake);
-    m.takeovers = m.record.count(sim::LapEvent::Kind::Takeover);
-    for (const auto& e : m.record.events)
-      if (e.kind == sim::LapEvent::Kind::Intervention && e.detail.rfind("takeover_request", 0) == 0)
-        ++m.takeover_requests;
-    m.standing_engaged_s = lap_standing_max_s;
-    res.max_standing_engaged_s = std::max(res.max_standing_engaged_s, lap_standing_max_s);
-    lap_standing_max_s = 0.0;
-    m.max_tracking_offset_m = lap_tracking_max_m;
-    res.max_tracking_offset_m = std::max(res.max_tracking_offset_m, lap_tracking_max_m);
-    lap_tracking_max_m = 0.0;
-    t_sum += m.record.time_s();
-    e_sum += expert_time;
-    res.run.laps.push_back(m.record);
-    res.laps.push_back(std::move(m));
-    lap_comfort.clear_figures();
-    prof = Profile(track.length_m());
-    if (options.on_lap) options.on_lap(static_cast<int>(res.laps.size()), options.laps, res.run.laps.back());
+  res.track = track.name();
+  res.seed = options.run.seed;
+  res.over_can = options.run.over_can;
+  res.laps_total = options.laps;
+  res.shard = options.shard;
+  const int mine = options.laps >= options.shard.index ? (options.laps - options.shard.index) / options.shard.count + 1 : 0;
+  for (int lap = options.shard.index; lap <= options.laps; lap += options.shard.count) {
+    res.laps.push_back(drive_lap(track, options, lap, res.policy));
+    if (options.on_lap) options.on_lap(static_cast<int>(res.laps.size()), mine, res.laps.back().record);
   }
-  res.accel_min_mps2 = run_comfort.min_accel_mps2();
-  res.accel_max_mps2 = run_comfort.max_accel_mps2();
-  res.jerk_p99_mps3 = run_comfort.jerk_percentile_mps3(99.0);
-  res.lap_time_ratio = e_sum > 0 ? t_sum / e_sum : kNaN;
-  if (res.can) {
-    const can::BusHealth h = run.can()->app().health();
-    for (const can::MessageHealth& m : h.messages) {
-      res.can->counter_errors += m.counter_errors;
-      res.can->checksum_errors += m.checksum_errors;
-    }
-    res.can->frames = run.can()->bus().frames_carried();
-  }
-  res.engaged_fraction = ticks > 0 ? static_cast<double>(engaged_ticks) / static_cast<double>(ticks) : 0.0;
+  if (res.policy.empty()) res.policy = rt::SimRun(track, options.run).policy_name();
+  summarize(res);
   return res;
+}
+
+void summarize(EnduranceResult& r) {
+  std::sort(r.laps.begin(), r.laps.end(),
+            [](const LapMetrics& a, const LapMetrics& b) { return a.record.index < b.record.index; });
+  r.run.laps.clear();
+  JerkHistogram jerk;
+  double t_sum = 0.0, e_sum = 0.0;
+  std::uint64_t ticks = 0, engaged = 0;
+  bool accel_seen = false;
+  r.accel_min_mps2 = r.accel_max_mps2 = 0.0;
+  r.max_standing_engaged_s = r.max_tracking_offset_m = 0.0;
+  r.can.reset();
+  for (const LapMetrics& m : r.laps) {
+    r.run.laps.push_back(m.record);
+    jerk.merge(m.jerk);
+    t_sum += m.record.time_s();
+    e_sum += m.expert_time_s;
+    ticks += m.ticks;
+    engaged += m.engaged_ticks;
+    if (m.jerk.count() > 0) {
+      r.accel_min_mps2 = accel_seen ? std::min(r.accel_min_mps2, m.accel_min_mps2) : m.accel_min_mps2;
+      r.accel_max_mps2 = accel_seen ? std::max(r.accel_max_mps2, m.accel_max_mps2) : m.accel_max_mps2;
+      accel_seen = true;
+    }
+    r.max_standing_engaged_s = std::max(r.max_standing_engaged_s, m.standing_engaged_s);
+    r.max_tracking_offset_m = std::max(r.max_tracking_offset_m, m.max_tracking_offset_m);
+    if (m.can) {
+      if (!r.can) r.can = CanLinkFigures{};
+      r.can->frames += m.can->frames;
+      r.can->counter_errors += m.can->counter_errors;
+      r.can->checksum_errors += m.can->checksum_errors;
+      r.can->timeouts += m.can->timeouts;
+    }
+  }
+  r.jerk_p99_mps3 = jerk.percentile_mps3(99.0);
+  r.lap_time_ratio = e_sum > 0 ? t_sum / e_sum : kNaN;
+  r.engaged_fraction = ticks > 0 ? static_cast<double>(engaged) / static_cast<double>(ticks) : 0.0;
+}
+
+EnduranceResult merge_endurance(const std::vector<EnduranceResult>& shards, const std::vector<std::string>& names) {
+  if (shards.empty()) throw std::invalid_argument("endurance merge: no summaries");
+  const auto name = [&](std::size_t i) { return i < names.size() ? names[i] : "summary #" + std::to_string(i + 1); };
+  const EnduranceResult& first = shards.front();
+  EnduranceResult out;
+  out.track = first.track;
+  out.seed = first.seed;
+  out.policy = first.policy;
+  out.over_can = first.over_can;
+  out.laps_total = first.laps_total;
+  std::map<int, std::size_t> owner;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const EnduranceResult& s = shards[i];
+    const auto differs = [&](const std::string& what, const std::string& a, const std::string& b) {
+      throw std::invalid_argument("endurance merge: " + name(i) + " is another run: " + what + " " + b + ", " +
+                                  name(0) + " has " + a);
+    };
+    if (s.track != first.track) differs("track", first.track, s.track);
+    if (s.seed != first.seed) differs("seed", std::to_string(first.seed), std::to_string(s.seed));
+    if (s.policy != first.policy) differs("policy", first.policy, s.policy);
+    if (s.over_can != first.over_can) differs("over_can", first.over_can ? "true" : "false", s.over_can ? "true" : "false");
+    if (s.laps_total != first.laps_total)
+      differs("laps", std::to_string(first.laps_total), std::to_string(s.laps_total));
+    for (const LapMetrics& m : s.laps) {
+      const auto [it, fresh] = owner.emplace(m.record.index, i);
+      if (!fresh)
+        throw std::invalid_argument("endurance merge: lap " + std::to_string(m.record.index) + " is in both " +
+                                    name(it->second) + " and " + name(i));
+      out.laps.push_back(m);
+    }
+  }
+  for (int lap = 1; lap <= out.laps_total; ++lap)
+    if (owner.count(lap) == 0)
+      throw std::invalid_argument("endurance merge: lap " + std::to_string(lap) + " of " +
+                                  std::to_string(out.laps_total) + " is in none of the summaries");
+  summarize(out);
+  return out;
 }
 
 int EnduranceResult::takeover_requests() const {
@@ -177,9 +267,12 @@ std::string endurance_table(const EnduranceResult& r) {
   return out;
 }
 
-std::string endurance_json(const EnduranceResult& r, const sim::Track& track, std::uint64_t seed) {
-  nlohmann::json j = nlohmann::json::parse(sim::summary_json(r.run, track.name(), seed, r.policy));
+std::string endurance_json(const EnduranceResult& r) {
+  nlohmann::json j = nlohmann::json::parse(sim::summary_json(r.run, r.track, r.seed, r.policy));
   using K = sim::LapEvent::Kind;
+  j["laps_total"] = r.laps_total;
+  if (!r.shard.whole()) j["shard"] = std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count);
+  j["over_can"] = r.over_can;
   j["interventions"] = r.run.count(K::Intervention);
   j["emergency_brakes"] = r.run.count(K::EmergencyBrake);
   j["takeovers"] = r.run.count(K::Takeover);
@@ -188,7 +281,7 @@ std::string endurance_json(const EnduranceResult& r, const sim::Track& track, st
   j["accel_max_mps2"] = r.accel_max_mps2;
   j["jerk_p99_mps3"] = r.jerk_p99_mps3;
   j["jerk_filter"] = "butterworth2 2 Hz on measured accel, backward difference";
-  j["lap_time_ratio_vs_expert"] = r.lap_time_ratio;
+  j["lap_time_ratio_vs_expert"] = finite_or_null(r.lap_time_ratio);
   j["engaged_fraction"] = r.engaged_fraction;
   j["max_standing_engaged_s"] = r.max_standing_engaged_s;
   j["max_tracking_offset_m"] = r.max_tracking_offset_m;
@@ -201,21 +294,124 @@ std::string endurance_json(const EnduranceResult& r, const sim::Track& track, st
   }
   nlohmann::json laps = nlohmann::json::array();
   for (const LapMetrics& m : r.laps) {
-    laps.push_back({{"lap", m.record.index},
-                    {"time_s", m.record.time_s()},
-                    {"expert_time_s", m.expert_time_s},
-                    {"valid", m.record.valid()},
-                    {"interventions", m.interventions},
-                    {"emergency_brakes", m.emergency_brakes},
-                    {"takeover_requests", m.takeover_requests},
-                    {"takeovers", m.takeovers},
-                    {"standing_engaged_s", m.standing_engaged_s},
-                    {"max_tracking_offset_m", m.max_tracking_offset_m},
-                    {"speed_error_mps", std::isfinite(m.speed_error_mps) ? nlohmann::json(m.speed_error_mps) : nlohmann::json()},
-                    {"max_jerk_mps3", m.max_jerk_mps3}});
+    nlohmann::json events = nlohmann::json::array();
+    for (const sim::LapEvent& e : m.record.events)
+      events.push_back({{"t_s", e.t_s}, {"kind", sim::to_string(e.kind)}, {"detail", e.detail}});
+    nlohmann::json jerk = nlohmann::json::array();
+    for (const auto& [bin, n] : m.jerk.bins()) jerk.push_back({bin, n});
+    nlohmann::json l = {{"lap", m.record.index},
+                        {"time_s", m.record.time_s()},
+                        {"start_t_s", m.record.start_t_s},
+                        {"end_t_s", m.record.end_t_s},
+                        {"max_speed_mps", m.record.max_speed_mps},
+                        {"stops", m.record.stops},
+                        {"completed", m.record.completed},
+                        {"events", events},
+                        {"expert_time_s", m.expert_time_s},
+                        {"valid", m.record.valid()},
+                        {"interventions", m.interventions},
+                        {"emergency_brakes", m.emergency_brakes},
+                        {"takeover_requests", m.takeover_requests},
+                        {"takeovers", m.takeovers},
+                        {"standing_engaged_s", m.standing_engaged_s},
+                        {"max_tracking_offset_m", m.max_tracking_offset_m},
+                        {"speed_error_mps", finite_or_null(m.speed_error_mps)},
+                        {"max_jerk_mps3", m.max_jerk_mps3},
+                        {"ticks", m.ticks},
+                        {"engaged_ticks", m.engaged_ticks},
+                        {"accel_min_mps2", m.accel_min_mps2},
+                        {"accel_max_mps2", m.accel_max_mps2},
+                        {"jerk_bin_mps3", JerkHistogram::kBin_mps3},
+                        {"jerk_histogram", jerk}};
+    if (m.can)
+      l["can"] = {{"frames", m.can->frames},
+                  {"counter_errors", m.can->counter_errors},
+                  {"checksum_errors", m.can->checksum_errors},
+                  {"timeouts", m.can->timeouts}};
+    laps.push_back(std::move(l));
   }
   j["lap_metrics"] = laps;
   return j.dump(2);
+}
+
+EnduranceResult read_endurance_json(const std::string& path) {
+  constexpr std::size_t kMaxBytes = 256u << 20;
+  const data::JsonDoc doc = data::JsonDoc::load(path, kMaxBytes, 16);
+  constexpr std::int64_t kMaxLaps = 1'000'000;
+  constexpr double kBig = 1e12;
+  EnduranceResult r;
+  r.track = doc.string("/track", 4096);
+  r.seed = doc.uinteger("/seed");
+  r.policy = doc.string("/driver", 4096);
+  r.laps_total = static_cast<int>(doc.integer("/laps_total", 1, kMaxLaps));
+  r.over_can = doc.boolean("/over_can");
+  if (doc.has("/shard")) {
+    try {
+      r.shard = EnduranceShard::parse(doc.string("/shard", 64));
+    } catch (const std::invalid_argument& e) {
+      doc.fail("/shard", e.what());
+    }
+  }
+  const std::size_t n = doc.array("/lap_metrics", static_cast<std::size_t>(kMaxLaps));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string p = "/lap_metrics/" + std::to_string(i) + "/";
+    LapMetrics m;
+    m.record.index = static_cast<int>(doc.integer(p + "lap", 1, r.laps_total));
+    if (!r.shard.has(m.record.index)) doc.fail(p + "lap", "not a lap of shard " + doc.string("/shard", 64));
+    m.record.start_t_s = doc.number(p + "start_t_s", 0.0, kBig);
+    m.record.end_t_s = doc.number(p + "end_t_s", m.record.start_t_s, kBig);
+    m.record.max_speed_mps = doc.number(p + "max_speed_mps", 0.0, kBig);
+    m.record.stops = static_cast<int>(doc.integer(p + "stops", 0, kMaxLaps * 1000));
+    m.record.completed = doc.boolean(p + "completed");
+    const std::size_t ne = doc.array(p + "events", 1'000'000);
+    for (std::size_t k = 0; k < ne; ++k) {
+      const std::string q = p + "events/" + std::to_string(k) + "/";
+      sim::LapEvent e;
+      e.t_s = doc.number(q + "t_s", 0.0, kBig);
+      const std::string kind = doc.string(q + "kind", 64);
+      const auto parsed = sim::lap_event_kind(kind);
+      if (!parsed) doc.fail(q + "kind", "unknown event kind '" + kind + "'");
+      e.kind = *parsed;
+      e.detail = doc.string(q + "detail", 4096);
+      m.record.events.push_back(std::move(e));
+    }
+    m.expert_time_s = doc.number(p + "expert_time_s", 0.0, kBig);
+    m.interventions = static_cast<int>(doc.integer(p + "interventions", 0, 1'000'000));
+    m.emergency_brakes = static_cast<int>(doc.integer(p + "emergency_brakes", 0, 1'000'000));
+    m.takeover_requests = static_cast<int>(doc.integer(p + "takeover_requests", 0, 1'000'000));
+    m.takeovers = static_cast<int>(doc.integer(p + "takeovers", 0, 1'000'000));
+    m.standing_engaged_s = doc.number(p + "standing_engaged_s", 0.0, kBig);
+    m.max_tracking_offset_m = doc.number(p + "max_tracking_offset_m", 0.0, kBig);
+    const bool no_error = doc.has(p + "speed_error_mps") &&
+                          doc.root().at(nlohmann::json::json_pointer(p + "speed_error_mps")).is_null();
+    m.speed_error_mps = no_error ? kNaN
+                            : doc.number(p + "speed_error_mps", 0.0, kBig);
+    m.max_jerk_mps3 = doc.number(p + "max_jerk_mps3", 0.0, kBig);
+    m.ticks = doc.uinteger(p + "ticks");
+    m.engaged_ticks = doc.uinteger(p + "engaged_ticks");
+    if (m.engaged_ticks > m.ticks) doc.fail(p + "engaged_ticks", "more than ticks");
+    m.accel_min_mps2 = doc.number(p + "accel_min_mps2", -kBig, kBig);
+    m.accel_max_mps2 = doc.number(p + "accel_max_mps2", m.accel_min_mps2, kBig);
+    if (doc.number(p + "jerk_bin_mps3", 0.0, kBig) != JerkHistogram::kBin_mps3)
+      doc.fail(p + "jerk_bin_mps3", "not this build's bin of " + std::to_string(JerkHistogram::kBin_mps3) + " m/s^3");
+    const std::size_t nb = doc.array(p + "jerk_histogram", 10'000'000);
+    for (std::size_t k = 0; k < nb; ++k) {
+      const std::string q = p + "jerk_histogram/" + std::to_string(k);
+      if (doc.array(q, 2) != 2) doc.fail(q, "expected [bin, count]");
+      m.jerk.add_count(doc.integer(q + "/0", 0, std::int64_t{1} << 40), doc.uinteger(q + "/1"));
+    }
+    if (doc.has(p + "can")) {
+      CanLinkFigures c;
+      c.frames = doc.uinteger(p + "can/frames");
+      c.counter_errors = doc.uinteger(p + "can/counter_errors");
+      c.checksum_errors = doc.uinteger(p + "can/checksum_errors");
+      c.timeouts = doc.uinteger(p + "can/timeouts");
+      m.can = c;
+    }
+    r.laps.push_back(std::move(m));
+  }
+  summarize(r);
+  return r;
 }
 
 }  // namespace sp::app

@@ -1,6 +1,7 @@
 #include "app/runlog/replay.h"
 
 #include <cstdio>
+#include <memory>
 
 #include "runtime/control_core.h"
 #include "controllers/speed_config_io.h"
@@ -37,10 +38,15 @@ std::string events_text(const sup::SupervisorDecision& d) {
 }  // namespace
 
 ReplayReport replay(const RunLog& log, const rt::LoopConfig& config, std::size_t max_reported) {
-  rt::ControlCore core(config.supervisor, ctl::make_speed_controller(log.header.controller_file), config.curvature);
+  const auto fresh_core = [&] {
+    return std::make_unique<rt::ControlCore>(config.supervisor, ctl::make_speed_controller(log.header.controller_file),
+                                             config.curvature);
+  };
+  std::unique_ptr<rt::ControlCore> core = fresh_core();
   ReplayReport report;
   for (const LoggedTick& t : log.ticks) {
-    const rt::TickOutputs& got = core.step(t.inputs);
+    if (t.inputs.tick == 0 && report.ticks > 0) core = fresh_core();  // a new episode (endurance: one per lap)
+    const rt::TickOutputs& got = core->step(t.inputs);
     const rt::TickOutputs& want = t.outputs;
     Comparer c{t, {}};
     c.text("state", std::string(sup::state_name(want.decision.state)), std::string(sup::state_name(got.decision.state)));

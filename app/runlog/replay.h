@@ -4,7 +4,8 @@
 // Compared per tick: supervisor state, decided target speed and curvature, lateral source, effective cap,
 // accel interval, forced acceleration, event kinds and details, the controllers' proposal, the
 // gated command and the enabled axes. Doubles must agree exactly (the log is round-trip exact):
-// any difference is a behaviour change.
+// any difference is a behaviour change. A tick numbered 0 after the first begins a new episode
+// (endurance logs one per lap) and replays on a fresh core, as it ran.
 //
 // Contract: replay() never stops at the first difference; it returns up to max_reported of
 // them in tick order plus the total count. The log's controller file must load (throws

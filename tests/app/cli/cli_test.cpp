@@ -83,4 +83,30 @@ TEST(Cli, StackCommandsAreHandedOverWithTheirArgumentsAndExitStatus) {
   EXPECT_NE(all.out.find("--over-can"), std::string::npos);
 }
 
+// What docs/scaling.md tells a user to run: shards in separate processes, then merge; the
+// merged summary is the unsharded run's, byte for byte.
+TEST(Cli, EnduranceShardsRunAsProcessesAndMergeIntoTheWholeRun) {
+  const std::string dir = ::testing::TempDir() + "/cli_test_shards";
+  (void)run("rm -rf " + dir + " && mkdir -p " + dir);
+  const std::string base = "SPEEDPILOT_ROOT=. " + std::string(SPEEDPILOT_BIN) +
+                           " endurance --policy oracle --camera chase --laps 2 --seed 3";
+  ASSERT_EQ(run(base + " --json " + dir + "/whole.json").status, 0);
+  for (const char* i : {"1", "2"}) {
+    const Output r = run(base + " --shard " + i + "/2 --json " + dir + "/" + i + ".json");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find(std::string("(shard ") + i + "/2)"), std::string::npos) << r.out;
+  }
+  const Output merged = run(std::string(SPEEDPILOT_BIN) + " endurance merge " + dir + "/2.json " + dir + "/1.json --json " +
+                            dir + "/merged.json");
+  ASSERT_EQ(merged.status, 0) << merged.out;
+  EXPECT_NE(merged.out.find("2 laps from 2 summaries"), std::string::npos) << merged.out;
+  EXPECT_EQ(run("cmp " + dir + "/whole.json " + dir + "/merged.json").status, 0);
+  const Output missing = run(std::string(SPEEDPILOT_BIN) + " endurance merge " + dir + "/1.json");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.out.find("lap 2 of 2 is in none of the summaries"), std::string::npos) << missing.out;
+  const Output bad = run(base + " --shard 3/2");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("1 <= I <= N"), std::string::npos) << bad.out;
+}
+
 }  // namespace
