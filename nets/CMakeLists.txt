@@ -44,11 +44,16 @@ add_library(speedpilot_nets
   phase_frames.cpp
   phase_head.cpp
   phase_e2e.cpp
+  data_parallel.cpp
   trainer.cpp
   evaluator.cpp)
+# c10d's Gloo process group (data-parallel training) lives in libtorch_cpu; its header needs
+# Gloo's (Debian: libgloo-dev, the library libtorch itself links).
+find_path(SPEEDPILOT_GLOO_INCLUDE gloo/context.h REQUIRED)
+find_library(SPEEDPILOT_GLOO_LIBRARY gloo REQUIRED)
 target_link_libraries(speedpilot_nets
   PUBLIC sp::common sp::dataset sp::model_card ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
-  PRIVATE sp::plot speedpilot_warnings)
+  PRIVATE sp::plot speedpilot_warnings ${SPEEDPILOT_GLOO_LIBRARY})
 target_include_directories(speedpilot_nets SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})
 add_library(sp::nets ALIAS speedpilot_nets)
 # torch/torch.h costs ~15 s per translation unit: one precompiled header, reused by the tests.

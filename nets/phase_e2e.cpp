@@ -22,7 +22,7 @@ struct MicroBatch {
 };
 
 MicroBatch draw_micro_batch(Run& run, SpeedNet& sn, const ModelCard& card, const BurnInSampler& sampler,
-                            std::uint64_t first_window) {
+                            const std::vector<std::size_t>& shard, std::uint64_t first_window) {
   const TrainConfig& cfg = run.cfg;
   const int max_offset = card.input.frame_w - card.input.crop_w;
   const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
@@ -37,14 +37,14 @@ MicroBatch draw_micro_batch(Run& run, SpeedNet& sn, const ModelCard& card, const
     const BurnInWindow w = sampler.draw(run.rng);
     const int crop_x = cfg.sub_crop ? std::uniform_int_distribution<int>(0, max_offset)(run.rng) : max_offset / 2;
     const bool flip = data::flip_drawn(cfg.seed, 3000, first_window + static_cast<std::uint64_t>(b), flip_p);
-    const TrainSequence& seq = run.set.train[w.seq];
+    const TrainSequence& seq = run.set.train[shard[w.seq]];
     for (int64_t k = 0; k < W; ++k) {
       const Sample s = run.cache.sample(seq.frames[w.start + static_cast<std::size_t>(k)], card.input, card.label_scale,
                                         crop_x, flip, true);
       mb.x[b][k].copy_(s.x);
       mb.y[b][k] = s.label;
     }
-    windows.push_back(w), crops.push_back(crop_x), flips.push_back(flip);
+    windows.push_back({shard[w.seq], w.start, w.burn}), crops.push_back(crop_x), flips.push_back(flip);
     mb.burn_frames += w.burn;
   }
   // Burn-in: no gradient, one trunk call over every burn-in frame, the LSTM per window.
@@ -94,19 +94,30 @@ LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y,
 void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) {
   const TrainConfig& cfg = run.cfg;
   SpeedNet& sn = net.speed();
+  DataParallel& dp = run.dp;
   for (auto& p : sn->parameters()) p.set_requires_grad(true);
-  std::vector<std::size_t> lengths;
-  for (const auto& s : run.set.train) lengths.push_back(s.frames.size());
-  const BurnInSampler sampler(lengths, static_cast<std::size_t>(cfg.e2e_window), static_cast<std::size_t>(cfg.e2e_burn_in));
-  if (sampler.empty())
-    throw std::invalid_argument("train: no training sequence has --e2e-window = " + std::to_string(cfg.e2e_window) + " frames");
+  const std::vector<torch::Tensor> params = sn->parameters();
+  dp.broadcast(params);  // every rank starts from rank 0's parameters
+  // This rank's sequences in round r (all of them with one rank) and the sampler over them.
+  const auto sampler_for = [&](int round, std::vector<std::size_t>& shard) {
+    shard = shard_sequences(run.set.train.size(), cfg.seed, 3000 + static_cast<std::uint64_t>(round), dp.rank(), dp.world());
+    std::vector<std::size_t> lengths;
+    for (std::size_t i : shard) lengths.push_back(run.set.train[i].frames.size());
+    BurnInSampler s(lengths, static_cast<std::size_t>(cfg.e2e_window), static_cast<std::size_t>(cfg.e2e_burn_in));
+    if (s.empty())
+      throw std::invalid_argument("train: no training sequence" + std::string(dp.enabled() ? " of this rank's shard" : "") +
+                                  " has --e2e-window = " + std::to_string(cfg.e2e_window) + " frames");
+    return s;
+  };
+  std::vector<std::size_t> shard;
+  (void)sampler_for(1, shard);  // refuse before the first validation
 
-  const Validation start = validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s);
+  const Validation start = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
   run.report.e2e_start_val_mae = start.mae;
   run.progress << "end to end: start from validation MAE " << start.mae << " kph, accel MAE " << start.accel_mae
                << " m/s^2\n";
   double best = start.mae;
-  if (run.report.epochs.empty()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
+  if (run.report.epochs.empty() && dp.root()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
     run.report.best_val_mae = start.mae, run.report.best_epoch = 0;
     card.metrics = {{"epoch", 0}, {"val_speed_mae_kph", start.mae}, {"val_accel_mae_mps2", start.accel_mae}};
     save_model(cfg.out, net, card);
@@ -115,7 +126,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
   torch::optim::Adam opt(sn->parameters(), torch::optim::AdamOptions(cfg.e2e_lr));
   const long per_round = std::max<long>(1, cfg.e2e_steps / cfg.e2e_rounds);
   const long total_steps = per_round * cfg.e2e_rounds;
-  const double counted_per_step = static_cast<double>(cfg.e2e_batch) * cfg.e2e_window * cfg.e2e_accum;
+  const double counted_per_step = static_cast<double>(cfg.e2e_batch) * cfg.e2e_window * cfg.e2e_accum * dp.world();  // all ranks
   long global_step = 0;
   std::uint64_t window_index = 0;
   for (int round = 1; round <= cfg.e2e_rounds; ++round) {
@@ -125,10 +136,12 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     log.phase = "e2e";
     ProgressBar bar(run.progress, static_cast<std::size_t>(per_round),
                     "e2e " + std::to_string(round) + "/" + std::to_string(cfg.e2e_rounds));
+    const BurnInSampler sampler = sampler_for(round, shard);
     std::size_t burn_frames = 0;
     long steps = per_round;  // done this round: fewer when interrupted (Ctrl-C)
     for (long step = 0; step < per_round; ++step) {
-      if (cfg.should_stop && cfg.should_stop()) {
+      const bool stop = cfg.should_stop && cfg.should_stop();
+      if (stop && !dp.enabled()) {
         run.report.interrupted = true;
         steps = step;
         break;
@@ -139,13 +152,20 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
       opt.zero_grad();
       double total = 0.0, mse = 0.0, lp = 0.0;
       for (int a = 0; a < cfg.e2e_accum; ++a) {
-        MicroBatch mb = draw_micro_batch(run, sn, card, sampler, window_index);
-        window_index += static_cast<std::uint64_t>(cfg.e2e_batch);
+        // The windows' place among all ranks' windows of this micro-batch: (step, a, rank, b).
+        MicroBatch mb = draw_micro_batch(run, sn, card, sampler, shard,
+                                         window_index + static_cast<std::uint64_t>(dp.rank() * cfg.e2e_batch));
+        window_index += static_cast<std::uint64_t>(cfg.e2e_batch * dp.world());
         burn_frames += mb.burn_frames;
         const LossTerms loss = e2e_backward(net, mb.x, mb.y, mb.state, weights, cfg.e2e_accum);
         total += loss.total.item<double>() / cfg.e2e_accum;
         mse += loss.mse.item<double>() / cfg.e2e_accum;
         lp += loss.lp.item<double>() / cfg.e2e_accum;
+      }
+      if (sync_step(run, params, total, mse, lp, stop)) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
       }
       opt.step();
       if (!std::isfinite(total)) throw std::runtime_error("train: loss became non-finite in e2e round " + std::to_string(round));
@@ -161,7 +181,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     const double done = double(std::max(1L, steps));
     log.train_loss /= done, log.train_mse /= done, log.train_lp /= done;
     log.frames_per_s = static_cast<double>(steps) * counted_per_step / train_secs;  // counted frames
-    const Validation v = validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s);
+    const Validation v = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
     log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     char extra[160];
@@ -170,6 +190,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     bar.finish(extra);
     run.report.epochs.push_back(log);
     if (run.report.interrupted) break;  // after saving nothing new: the best so far stays
+    if (!dp.root()) continue;  // rank 0 validates and writes
     card.metrics = {{"epoch", log.epoch}, {"e2e_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}, {"e2e_start_val_speed_mae_kph", start.mae},
                     {"train_frames_per_s", log.frames_per_s}};

@@ -44,19 +44,25 @@ torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
 void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) {
   const TrainConfig& cfg = run.cfg;
   SpeedNet& sn = net.speed();
+  DataParallel& dp = run.dp;
+  dp.broadcast(sn->parameters());  // every rank starts from rank 0's parameters
   sn->eval();
   for (auto& p : sn->frame_parameters()) p.set_requires_grad(false);
+  const std::vector<torch::Tensor> head_params = sn->head_parameters();
   const int max_offset = card.input.frame_w - card.input.crop_w;
   const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
 
-  // Feature sequences: crop_copies offsets per training sequence; validation at the centre.
+  // Feature sequences: crop_copies offsets per training sequence of this rank's shard (one deal
+  // for the phase: the features are cached); validation at the centre, on rank 0.
+  const std::vector<std::size_t> shard = shard_sequences(run.set.train.size(), cfg.seed, 1000, dp.rank(), dp.world());
   const auto t_feat = std::chrono::steady_clock::now();
   std::vector<torch::Tensor> feats, labels;
   std::vector<std::size_t> lengths;
   const int copies = cfg.sub_crop ? cfg.crop_copies : 1;
   {
-    ProgressBar bar(run.progress, run.set.train.size(), "features");
-    for (std::size_t s = 0; s < run.set.train.size(); ++s) {
+    ProgressBar bar(run.progress, shard.size(), "features");
+    for (std::size_t done = 0; done < shard.size(); ++done) {
+      const std::size_t s = shard[done];
       for (int k = 0; k < copies; ++k) {
         const int crop_x = cfg.sub_crop ? data::crop_offset(cfg.seed, 1000 + k, s, max_offset) : max_offset / 2;
         const bool flip = data::flip_drawn(cfg.seed, static_cast<std::uint64_t>(1000 + k), s, flip_p);
@@ -64,7 +70,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
         labels.push_back(sequence_labels(run.set.train[s], card.label_scale));
         lengths.push_back(run.set.train[s].frames.size());
       }
-      bar.update(s + 1, "");
+      bar.update(done + 1, "");
     }
     bar.finish("");
   }
@@ -72,6 +78,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
   std::vector<std::vector<double>> val_labels;
   std::size_t val_used = 0;
   for (const auto& seq : run.set.val) {
+    if (!dp.root()) break;
     if (cfg.val_max_frames > 0 && val_used >= static_cast<std::size_t>(cfg.val_max_frames)) break;
     val_feats.push_back(sequence_features(sn, card, run.cache, seq, centre_crop_x(card.input), false));
     val_labels.emplace_back();
@@ -99,7 +106,8 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
     sn->train();
     long steps = per_round;  // done this round: fewer when interrupted (Ctrl-C)
     for (long step = 0; step < per_round; ++step) {
-      if (cfg.should_stop && cfg.should_stop()) {
+      const bool stop = cfg.should_stop && cfg.should_stop();
+      if (stop && !dp.enabled()) {
         run.report.interrupted = true;
         steps = step;
         break;
@@ -120,11 +128,16 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       auto pred = sn->head(x).first;
       LossTerms loss = speed_loss(pred, y, *sn, weights, mask);
       loss.total.backward();
+      double total = loss.total.item<double>(), mse = loss.mse.item<double>(), lp = loss.lp.item<double>();
+      if (sync_step(run, head_params, total, mse, lp, stop)) {
+        run.report.interrupted = true;
+        steps = step;
+        break;
+      }
       opt.step();
-      const double total = loss.total.item<double>();
       if (!std::isfinite(total)) throw std::runtime_error("train: loss became non-finite in head round " + std::to_string(round));
       run.step_loss.push_back(total);
-      log.train_loss += total, log.train_mse += loss.mse.item<double>(), log.train_lp += loss.lp.item<double>(), log.lr = lr;
+      log.train_loss += total, log.train_mse += mse, log.train_lp += lp, log.lr = lr;
       char extra[64];
       std::snprintf(extra, sizeof extra, "loss %.5f", total);
       bar.update(static_cast<std::size_t>(step + 1), extra);
@@ -153,6 +166,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
     bar.finish(extra);
     run.report.epochs.push_back(log);
     if (run.report.interrupted) break;  // after saving nothing new: the best so far stays
+    if (!dp.root()) continue;  // rank 0 validated (the others hold no validation features) and writes
     card.metrics = {{"epoch", log.epoch}, {"head_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}};
     save_model(cfg.out + ".last", net, card);

@@ -14,6 +14,14 @@ double lr_at(double base, const std::string& schedule, long step, long total) {
   return base * (0.05 + 0.95 * 0.5 * (1.0 + std::cos(M_PI * f)));
 }
 
+bool sync_step(Run& run, const std::vector<torch::Tensor>& params, double& total, double& mse, double& lp, bool stop) {
+  if (!run.dp.enabled()) return false;
+  const double n = run.dp.world();
+  const std::vector<double> sum = run.dp.average_gradients(params, {total, mse, lp, stop ? 1.0 : 0.0});
+  total = sum[0] / n, mse = sum[1] / n, lp = sum[2] / n;
+  return sum[3] > 0.5;
+}
+
 Validation validate_stream(Net& net, const ModelCard& card, const TrainingSet& set, FrameCache& cache, int max_frames,
                            double dt_s) {
   MaeAccumulator mae, acc;

@@ -4,6 +4,7 @@
 //
 //   lr_at(base, schedule, step, total)   cosine: base * (0.05 + 0.95 * (1 + cos(pi f)) / 2);
 //                                        step: base * 0.5^floor(3 f), f = step / total
+//   sync_step()                          the data-parallel half of a step (nets/data_parallel.h)
 //   validate_stream()                    every validation sequence (up to max_frames frames)
 //                                        streamed through the whole net as the car sees it
 //                                        (centre crop, zero state at frame 0): speed MAE kph
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "nets/data_parallel.h"
 #include "nets/frame_cache.h"
 #include "nets/model_card.h"
 #include "nets/net_factory.h"
@@ -37,8 +39,15 @@ struct Run {
   bool speed;
   TrainReport& report;
   std::vector<double>& step_loss;
-  std::mt19937_64& rng;
+  std::mt19937_64& rng;     ///< this rank's draws (the seed itself with one rank)
+  DataParallel& dp;
 };
+
+/// After a step's backward pass: with several ranks, averages the gradients of `params` and the
+/// step's loss figures over them (one bucketed all-reduce) and returns whether any rank asked to
+/// stop (`stop`: this one does), in which case no rank applies the step. One rank: false, nothing
+/// changed.
+bool sync_step(Run& run, const std::vector<torch::Tensor>& params, double& total, double& mse, double& lp, bool stop);
 
 double lr_at(double base, const std::string& schedule, long step, long total);
 

@@ -9,6 +9,8 @@
 
 #include <torch/torch.h>
 
+#include <functional>
+
 #include "nets/loss.h"
 #include "nets/net_factory.h"
 
@@ -19,7 +21,11 @@ struct StepResult {
   torch::Tensor pred;  ///< [B,T], detached
 };
 
+/// `before_update` (optional) runs between the backward pass and the optimizer step, may rewrite
+/// the result's loss figures (data parallel: averaged over the ranks) and returns false to skip
+/// the update.
 StepResult train_step(Net& net, torch::optim::Optimizer& opt, const torch::Tensor& x, const torch::Tensor& label,
-                      LstmState& state, const LossWeights& w, const torch::Tensor& mask = {});
+                      LstmState& state, const LossWeights& w, const torch::Tensor& mask = {},
+                      const std::function<bool(StepResult&)>& before_update = {});
 
 }  // namespace sp::nets

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "nets/frame_cache.h"
@@ -102,10 +103,13 @@ double TrainConfig::effective_lambda_p() const {
   return arch == "lstm_lp" ? 5.0 : 0.0;
 }
 
-TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
+TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
   cfg.validate();
   torch::set_num_threads(cfg.threads);
   torch::manual_seed(cfg.seed);
+  DataParallel dp(cfg.dist);  // forms the group first: a missing rank is reported before the data loads
+  std::ostringstream quiet;     // the other ranks' progress: rank 0 alone reports
+  std::ostream& progress = dp.root() ? progress_out : quiet;
   const Arch arch = arch_from_string(cfg.arch);
   const bool speed = is_speed(arch);
 
@@ -161,6 +165,11 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
   if (recurrent && e2e && cfg.e2e_from.empty()) phases += "+e2e";
   card.training["phases"] = phases;
   card.training["frame_batch"] = cfg.frame_batch;
+  // Data parallel: the batches above are per rank; a step averages world_size of them.
+  card.training["world_size"] = dp.world();
+  card.training["global_frame_batch"] = cfg.frame_batch * dp.world();
+  if (recurrent) card.training["global_batch"] = cfg.batch * dp.world();
+  if (e2e) card.training["global_e2e_windows"] = cfg.e2e_batch * cfg.e2e_accum * dp.world();
   if (recurrent)
     card.training.update({{"head_steps", cfg.head_steps}, {"head_lr", cfg.head_lr}, {"batch", cfg.batch},
                           {"window", cfg.window}, {"burn_in", cfg.burn_in}, {"crop_copies", cfg.crop_copies},
@@ -173,11 +182,15 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
   Net net(default_spec(arch), bias);
   card.net = net.spec();  // validation reads the arch from the card
   card.parameter_count = net.parameter_count();
-  std::mt19937_64 rng(cfg.seed);
+  // Each rank draws its batches with its own engine; one rank draws with the seed itself.
+  std::mt19937_64 rng(dp.enabled() ? cfg.seed ^ (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(dp.rank() + 1)) : cfg.seed);
   FrameCache cache(set, static_cast<std::size_t>(cfg.cache_mb) << 20);
   TrainReport report;
   std::vector<double> step_loss;
-  Run run{cfg, progress, set, cache, dt_s, speed, report, step_loss, rng};
+  Run run{cfg, progress, set, cache, dt_s, speed, report, step_loss, rng, dp};
+  if (dp.enabled())
+    progress << "data parallel: " << dp.world() << " ranks (c10d Gloo), " << set.train.size()
+             << " training sequences dealt among them; global frame batch " << cfg.frame_batch * dp.world() << "\n";
   progress << "train " << cfg.arch << ": " << set.train.size() << " sequences (" << set.train_frames()
            << " frames, " << set.zoom_stop_sequences << " zoom-stop), " << set.val.size() << " validation; "
            << net.parameter_count() << " parameters; label scale " << card.label_scale << "\n";
@@ -210,6 +223,15 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress) {
     frames_model = cfg.out + ".frames";
     frame_phase(run, vanilla, vcard, frames_model, {0.0, weights.lambda_reg});
     if (report.interrupted) return report;  // OUT.frames holds the per-frame part trained so far
+    if (!dp.root()) {
+      // Rank 0 wrote OUT.frames (its file system may not be this one): the head phase starts
+      // from rank 0's parameters (broadcast); the normalization is this run's card's on every rank.
+      copy_parameters(vanilla, net, frame_part, "train: frame part");
+      head_phase(run, net, card, weights);
+      if (!e2e || report.interrupted) return report;
+      e2e_phase(run, net, card, weights);  // starts from rank 0's best head (broadcast)
+      return report;
+    }
   }
   LoadedModel init = load_model(frames_model);
   if (init.card.net.arch != Arch::kVanilla)

@@ -34,6 +34,18 @@
 //   early after `patience` epochs without improvement. A progress bar with ETA goes to
 //   `progress`. Decoded frames stay in a memory cache (cache_mb).
 //
+//   Data parallel (nets/data_parallel.h, `train --dist`): with dist.world_size = N > 1, N
+//   processes train one model over PyTorch's c10d Gloo process group. Every rank builds the same
+//   net (rank 0's parameters are broadcast at the start of each phase), reads only its shard of
+//   the training sequences (a seeded shuffle dealt round robin: per epoch in the frame phase, once
+//   for the head phase whose features it caches, per round end to end), draws its batch from
+//   that shard with its own engine, and the gradients are averaged over the ranks (bucketed
+//   all-reduce) before every optimizer step, so a step sees N x the batch. Rank 0 alone
+//   validates, logs, prints and writes the checkpoints and the model card (which records the
+//   world size and the global batches); its early-stop decision is broadcast. A rank that dies
+//   or stops answering ends every other rank with std::runtime_error within dist.timeout_s.
+//   With world_size 1 nothing of this runs and training is what it was (same draws).
+//
 //   Interruption: should_stop (polled before every step; `train` sets it from SIGINT) ends the
 //   step loop; the epoch / round that was running is validated and checkpointed as usual (OUT.last,
 //   OUT when it improved, the log), then train() returns with report.interrupted. A recurrent
@@ -50,6 +62,24 @@
 #include <vector>
 
 namespace sp::nets {
+
+/// Where a rank stands in a data-parallel run (world_size 1: a single process).
+struct DistConfig {
+  int rank = 0;
+  int world_size = 1;
+  std::string master_addr = "127.0.0.1";  ///< TCPStore host (rank 0 serves it)
+  int master_port = 29500;
+  std::string store_file;                 ///< a FileStore on a shared file system instead of TCP
+  double timeout_s = 1800.0;              ///< Gloo's timeout: a lost rank ends the others within it
+  [[nodiscard]] bool enabled() const { return world_size > 1; }
+};
+
+/// The launchers' conventions: RANK and WORLD_SIZE (torchrun, or SLURM_PROCID and SLURM_NTASKS
+/// under srun), MASTER_ADDR and MASTER_PORT (default 29500) unless `store_file` is given.
+/// `env` looks a variable up (nullptr: unset). Throws std::invalid_argument naming the variable
+/// that is missing or malformed.
+DistConfig dist_from_env(const std::function<const char*(const char*)>& env, const std::string& store_file,
+                         double timeout_s);
 
 struct TrainConfig {
   std::vector<std::string> data_dirs;
@@ -90,6 +120,7 @@ struct TrainConfig {
   int val_max_frames = 3000;      ///< validation subset per epoch (0: all)
   int cache_mb = 8192;            ///< decoded-frame cache budget (0: decode every time)
   std::function<bool()> should_stop;  ///< polled before every step: true ends training early
+  DistConfig dist;                    ///< data-parallel rank (world_size 1: off)
 
   void validate() const;
   [[nodiscard]] double effective_lambda_p() const;

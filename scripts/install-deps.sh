@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libopencv-dev libeigen3-dev libbox2d-dev
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp libgloo-dev   # libgloo-dev: the header of c10d's Gloo process group (train --dist)
   libfuzzylite-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev nlohmann-json3-dev librapidcheck-dev
   libsocketcan-dev can-utils

@@ -3,6 +3,7 @@
 // Phases, options and the loss: docs/nets.md.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -106,7 +107,21 @@ void register_train(CLI::App& app) {
   cmd->add_flag("--no-sub-crop", *no_crop, "Use the centre crop only");
   cmd->add_flag("--no-filtering", *no_filter, "Keep hidden-cause restarts and uninferable frames");
   cmd->add_flag("--no-flip", *no_flip, "Turn the horizontal-flip augmentation off");
+  auto dist = std::make_shared<bool>(false);
+  auto dist_store = std::make_shared<std::string>();
+  auto dist_timeout = std::make_shared<double>(1800.0);
+  cmd->add_flag("--dist", *dist,
+                "Data parallel over c10d Gloo: rank and world from RANK / WORLD_SIZE (torchrun) or SLURM_PROCID / "
+                "SLURM_NTASKS (srun), rendezvous at MASTER_ADDR:MASTER_PORT (docs/scaling.md)");
+  cmd->add_option("--dist-store", *dist_store, "With --dist: rendezvous through this file on a shared file system "
+                                               "instead of MASTER_ADDR (a fresh path per run)");
+  cmd->add_option("--dist-timeout", *dist_timeout,
+                  "With --dist: seconds a rank waits for the others before it ends with an error")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->callback([=] {
+    if (*dist) cfg->dist = nets::dist_from_env([](const char* n) { return std::getenv(n); }, *dist_store, *dist_timeout);
+    else if (!dist_store->empty()) throw std::invalid_argument("train --dist-store needs --dist");
+    const bool root = cfg->dist.rank == 0;
     cfg->zoom_stop = !(*no_augment || *no_zoom);
     cfg->zero_cap = !(*no_augment || *no_cap);
     cfg->sub_crop = !(*no_augment || *no_crop);
@@ -116,11 +131,15 @@ void register_train(CLI::App& app) {
     // A slip of --out must not replace a model (a long training, or a shipped one).
     cfg->out = nets::model_stem(cfg->out);
     for (const std::string& f : {nets::weights_path(cfg->out), nets::card_path(cfg->out)})
-      if (!*overwrite && std::filesystem::exists(f))
+      if (root && !*overwrite && std::filesystem::exists(f))  // rank 0 alone writes the model
         throw std::invalid_argument("train --out: " + f + " exists; pass --overwrite to replace that model");
     install_sigint_stop();
     cfg->should_stop = [] { return stop_requested(); };
     const nets::TrainReport r = nets::train(*cfg, std::cerr);
+    if (!root) {
+      std::printf("rank %d of %d: done (rank 0 wrote %s)\n", cfg->dist.rank, cfg->dist.world_size, cfg->out.c_str());
+      return;
+    }
     if (r.interrupted) {
       std::printf("interrupted (Ctrl-C) after %zu epoch(s)/round(s); the cut-short one was validated and checkpointed. "
                   "Written:",

@@ -13,6 +13,15 @@ if(TARGET sp::nets)
     LIBS sp::nets)
   target_precompile_headers(nets_test PRIVATE <torch/torch.h> <gtest/gtest.h>)
 
+  # Data parallel (c10d Gloo) with real processes: dist_worker is one rank, the test starts them.
+  add_executable(dist_worker dist_worker.cpp)
+  target_link_libraries(dist_worker PRIVATE sp::nets speedpilot_warnings)
+  target_include_directories(dist_worker PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  sp_add_test(nets_data_parallel_test SOURCES data_parallel_test.cpp LIBS sp::nets sp::dataset)
+  target_precompile_headers(nets_data_parallel_test REUSE_FROM nets_test)
+  target_compile_definitions(nets_data_parallel_test PRIVATE DIST_WORKER="$<TARGET_FILE:dist_worker>")
+  add_dependencies(nets_data_parallel_test dist_worker)
+
   # PyTorch parity of the shipped models (scripts/torch_export): the C++ side writes frames and
   # outputs, the Python side rebuilds each model in PyTorch and compares (1e-4). Skipped (77)
   # where python3-torch is absent. Debian's torch lives in /usr/bin/python3's dist-packages.

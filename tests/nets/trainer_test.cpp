@@ -23,6 +23,7 @@
 #include "nets/preprocess.h"
 #include "nets/training_set.h"
 #include "nets/window_sampler.h"
+#include "nets/synthetic_dataset.h"
 
 namespace sp::nets {
 namespace {
@@ -35,31 +36,8 @@ class TrainerTest : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
     data_ = (root_ / "data").string();
-    data::DatasetMeta meta;
-    meta.id = "synthetic-speed";
-    meta.track = "none";
-    data::DatasetWriter w(data_, meta);
     // Six drive sequences of 48 frames: a speed ramp, the frame grey level follows the label.
-    for (int s = 0; s < 6; ++s) {
-      data::SequenceInfo info;
-      info.kind = "drive";
-      info.lap = s + 1;
-      w.begin_sequence(info);
-      for (int k = 0; k < 48; ++k) {
-        const double v = 1.0 + 0.15 * k + 0.3 * s;  // 1 .. 9.6 m/s
-        cv::Mat img(240, 320, CV_8UC3, cv::Scalar::all(20.0 + 24.0 * v));
-        cv::circle(img, {160 + 6 * s, 120}, 20, cv::Scalar(0, 0, 255), cv::FILLED);
-        data::FrameLabel l;
-        l.frame = k;
-        l.t_s = 0.05 * k;
-        l.speed_mps = v;
-        l.label_speed_mps = v;
-        l.target_speed_mps = v;
-        l.lap = s + 1;
-        w.add_frame(img, l);
-      }
-      w.end_sequence(false, "");
-    }
+    testing::write_synthetic_speed_dataset(data_, 6, 48);
   }
   void TearDown() override { fs::remove_all(root_); }
 
