@@ -134,6 +134,7 @@ DataParallel::DataParallel(const DistConfig& config) : config_(config) {
 DataParallel::~DataParallel() = default;
 
 void DataParallel::run(std::vector<torch::Tensor>& tensors, bool broadcast, const char* what) {
+  Stats& stats = broadcast ? broadcasts_ : gradients_;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     if (broadcast) {
@@ -147,8 +148,13 @@ void DataParallel::run(std::vector<torch::Tensor>& tensors, bool broadcast, cons
     throw std::runtime_error(where(config_) + ": " + what + " failed (a rank died or stopped answering within " +
                              seconds(config_.timeout_s) + " s): " + first_line(e.what()));
   }
-  collective_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ++collectives_;
+  stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++stats.buckets;
+  for (const torch::Tensor& t : tensors) stats.bytes += static_cast<double>(t.numel() * t.element_size());
+}
+
+double DataParallel::seconds_since_start() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void DataParallel::broadcast(const std::vector<torch::Tensor>& params) {
@@ -159,10 +165,12 @@ void DataParallel::broadcast(const std::vector<torch::Tensor>& params) {
     if (!t[0].is_contiguous()) throw std::invalid_argument(where(config_) + ": broadcast of a non-contiguous tensor");
     run(t, true, "parameter broadcast");
   }
+  ++broadcasts_.calls;
 }
 
 std::vector<double> DataParallel::average_gradients(const std::vector<torch::Tensor>& params, std::vector<double> extras) {
   if (!group_) return extras;
+  ++gradients_.calls;
   torch::NoGradGuard no_grad;
   std::vector<torch::Tensor> grads;
   for (const torch::Tensor& p : params) {
@@ -204,6 +212,7 @@ bool DataParallel::broadcast_flag(bool flag) {
   if (!group_) return flag;
   std::vector<torch::Tensor> t{torch::full({1}, flag ? 1.0F : 0.0F)};
   run(t, true, "decision broadcast");
+  ++broadcasts_.calls;
   return t[0].item<float>() > 0.5F;
 }
 

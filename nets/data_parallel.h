@@ -21,6 +21,7 @@
 
 #include <torch/torch.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -48,9 +49,16 @@ class DataParallel {
   std::vector<double> average_gradients(const std::vector<torch::Tensor>& params, std::vector<double> extras = {});
   bool broadcast_flag(bool flag);
 
-  /// Time spent in collectives and how many there were (the benchmark's all-reduce figure).
-  [[nodiscard]] double collective_s() const { return collective_s_; }
-  [[nodiscard]] std::uint64_t collectives() const { return collectives_; }
+  /// What the collectives cost (the benchmark's all-reduce figure): one gradient all-reduce is
+  /// one average_gradients() call, all its buckets.
+  struct Stats {
+    std::uint64_t calls = 0, buckets = 0;
+    double bytes = 0.0, seconds = 0.0;
+  };
+  [[nodiscard]] const Stats& gradient_stats() const { return gradients_; }
+  [[nodiscard]] const Stats& broadcast_stats() const { return broadcasts_; }
+  [[nodiscard]] std::uint64_t collectives() const { return gradients_.buckets + broadcasts_.buckets; }
+  [[nodiscard]] double seconds_since_start() const;
 
  private:
   struct Group;
@@ -58,8 +66,8 @@ class DataParallel {
 
   DistConfig config_;
   std::unique_ptr<Group> group_;
-  double collective_s_ = 0.0;
-  std::uint64_t collectives_ = 0;
+  Stats gradients_, broadcasts_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 /// The training sequences rank `rank` of `world` reads in draw `epoch`: all of them in order when

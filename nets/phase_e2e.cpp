@@ -21,7 +21,7 @@ struct MicroBatch {
   std::size_t burn_frames = 0;
 };
 
-MicroBatch draw_micro_batch(Run& run, SpeedNet& sn, const ModelCard& card, const BurnInSampler& sampler,
+MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const ModelCard& card, const BurnInSampler& sampler,
                             const std::vector<std::size_t>& shard, std::uint64_t first_window) {
   const TrainConfig& cfg = run.cfg;
   const int max_offset = card.input.frame_w - card.input.crop_w;
@@ -34,8 +34,8 @@ MicroBatch draw_micro_batch(Run& run, SpeedNet& sn, const ModelCard& card, const
   std::vector<int> crops;
   std::vector<bool> flips;
   for (int64_t b = 0; b < B; ++b) {
-    const BurnInWindow w = sampler.draw(run.rng);
-    const int crop_x = cfg.sub_crop ? std::uniform_int_distribution<int>(0, max_offset)(run.rng) : max_offset / 2;
+    const BurnInWindow w = sampler.draw(rng);
+    const int crop_x = cfg.sub_crop ? std::uniform_int_distribution<int>(0, max_offset)(rng) : max_offset / 2;
     const bool flip = data::flip_drawn(cfg.seed, 3000, first_window + static_cast<std::uint64_t>(b), flip_p);
     const TrainSequence& seq = run.set.train[shard[w.seq]];
     for (int64_t k = 0; k < W; ++k) {
@@ -97,7 +97,6 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
   DataParallel& dp = run.dp;
   for (auto& p : sn->parameters()) p.set_requires_grad(true);
   const std::vector<torch::Tensor> params = sn->parameters();
-  dp.broadcast(params);  // every rank starts from rank 0's parameters
   // This rank's sequences in round r (all of them with one rank) and the sampler over them.
   const auto sampler_for = [&](int round, std::vector<std::size_t>& shard) {
     shard = shard_sequences(run.set.train.size(), cfg.seed, 3000 + static_cast<std::uint64_t>(round), dp.rank(), dp.world());
@@ -112,24 +111,35 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
   std::vector<std::size_t> shard;
   (void)sampler_for(1, shard);  // refuse before the first validation
 
-  const Validation start = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
-  run.report.e2e_start_val_mae = start.mae;
-  run.progress << "end to end: start from validation MAE " << start.mae << " kph, accel MAE " << start.accel_mae
-               << " m/s^2\n";
-  double best = start.mae;
-  if (run.report.epochs.empty() && dp.root()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
-    run.report.best_val_mae = start.mae, run.report.best_epoch = 0;
-    card.metrics = {{"epoch", 0}, {"val_speed_mae_kph", start.mae}, {"val_accel_mae_mps2", start.accel_mae}};
-    save_model(cfg.out, net, card);
-  }
-
   torch::optim::Adam opt(sn->parameters(), torch::optim::AdamOptions(cfg.e2e_lr));
+  long global_step = 0;
+  std::uint64_t window_index = 0;
+  int first_round = 1;
+  Validation start;
+  double best = 0.0;
+  if (const auto s = resume_checkpoint(run, cfg.out + ".last", "e2e", net, &opt)) {
+    if (s->finished) return;
+    global_step = s->global_step, window_index = s->windows, first_round = s->done + 1, start.mae = s->e2e_start;
+    best = s->best;
+  } else {
+    start = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
+    run.report.e2e_start_val_mae = start.mae;
+    run.progress << "end to end: start from validation MAE " << start.mae << " kph, accel MAE " << start.accel_mae
+                 << " m/s^2\n";
+    if (run.report.epochs.empty() && dp.root()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
+      run.report.best_val_mae = start.mae, run.report.best_epoch = 0;
+      card.metrics = {{"epoch", 0}, {"val_speed_mae_kph", start.mae}, {"val_accel_mae_mps2", start.accel_mae}};
+      save_model(cfg.out, net, card);
+    }
+    best = start.mae;
+  }
+  dp.broadcast(params);  // every rank starts from rank 0's parameters
+
   const long per_round = std::max<long>(1, cfg.e2e_steps / cfg.e2e_rounds);
   const long total_steps = per_round * cfg.e2e_rounds;
   const double counted_per_step = static_cast<double>(cfg.e2e_batch) * cfg.e2e_window * cfg.e2e_accum * dp.world();  // all ranks
-  long global_step = 0;
-  std::uint64_t window_index = 0;
-  for (int round = 1; round <= cfg.e2e_rounds; ++round) {
+  for (int round = first_round; round <= cfg.e2e_rounds; ++round) {
+    std::mt19937_64 rng = epoch_engine(run, "e2e", round);
     const auto t0 = std::chrono::steady_clock::now();
     EpochLog log;
     log.epoch = static_cast<int>(run.report.epochs.size()) + 1;
@@ -153,7 +163,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
       double total = 0.0, mse = 0.0, lp = 0.0;
       for (int a = 0; a < cfg.e2e_accum; ++a) {
         // The windows' place among all ranks' windows of this micro-batch: (step, a, rank, b).
-        MicroBatch mb = draw_micro_batch(run, sn, card, sampler, shard,
+        MicroBatch mb = draw_micro_batch(run, rng, sn, card, sampler, shard,
                                          window_index + static_cast<std::uint64_t>(dp.rank() * cfg.e2e_batch));
         window_index += static_cast<std::uint64_t>(cfg.e2e_batch * dp.world());
         burn_frames += mb.burn_frames;
@@ -194,13 +204,18 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     card.metrics = {{"epoch", log.epoch}, {"e2e_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}, {"e2e_start_val_speed_mae_kph", start.mae},
                     {"train_frames_per_s", log.frames_per_s}};
-    save_model(cfg.out + ".last", net, card);
     if (log.val_mae < best) {
       best = log.val_mae;
       run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
       save_model(cfg.out, net, card);
     }
     write_train_log(cfg.out, run.report.epochs, run.step_loss, true);
+    PhaseState st;
+    st.phase = "e2e", st.done = round, st.finished = round == cfg.e2e_rounds;
+    st.global_step = global_step, st.best = best, st.e2e_start = start.mae, st.windows = window_index;
+    st.report = run.report, st.step_loss = run.step_loss;
+    save_checkpoint(run, cfg.out + ".last", net, card, opt, st);  // last: it commits the round
+    if (cfg.after_checkpoint) cfg.after_checkpoint("e2e", round);
   }
 }
 

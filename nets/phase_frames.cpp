@@ -19,7 +19,6 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
   const TrainingSet& set = run.set;
   DataParallel& dp = run.dp;
   const std::vector<torch::Tensor> params = net.module()->parameters();
-  dp.broadcast(params);  // every rank starts from rank 0's parameters
   const std::size_t total = set.train_frames();
   // An epoch is one pass over the training frames of all ranks together.
   long steps_per_epoch = std::max<long>(1, static_cast<long>(total) / (static_cast<long>(cfg.frame_batch) * dp.world()));
@@ -27,12 +26,20 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
   const long total_steps = steps_per_epoch * cfg.epochs;
   torch::optim::Adam opt(net.module()->parameters(), torch::optim::AdamOptions(cfg.lr));
   const int max_offset = card.input.frame_w - card.input.crop_w;
-  const int first_epoch = static_cast<int>(run.report.epochs.size()) + 1;
+  int first_epoch = static_cast<int>(run.report.epochs.size()) + 1;
   const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
   int since_best = 0;
   double best = 0.0;
   long global_step = 0;
-  for (int epoch = 1; epoch <= cfg.epochs; ++epoch) {
+  int start = 1;
+  if (const auto s = resume_checkpoint(run, out + ".last", "frames", net, &opt)) {
+    if (s->finished) return;
+    since_best = s->since_best, best = s->best, global_step = s->global_step, start = s->done + 1;
+    first_epoch = static_cast<int>(run.report.epochs.size()) - s->done + 1;
+  }
+  dp.broadcast(params);  // every rank starts from rank 0's parameters
+  for (int epoch = start; epoch <= cfg.epochs; ++epoch) {
+    std::mt19937_64 rng = epoch_engine(run, "frames", epoch);
     const auto t0 = std::chrono::steady_clock::now();
     EpochLog log;
     log.epoch = first_epoch + epoch - 1;
@@ -56,7 +63,7 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
       auto x = torch::empty({cfg.frame_batch, 1, 3, card.input.crop_h, card.input.crop_w});
       std::vector<float> labels(static_cast<std::size_t>(cfg.frame_batch));
       for (int64_t b = 0; b < cfg.frame_batch; ++b) {
-        const std::size_t r = std::uniform_int_distribution<std::size_t>(0, shard_frames - 1)(run.rng);
+        const std::size_t r = std::uniform_int_distribution<std::size_t>(0, shard_frames - 1)(rng);
         const auto at = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
         const std::size_t seq = shard[at];
         const FrameRef& f = set.train[seq].frames[r - (at == 0 ? 0 : cumulative[at - 1])];
@@ -107,16 +114,21 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
     if (run.speed) card.metrics["val_accel_mae_mps2"] = log.val_accel_mae;
     bool stop = false;
     if (dp.root()) {  // rank 0 validates, decides and writes; the others follow its decision
-      save_model(out + ".last", net, card);
       if (epoch == 1 || log.val_mae < best) {
         best = log.val_mae, since_best = 0;
         run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
         save_model(out, net, card);
       } else if (++since_best >= cfg.patience) {
-        stop = true;
+        stop = run.report.early_stopped = true;
         run.progress << "early stop: no validation improvement for " << cfg.patience << " epochs\n";
       }
       write_train_log(out, run.report.epochs, run.step_loss, run.speed);
+      PhaseState st;
+      st.phase = "frames", st.done = epoch, st.finished = stop || epoch == cfg.epochs;
+      st.global_step = global_step, st.best = best, st.since_best = since_best;
+      st.report = run.report, st.step_loss = run.step_loss;
+      save_checkpoint(run, out + ".last", net, card, opt, st);  // last: it commits the epoch
+      if (cfg.after_checkpoint) cfg.after_checkpoint("frames", epoch);
     }
     if (dp.broadcast_flag(stop)) run.report.early_stopped = stop = true;
     if (stop || run.report.interrupted) break;

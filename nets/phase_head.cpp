@@ -96,7 +96,13 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
   const long per_round = std::max<long>(1, cfg.head_steps / cfg.head_rounds);
   long global_step = 0;
   double best = 0.0;
-  for (int round = 1; round <= cfg.head_rounds; ++round) {
+  int start = 1;
+  if (const auto s = resume_checkpoint(run, cfg.out + ".last", "head", net, &opt)) {
+    if (s->finished) return;
+    global_step = s->global_step, best = s->best, start = s->done + 1;
+  }
+  for (int round = start; round <= cfg.head_rounds; ++round) {
+    std::mt19937_64 rng = epoch_engine(run, "head", round);
     const auto t0 = std::chrono::steady_clock::now();
     EpochLog log;
     log.epoch = static_cast<int>(run.report.epochs.size()) + 1;
@@ -114,7 +120,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       }
       std::vector<torch::Tensor> xs, ys, ms;
       for (int b = 0; b < cfg.batch; ++b) {
-        const Window w = sampler.draw(run.rng);
+        const Window w = sampler.draw(rng);
         xs.push_back(feats[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         ys.push_back(labels[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         auto m = torch::zeros({T});
@@ -169,13 +175,18 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
     if (!dp.root()) continue;  // rank 0 validated (the others hold no validation features) and writes
     card.metrics = {{"epoch", log.epoch}, {"head_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}};
-    save_model(cfg.out + ".last", net, card);
     if (round == 1 || log.val_mae < best) {
       best = log.val_mae;
       run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;
       save_model(cfg.out, net, card);
     }
     write_train_log(cfg.out, run.report.epochs, run.step_loss, true);
+    PhaseState st;
+    st.phase = "head", st.done = round, st.finished = round == cfg.head_rounds;
+    st.global_step = global_step, st.best = best;
+    st.report = run.report, st.step_loss = run.step_loss;
+    save_checkpoint(run, cfg.out + ".last", net, card, opt, st);  // last: it commits the round
+    if (cfg.after_checkpoint) cfg.after_checkpoint("head", round);
   }
 }
 

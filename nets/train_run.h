@@ -16,6 +16,7 @@
 
 #include <torch/torch.h>
 
+#include <optional>
 #include <ostream>
 #include <random>
 #include <string>
@@ -39,9 +40,42 @@ struct Run {
   bool speed;
   TrainReport& report;
   std::vector<double>& step_loss;
-  std::mt19937_64& rng;     ///< this rank's draws (the seed itself with one rank)
   DataParallel& dp;
 };
+
+/// Where a phase stands after an epoch / round: what a resumed run continues from. Saved by
+/// save_checkpoint() beside the phase's last model (STEM = OUT.last, or OUT.frames.last for the
+/// frame phase of a recurrent net) as STEM.optim.pt (the optimizer's state) and
+/// STEM.state.json (this, with the weights' digest: written last, it commits the checkpoint).
+struct PhaseState {
+  std::string phase;          ///< "frames", "head" or "e2e"
+  int done = 0;               ///< epochs / rounds completed
+  bool finished = false;      ///< the phase ended (all its epochs / rounds, or an early stop)
+  long global_step = 0;
+  double best = 0.0;          ///< the phase's best validation MAE so far
+  int since_best = 0;
+  double e2e_start = -1.0;    ///< e2e: the validation MAE before its first step
+  std::uint64_t windows = 0;  ///< e2e: windows drawn so far (their mirror draws' index)
+  TrainReport report;         ///< the run's report so far (every phase)
+  std::vector<double> step_loss;
+};
+
+/// Rank 0: writes STEM (save_model), STEM.optim.pt and STEM.state.json, in that order, each
+/// atomically. Other ranks: nothing (every rank holds the same weights and optimizer state).
+void save_checkpoint(Run& run, const std::string& stem, Net& net, const ModelCard& card, torch::optim::Optimizer& opt,
+                     const PhaseState& state);
+/// With cfg.resume and a checkpoint of `phase` at STEM: its state, after loading its weights
+/// into `net` and its optimizer state into `opt` (every rank reads the files: on several hosts
+/// they must see the same ones); else nullopt. Throws ModelError / DatasetError naming the file
+/// for a checkpoint that is incomplete (weights digest differs from the state's) or malformed.
+std::optional<PhaseState> resume_checkpoint(Run& run, const std::string& stem, const std::string& phase, Net& net,
+                                            torch::optim::Optimizer* opt);
+/// The phase's state file, if any (no weights loaded): which phases a resumed run skips.
+std::optional<PhaseState> read_phase_state(const std::string& stem);
+
+/// The engine of one epoch / round's draws: seeded by (seed, phase, epoch, rank), so a resumed
+/// run draws what the uninterrupted one did, on any number of ranks.
+std::mt19937_64 epoch_engine(const Run& run, const std::string& phase, int epoch);
 
 /// After a step's backward pass: with several ranks, averages the gradients of `params` and the
 /// step's loss figures over them (one bucketed all-reduce) and returns whether any rank asked to

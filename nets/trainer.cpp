@@ -103,13 +103,9 @@ double TrainConfig::effective_lambda_p() const {
   return arch == "lstm_lp" ? 5.0 : 0.0;
 }
 
-TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
-  cfg.validate();
-  torch::set_num_threads(cfg.threads);
-  torch::manual_seed(cfg.seed);
-  DataParallel dp(cfg.dist);  // forms the group first: a missing rank is reported before the data loads
-  std::ostringstream quiet;     // the other ranks' progress: rank 0 alone reports
-  std::ostream& progress = dp.root() ? progress_out : quiet;
+namespace {
+
+TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataParallel& dp) {
   const Arch arch = arch_from_string(cfg.arch);
   const bool speed = is_speed(arch);
 
@@ -182,12 +178,11 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
   Net net(default_spec(arch), bias);
   card.net = net.spec();  // validation reads the arch from the card
   card.parameter_count = net.parameter_count();
-  // Each rank draws its batches with its own engine; one rank draws with the seed itself.
-  std::mt19937_64 rng(dp.enabled() ? cfg.seed ^ (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(dp.rank() + 1)) : cfg.seed);
   FrameCache cache(set, static_cast<std::size_t>(cfg.cache_mb) << 20);
   TrainReport report;
   std::vector<double> step_loss;
-  Run run{cfg, progress, set, cache, dt_s, speed, report, step_loss, rng, dp};
+  Run run{cfg, progress, set, cache, dt_s, speed, report, step_loss, dp};
+  card.training["resumed"] = cfg.resume;
   if (dp.enabled())
     progress << "data parallel: " << dp.world() << " ranks (c10d Gloo), " << set.train.size()
              << " training sequences dealt among them; global frame batch " << cfg.frame_batch * dp.world() << "\n";
@@ -213,6 +208,10 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
     e2e_phase(run, net, card, weights);
     return report;
   }
+  // Resume: the phases the last checkpoint (OUT.last) shows ended are not run again.
+  const std::optional<PhaseState> last = cfg.resume ? read_phase_state(cfg.out + ".last") : std::nullopt;
+  const bool frames_done = last && (last->phase == "head" || last->phase == "e2e");
+  const bool head_done = last && (last->phase == "e2e" || (last->phase == "head" && last->finished));
   // Per-frame part for the recurrent nets: a vanilla net trained here, or a given one.
   std::string frames_model = cfg.init_from;
   if (frames_model.empty()) {
@@ -221,13 +220,13 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
     vcard.net = vanilla.spec();
     vcard.parameter_count = vanilla.parameter_count();
     frames_model = cfg.out + ".frames";
-    frame_phase(run, vanilla, vcard, frames_model, {0.0, weights.lambda_reg});
+    if (!frames_done) frame_phase(run, vanilla, vcard, frames_model, {0.0, weights.lambda_reg});
     if (report.interrupted) return report;  // OUT.frames holds the per-frame part trained so far
     if (!dp.root()) {
       // Rank 0 wrote OUT.frames (its file system may not be this one): the head phase starts
       // from rank 0's parameters (broadcast); the normalization is this run's card's on every rank.
       copy_parameters(vanilla, net, frame_part, "train: frame part");
-      head_phase(run, net, card, weights);
+      if (!head_done) head_phase(run, net, card, weights);
       if (!e2e || report.interrupted) return report;
       e2e_phase(run, net, card, weights);  // starts from rank 0's best head (broadcast)
       return report;
@@ -241,13 +240,43 @@ TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
   card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;
   card.training["frames_model_metrics"] = init.card.metrics;
-  head_phase(run, net, card, weights);
+  if (!head_done) head_phase(run, net, card, weights);
   if (!e2e || report.interrupted) return report;
-  // End to end from the best head round (OUT holds it; the net holds the last round).
-  LoadedModel best = load_model(cfg.out);
-  copy_parameters(best.net, net, {}, "train: best head model");
-  card.training["head_metrics"] = best.card.metrics;
+  if (last && last->phase == "e2e") {
+    // Resumed end to end: OUT holds its best round, the checkpoint's card the head's figures.
+    card.training["head_metrics"] = read_card(card_path(cfg.out + ".last")).training.value("head_metrics", nlohmann::json());
+  } else {
+    // End to end from the best head round (OUT holds it; the net holds the last round).
+    LoadedModel best = load_model(cfg.out);
+    copy_parameters(best.net, net, {}, "train: best head model");
+    card.training["head_metrics"] = best.card.metrics;
+  }
   e2e_phase(run, net, card, weights);
+  return report;
+}
+
+}  // namespace
+
+TrainReport train(const TrainConfig& cfg, std::ostream& progress_out) {
+  cfg.validate();
+  torch::set_num_threads(cfg.threads);
+  torch::manual_seed(cfg.seed);
+  DataParallel dp(cfg.dist);  // forms the group first: a missing rank is reported before the data loads
+  std::ostringstream quiet;     // the other ranks' progress: rank 0 alone reports
+  std::ostream& progress = dp.root() ? progress_out : quiet;
+  TrainReport report = train_phases(cfg, progress, dp);
+  if (dp.enabled()) {
+    const DataParallel::Stats& g = dp.gradient_stats();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "data parallel: %llu gradient all-reduces, %.2f MB each in %llu bucket(s), mean %.2f ms (%.1f s of "
+                  "the %.1f s since the group formed); %llu broadcasts, %.2f s\n",
+                  static_cast<unsigned long long>(g.calls), g.calls ? g.bytes / 1e6 / static_cast<double>(g.calls) : 0.0,
+                  static_cast<unsigned long long>(g.calls ? g.buckets / g.calls : 0), g.calls ? 1e3 * g.seconds / static_cast<double>(g.calls) : 0.0,
+                  g.seconds, dp.seconds_since_start(), static_cast<unsigned long long>(dp.broadcast_stats().calls),
+                  dp.broadcast_stats().seconds);
+    progress << line;
+  }
   return report;
 }
 

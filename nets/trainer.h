@@ -46,6 +46,13 @@
 //   or stops answering ends every other rank with std::runtime_error within dist.timeout_s.
 //   With world_size 1 nothing of this runs and training is what it was (same draws).
 //
+//   Checkpoints and resume: after every epoch / round the phase's state (counters, best so far,
+//   the report, Adam's moments) goes beside its last model (train_run.h: OUT.last, or
+//   OUT.frames.last for the frame phase of a recurrent net). With `resume` a run of the same
+//   config skips the phases that ended and continues the one that did not after its last
+//   checkpoint; the draws of an epoch / round come from an engine seeded by (seed, phase,
+//   epoch, rank), so the resumed run ends with the weights of the uninterrupted one.
+//
 //   Interruption: should_stop (polled before every step; `train` sets it from SIGINT) ends the
 //   step loop; the epoch / round that was running is validated and checkpointed as usual (OUT.last,
 //   OUT when it improved, the log), then train() returns with report.interrupted. A recurrent
@@ -121,6 +128,10 @@ struct TrainConfig {
   int cache_mb = 8192;            ///< decoded-frame cache budget (0: decode every time)
   std::function<bool()> should_stop;  ///< polled before every step: true ends training early
   DistConfig dist;                    ///< data-parallel rank (world_size 1: off)
+  bool resume = false;                ///< continue from the checkpoints of an earlier run of this config
+  /// Rank 0, after each checkpoint is committed (phase, epochs / rounds done): tests stop a run
+  /// here as a kill would.
+  std::function<void(const std::string& phase, int done)> after_checkpoint;
 
   void validate() const;
   [[nodiscard]] double effective_lambda_p() const;

@@ -107,6 +107,9 @@ void register_train(CLI::App& app) {
   cmd->add_flag("--no-sub-crop", *no_crop, "Use the centre crop only");
   cmd->add_flag("--no-filtering", *no_filter, "Keep hidden-cause restarts and uninferable frames");
   cmd->add_flag("--no-flip", *no_flip, "Turn the horizontal-flip augmentation off");
+  cmd->add_flag("--resume", cfg->resume,
+                "Continue an earlier run of the same command from its last checkpoint (OUT.last.state.json, "
+                "OUT.frames.last.state.json): phases that ended are skipped, the one that did not goes on");
   auto dist = std::make_shared<bool>(false);
   auto dist_store = std::make_shared<std::string>();
   auto dist_timeout = std::make_shared<double>(1800.0);
@@ -130,8 +133,12 @@ void register_train(CLI::App& app) {
     cfg->data_dirs = expand_dataset_dirs(cfg->data_dirs);
     // A slip of --out must not replace a model (a long training, or a shipped one).
     cfg->out = nets::model_stem(cfg->out);
+    if (cfg->resume && !std::filesystem::exists(cfg->out + ".last.state.json") &&
+        !std::filesystem::exists(cfg->out + ".frames.last.state.json"))
+      throw std::invalid_argument("train --resume: no checkpoint to resume from (" + cfg->out + ".last.state.json, " +
+                                  cfg->out + ".frames.last.state.json)");
     for (const std::string& f : {nets::weights_path(cfg->out), nets::card_path(cfg->out)})
-      if (root && !*overwrite && std::filesystem::exists(f))  // rank 0 alone writes the model
+      if (root && !cfg->resume && !*overwrite && std::filesystem::exists(f))  // rank 0 alone writes the model
         throw std::invalid_argument("train --out: " + f + " exists; pass --overwrite to replace that model");
     install_sigint_stop();
     cfg->should_stop = [] { return stop_requested(); };

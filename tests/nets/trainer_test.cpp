@@ -119,6 +119,53 @@ TEST_F(TrainerTest, InitFromMustBeAVanillaModel) {
   EXPECT_THROW(train(c, sink), std::invalid_argument);  // only lstm / lstm_lp take --init-from
 }
 
+// A run killed right after any checkpoint (a phase's first epoch or round committed) and then
+// resumed ends exactly where the uninterrupted run does: the same last weights, the same report.
+TEST_F(TrainerTest, AResumedRunEndsWithTheWeightsOfTheUninterruptedOne) {
+  std::ostringstream sink;
+  const auto cfg = [&](const std::string& out) {
+    TrainConfig c = config("lstm_lp", out);
+    c.max_steps_per_epoch = 4;
+    c.head_steps = 8;
+    c.e2e_steps = 4, c.e2e_rounds = 2, c.e2e_window = 4, c.e2e_burn_in = 4, c.e2e_batch = 2, c.e2e_accum = 1;
+    return c;
+  };
+  const TrainReport whole = train(cfg("whole"), sink);
+  ASSERT_EQ(whole.epochs.size(), 6u);  // 2 frame epochs, 2 head rounds, 2 e2e rounds
+  LoadedModel want = load_model((root_ / "whole.last").string());
+  struct Killed : std::runtime_error {
+    Killed() : std::runtime_error("killed") {}
+  };
+  for (const char* phase : {"frames", "head", "e2e"}) {
+    const std::string out = std::string("killed_") + phase;
+    TrainConfig c = cfg(out);
+    c.after_checkpoint = [&](const std::string& p, int done) {
+      if (p == phase && done == 1) throw Killed();
+    };
+    EXPECT_THROW(train(c, sink), Killed) << phase;
+    TrainConfig again = cfg(out);
+    again.resume = true;
+    std::ostringstream log;
+    const TrainReport r = train(again, log);
+    EXPECT_NE(log.str().find(std::string("resume: ") + phase + " phase"), std::string::npos) << log.str();
+    ASSERT_EQ(r.epochs.size(), whole.epochs.size()) << phase;
+    for (std::size_t e = 0; e < r.epochs.size(); ++e) {
+      EXPECT_EQ(r.epochs[e].phase, whole.epochs[e].phase);
+      EXPECT_EQ(r.epochs[e].train_loss, whole.epochs[e].train_loss) << phase << ": epoch " << e;
+      EXPECT_EQ(r.epochs[e].val_mae, whole.epochs[e].val_mae) << phase << ": epoch " << e;
+    }
+    EXPECT_EQ(r.best_val_mae, whole.best_val_mae) << phase;
+    LoadedModel got = load_model((root_ / (out + ".last")).string());
+    const auto a = want.net.module()->named_parameters(), b = got.net.module()->named_parameters();
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& p : a) EXPECT_TRUE(torch::equal(p.value(), b[p.key()])) << phase << ": " << p.key();
+  }
+  TrainConfig none = cfg("never_ran");
+  none.resume = true;
+  const TrainReport fresh = train(none, sink);  // nothing to resume: a run from the start
+  EXPECT_EQ(fresh.epochs.size(), whole.epochs.size());
+}
+
 TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   std::ostringstream sink;
   // A deliberately short start (2 x 4 frame steps, 10 head steps) so that there is loss left.
