@@ -91,6 +91,9 @@ DistConfig dist_from_env(const std::function<const char*(const char*)>& env, con
     if (addr == nullptr) throw std::invalid_argument("train --dist: MASTER_ADDR is not set (or give --dist-store FILE)");
     c.master_addr = addr;
     c.master_port = integer({"MASTER_PORT"}, 1, 65535, "29500");
+    const char* used_agent = nullptr;
+    const char* agent = get({"TORCHELASTIC_USE_AGENT_STORE"}, used_agent);
+    c.agent_store = agent != nullptr && std::string(agent) == "True";
   }
   if (!(timeout_s > 0.0)) throw std::invalid_argument("train --dist-timeout must be > 0");
   c.timeout_s = timeout_s;
@@ -109,7 +112,7 @@ DataParallel::DataParallel(const DistConfig& config) : config_(config) {
     } else {
       c10d::TCPStoreOptions o;
       o.port = static_cast<std::uint16_t>(config_.master_port);
-      o.isServer = config_.rank == 0;
+      o.isServer = config_.rank == 0 && !config_.agent_store;
       o.numWorkers = static_cast<std::size_t>(config_.world_size);
       o.timeout = timeout;
       group_->store = c10::make_intrusive<c10d::TCPStore>(config_.master_addr, o);

@@ -77,12 +77,15 @@ struct DistConfig {
   std::string master_addr = "127.0.0.1";  ///< TCPStore host (rank 0 serves it)
   int master_port = 29500;
   std::string store_file;                 ///< a FileStore on a shared file system instead of TCP
+  bool agent_store = false;               ///< torchrun's agent serves the TCPStore (TORCHELASTIC_USE_AGENT_STORE)
   double timeout_s = 1800.0;              ///< Gloo's timeout: a lost rank ends the others within it
   [[nodiscard]] bool enabled() const { return world_size > 1; }
 };
 
 /// The launchers' conventions: RANK and WORLD_SIZE (torchrun, or SLURM_PROCID and SLURM_NTASKS
-/// under srun), MASTER_ADDR and MASTER_PORT (default 29500) unless `store_file` is given.
+/// under srun), MASTER_ADDR and MASTER_PORT (default 29500) unless `store_file` is given; where
+/// TORCHELASTIC_USE_AGENT_STORE is True (torchrun's static rendezvous) the store at
+/// MASTER_ADDR:MASTER_PORT is torchrun's and every rank is its client.
 /// `env` looks a variable up (nullptr: unset). Throws std::invalid_argument naming the variable
 /// that is missing or malformed.
 DistConfig dist_from_env(const std::function<const char*(const char*)>& env, const std::string& store_file,

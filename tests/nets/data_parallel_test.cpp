@@ -209,6 +209,10 @@ TEST(DistFromEnv, ReadsTheLaunchersVariablesAndNamesAMissingOrBadOne) {
   EXPECT_EQ(t.world_size, 4);
   EXPECT_EQ(t.master_addr, "node7");
   EXPECT_EQ(t.master_port, 29400);
+  EXPECT_FALSE(t.agent_store);
+  EXPECT_TRUE(dist_from_env(env({{"RANK", "0"}, {"WORLD_SIZE", "2"}, {"MASTER_ADDR", "a"}, {"TORCHELASTIC_USE_AGENT_STORE", "True"}}),
+                            "", 60).agent_store)
+      << "under torchrun's static rendezvous its agent serves the store";
   const DistConfig s = dist_from_env(env({{"SLURM_PROCID", "2"}, {"SLURM_NTASKS", "3"}, {"MASTER_ADDR", "n1"}}), "", 60);
   EXPECT_EQ(s.rank, 2);
   EXPECT_EQ(s.world_size, 3);
