@@ -118,6 +118,8 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
+EnduranceResult endurance_from_doc(const data::JsonDoc& doc);
+
 }  // namespace
 
 EnduranceShard EnduranceShard::parse(const std::string& text) {
@@ -336,7 +338,16 @@ std::string endurance_json(const EnduranceResult& r) {
 
 EnduranceResult read_endurance_json(const std::string& path) {
   constexpr std::size_t kMaxBytes = 256u << 20;
-  const data::JsonDoc doc = data::JsonDoc::load(path, kMaxBytes, 16);
+  return endurance_from_doc(data::JsonDoc::load(path, kMaxBytes, 16));
+}
+
+EnduranceResult parse_endurance_json(const std::string& text, const std::string& source) {
+  return endurance_from_doc(data::JsonDoc::parse(source, text, 16));
+}
+
+namespace {
+
+EnduranceResult endurance_from_doc(const data::JsonDoc& doc) {
   constexpr std::int64_t kMaxLaps = 1'000'000;
   constexpr double kBig = 1e12;
   EnduranceResult r;
@@ -353,10 +364,13 @@ EnduranceResult read_endurance_json(const std::string& path) {
     }
   }
   const std::size_t n = doc.array("/lap_metrics", static_cast<std::size_t>(kMaxLaps));
+  std::map<int, std::size_t> seen;
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = "/lap_metrics/" + std::to_string(i) + "/";
     LapMetrics m;
     m.record.index = static_cast<int>(doc.integer(p + "lap", 1, r.laps_total));
+    if (const auto [it, fresh] = seen.emplace(m.record.index, i); !fresh)
+      doc.fail(p + "lap", "lap " + std::to_string(m.record.index) + " again (lap_metrics[" + std::to_string(it->second) + "])");
     if (!r.shard.has(m.record.index)) doc.fail(p + "lap", "not a lap of shard " + doc.string("/shard", 64));
     m.record.start_t_s = doc.number(p + "start_t_s", 0.0, kBig);
     m.record.end_t_s = doc.number(p + "end_t_s", m.record.start_t_s, kBig);
@@ -413,5 +427,7 @@ EnduranceResult read_endurance_json(const std::string& path) {
   summarize(r);
   return r;
 }
+
+}  // namespace
 
 }  // namespace sp::app

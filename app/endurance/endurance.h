@@ -117,5 +117,7 @@ std::string endurance_table(const EnduranceResult& result);
 /// lap_time_ratio and the per-lap table (lap_metrics: everything a merge needs).
 std::string endurance_json(const EnduranceResult& result);
 EnduranceResult read_endurance_json(const std::string& path);
+/// The same from text in memory (`source` names it in messages; the fuzz target).
+EnduranceResult parse_endurance_json(const std::string& text, const std::string& source);
 
 }  // namespace sp::app

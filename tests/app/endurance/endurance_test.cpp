@@ -112,6 +112,12 @@ TEST(Endurance, AMalformedSummaryIsRefusedWithFileLineAndField) {
   refused("\"ticks\":", "\"ticks\": -1, \"x\":", "lap_metrics[0].ticks");
   refused("\"jerk_bin_mps3\": 0.01", "\"jerk_bin_mps3\": 0.02", "bin");
   refused("\"laps_total\": 1", "\"laps_total\": \"one\"", "laps_total");
+  {
+    // A lap twice in one summary.
+    const EnduranceResult two = run_endurance(replica(), oracle_run(2, 2));
+    text = endurance_json(two);
+    refused("\"lap\": 2", "\"lap\": 1", "lap_metrics[1].lap: lap 1 again (lap_metrics[0])");
+  }
   refused("\"lap_metrics\": [", "\"lap_metrics\": [}", "");              // syntax
 }
 
