@@ -11,6 +11,7 @@
 #include "plot/figure.h"
 #include "app/runlog/run_log.h"
 #include "app/endurance/endurance.h"
+#include "app/recording/recorder.h"
 #include "common/units.h"
 
 namespace sp::app {
@@ -19,7 +20,7 @@ namespace {
 struct EnduranceArgs {
   int laps = 10;
   unsigned long long seed = 1;
-  std::string track;
+  std::vector<std::string> tracks;
   std::string policy = "net";
   bool no_lateral_net = false;
   bool no_speed_net = false;
@@ -93,30 +94,61 @@ void print_result(const EnduranceResult& r) {
               r.accel_min_mps2, r.accel_max_mps2, r.jerk_p99_mps3, 100.0 * r.lap_time_ratio);
 }
 
-void write_json(const EnduranceResult& r, const std::string& path) {
+/// A suite's totals (several tracks): what the suite JSON's top level holds.
+void print_suite(const std::vector<EnduranceResult>& tracks) {
+  if (tracks.size() < 2) return;
+  std::printf("\n track                      laps  failed  collisions  off-track  ebrakes  tor  takeovers  engaged\n");
+  int laps = 0, failed = 0;
+  using K = sim::LapEvent::Kind;
+  for (const EnduranceResult& r : tracks) {
+    std::printf(" %-24s  %5zu  %6d  %10d  %9d  %7d  %3d  %9d  %6.1f%%\n", r.track.c_str(), r.laps.size(),
+                r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack), r.run.count(K::EmergencyBrake),
+                r.takeover_requests(), r.run.count(K::Takeover), 100.0 * r.engaged_fraction);
+    laps += static_cast<int>(r.laps.size());
+    failed += r.run.laps_failed();
+  }
+  std::printf("suite: %zu tracks, %d laps, %d failed (%.2f per 100 laps)\n", tracks.size(), laps, failed,
+              laps > 0 ? 100.0 * failed / laps : 0.0);
+}
+
+int failed_laps(const std::vector<EnduranceResult>& tracks) {
+  int n = 0;
+  for (const EnduranceResult& r : tracks) n += r.run.laps_failed();
+  return n;
+}
+
+void write_json(const std::vector<EnduranceResult>& tracks, const std::string& path) {
   if (path.empty()) return;
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << endurance_json(r) << "\n";
+  out << suite_json(tracks) << "\n";
   if (!out.flush()) throw std::runtime_error("cannot write " + path);
   std::printf("json: %s\n", path.c_str());
 }
 
 int merge(const MergeArgs& a) {
-  std::vector<EnduranceResult> shards;
-  for (const std::string& f : a.files) shards.push_back(read_endurance_json(f));
-  const EnduranceResult r = merge_endurance(shards, a.files);
-  std::printf("endurance merge: track %s, %d laps from %zu summaries, seed %llu, policy %s%s\n", r.track.c_str(),
-              r.laps_total, a.files.size(), static_cast<unsigned long long>(r.seed), r.policy.c_str(),
-              r.over_can ? " over CAN" : "");
-  print_result(r);
-  write_json(r, a.json);
-  return r.run.laps_failed() == 0 ? 0 : 1;
+  std::vector<std::vector<EnduranceResult>> files;
+  for (const std::string& f : a.files) files.push_back(read_endurance_json(f));
+  const std::vector<EnduranceResult> tracks = merge_endurance_files(files, a.files);
+  for (const EnduranceResult& r : tracks) {
+    std::printf("endurance merge: track %s, %d laps from %zu summaries, seed %llu, policy %s%s\n", r.track.c_str(),
+                r.laps_total, a.files.size(), static_cast<unsigned long long>(r.seed), r.policy.c_str(),
+                r.over_can ? " over CAN" : "");
+    print_result(r);
+  }
+  print_suite(tracks);
+  write_json(tracks, a.json);
+  return failed_laps(tracks) == 0 ? 0 : 1;
 }
 
 int run(const EnduranceArgs& a) {
-  const std::string track_file = a.track.empty() ? asset_path("assets/tracks/test_track.yaml") : a.track;
-  const sim::Track track = sim::Track::load(track_file);
+  const std::vector<std::string> track_files =
+      a.tracks.empty() ? std::vector<std::string>{asset_path("assets/tracks/test_track.yaml")} : rec::track_files(a.tracks);
+  if (track_files.size() > 1 && !a.plots.empty())
+    throw std::invalid_argument("endurance --plots: one track at a time (" + std::to_string(track_files.size()) +
+                                " tracks given)");
+  std::vector<sim::Track> loaded;
+  for (const std::string& f : track_files) loaded.push_back(sim::Track::load(f));  // every file checked before a lap
   EnduranceOptions opt;
   opt.laps = a.laps;
   opt.shard = EnduranceShard::parse(a.shard);
@@ -137,28 +169,32 @@ int run(const EnduranceArgs& a) {
   std::unique_ptr<runlog::RunLogWriter> log;
   if (!a.log.empty()) {
     runlog::RunLogHeader h;
-    h.track = track.name();
+    h.track = loaded.size() == 1 ? loaded.front().name() : "suite of " + std::to_string(loaded.size()) + " tracks";
     h.seed = a.seed;
     h.policy = a.policy;
     log = std::make_unique<runlog::RunLogWriter>(a.log, h);
     opt.observer = [&](const rt::TickRecord& r) { log->write(r); };
   }
-  std::printf("endurance: track %s, %d laps%s, seed %llu, policy %s%s%s%s, camera %s\n", track.name().c_str(),
-              a.laps, opt.shard.whole() ? "" : (" (shard " + a.shard + ")").c_str(), a.seed, a.policy.c_str(),
-              a.no_lateral_net ? " (lateral: oracle)" : "", a.no_speed_net ? " (speed: oracle)" : "",
-              a.over_can ? " over CAN" : "", a.camera.c_str());
   opt.on_lap = [](int done, int total, const sim::LapRecord& l) {
     std::fprintf(stderr, "\r  lap %d/%d  %.1f s  %s   ", done, total, l.time_s(), l.valid() ? "ok" : "FAIL");
     if (done == total) std::fprintf(stderr, "\n");
   };
-  const EnduranceResult r = run_endurance(track, opt);
-  print_result(r);
-  write_json(r, a.json);
+  std::vector<EnduranceResult> results;
+  for (const sim::Track& track : loaded) {  // a suite: the same run on every track
+    std::printf("endurance: track %s, %d laps%s, seed %llu, policy %s%s%s%s, camera %s\n", track.name().c_str(),
+                a.laps, opt.shard.whole() ? "" : (" (shard " + a.shard + ")").c_str(), a.seed, a.policy.c_str(),
+                a.no_lateral_net ? " (lateral: oracle)" : "", a.no_speed_net ? " (speed: oracle)" : "",
+                a.over_can ? " over CAN" : "", a.camera.c_str());
+    results.push_back(run_endurance(track, opt));
+    print_result(results.back());
+  }
+  print_suite(results);
+  write_json(results, a.json);
   if (!a.plots.empty()) {
-    write_plots(r, a.plots);
+    write_plots(results.front(), a.plots);
     std::printf("plots: %s/speed_vs_s.png, %s/lap_times.png\n", a.plots.c_str(), a.plots.c_str());
   }
-  return r.run.laps_failed() == 0 ? 0 : 1;
+  return failed_laps(results) == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -168,7 +204,9 @@ void register_endurance(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("endurance", "Run the full stack over randomized laps; fail on any failed lap");
   cmd->add_option("--laps", a->laps, "Number of laps")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", a->seed, "Run seed (per-lap scenarios and appearance derive from it)")->capture_default_str();
-  cmd->add_option("--track", a->track, "Track file (default: assets/tracks/test_track.yaml)");
+  cmd->add_option("--track", a->tracks,
+                  "Track file, folder of *.yaml tracks, or list file (*.txt, one path a line); repeatable. Several "
+                  "tracks: a suite, the same run on each, one JSON (default: assets/tracks/test_track.yaml)");
   cmd->add_option("--policy", a->policy, "net (shipped models) or oracle (privileged expert)")
       ->check(CLI::IsMember({"net", "oracle"}))->capture_default_str();
   cmd->add_flag("--no-lateral-net", a->no_lateral_net, "Steer with the oracle instead of LateralNet");

@@ -118,7 +118,7 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
-EnduranceResult endurance_from_doc(const data::JsonDoc& doc);
+EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& at);
 
 }  // namespace
 
@@ -336,42 +336,106 @@ std::string endurance_json(const EnduranceResult& r) {
   return j.dump(2);
 }
 
-EnduranceResult read_endurance_json(const std::string& path) {
-  constexpr std::size_t kMaxBytes = 256u << 20;
-  return endurance_from_doc(data::JsonDoc::load(path, kMaxBytes, 16));
+namespace {
+
+std::vector<EnduranceResult> summaries_from_doc(const data::JsonDoc& doc) {
+  if (!doc.has("/suite")) return {endurance_from_doc(doc, "")};
+  std::vector<EnduranceResult> out;
+  const std::size_t n = doc.array("/suite", 100'000);
+  if (n == 0) doc.fail("/suite", "no track");
+  for (std::size_t i = 0; i < n; ++i) out.push_back(endurance_from_doc(doc, "/suite/" + std::to_string(i)));
+  return out;
 }
 
-EnduranceResult parse_endurance_json(const std::string& text, const std::string& source) {
-  return endurance_from_doc(data::JsonDoc::parse(source, text, 16));
+}  // namespace
+
+std::vector<EnduranceResult> read_endurance_json(const std::string& path) {
+  constexpr std::size_t kMaxBytes = 256u << 20;
+  return summaries_from_doc(data::JsonDoc::load(path, kMaxBytes, 18));
+}
+
+std::vector<EnduranceResult> parse_endurance_json(const std::string& text, const std::string& source) {
+  return summaries_from_doc(data::JsonDoc::parse(source, text, 18));
+}
+
+std::string suite_json(const std::vector<EnduranceResult>& tracks) {
+  if (tracks.size() == 1) return endurance_json(tracks.front());
+  nlohmann::json suite = nlohmann::json::array();
+  int laps = 0, failed = 0, requests = 0;
+  std::uint64_t ticks = 0, engaged = 0;
+  using K = sim::LapEvent::Kind;
+  std::map<std::string, int> events;
+  for (const EnduranceResult& r : tracks) {
+    suite.push_back(nlohmann::json::parse(endurance_json(r)));
+    laps += static_cast<int>(r.laps.size());
+    failed += r.run.laps_failed();
+    requests += r.takeover_requests();
+    for (const LapMetrics& m : r.laps) ticks += m.ticks, engaged += m.engaged_ticks;
+    for (K k : {K::Collision, K::OffTrack, K::BarrierViolation, K::Timeout, K::EmergencyBrake, K::Takeover})
+      events[sim::to_string(k)] += r.run.count(k);
+  }
+  nlohmann::json j;
+  j["suite"] = suite;
+  j["tracks"] = tracks.size();
+  j["laps"] = laps;
+  j["laps_failed"] = failed;
+  j["failed_laps_per_100"] = laps > 0 ? 100.0 * failed / laps : 0.0;
+  j["collisions"] = events["collision"];
+  j["off_track"] = events["off_track"];
+  j["barrier_violations"] = events["barrier_violation"];
+  j["timeouts"] = events["timeout"];
+  j["emergency_brakes"] = events["emergency_brake"];
+  j["takeover_requests"] = requests;
+  j["takeovers"] = events["takeover"];
+  j["engaged_fraction"] = ticks > 0 ? static_cast<double>(engaged) / static_cast<double>(ticks) : 0.0;
+  return j.dump(2);
+}
+
+std::vector<EnduranceResult> merge_endurance_files(const std::vector<std::vector<EnduranceResult>>& files,
+                                                   const std::vector<std::string>& names) {
+  std::vector<std::string> order;
+  std::map<std::string, std::pair<std::vector<EnduranceResult>, std::vector<std::string>>> by_track;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    for (const EnduranceResult& r : files[f]) {
+      auto& [results, from] = by_track[r.track];
+      if (results.empty()) order.push_back(r.track);
+      results.push_back(r);
+      from.push_back((f < names.size() ? names[f] : "summary #" + std::to_string(f + 1)) +
+                     (files[f].size() > 1 ? " (" + r.track + ")" : ""));
+    }
+  }
+  std::vector<EnduranceResult> out;
+  for (const std::string& t : order) out.push_back(merge_endurance(by_track[t].first, by_track[t].second));
+  return out;
 }
 
 namespace {
 
-EnduranceResult endurance_from_doc(const data::JsonDoc& doc) {
+EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& at) {
   constexpr std::int64_t kMaxLaps = 1'000'000;
   constexpr double kBig = 1e12;
   EnduranceResult r;
-  r.track = doc.string("/track", 4096);
-  r.seed = doc.uinteger("/seed");
-  r.policy = doc.string("/driver", 4096);
-  r.laps_total = static_cast<int>(doc.integer("/laps_total", 1, kMaxLaps));
-  r.over_can = doc.boolean("/over_can");
-  if (doc.has("/shard")) {
+  r.track = doc.string(at + "/track", 4096);
+  r.seed = doc.uinteger(at + "/seed");
+  r.policy = doc.string(at + "/driver", 4096);
+  r.laps_total = static_cast<int>(doc.integer(at + "/laps_total", 1, kMaxLaps));
+  r.over_can = doc.boolean(at + "/over_can");
+  if (doc.has(at + "/shard")) {
     try {
-      r.shard = EnduranceShard::parse(doc.string("/shard", 64));
+      r.shard = EnduranceShard::parse(doc.string(at + "/shard", 64));
     } catch (const std::invalid_argument& e) {
-      doc.fail("/shard", e.what());
+      doc.fail(at + "/shard", e.what());
     }
   }
-  const std::size_t n = doc.array("/lap_metrics", static_cast<std::size_t>(kMaxLaps));
+  const std::size_t n = doc.array(at + "/lap_metrics", static_cast<std::size_t>(kMaxLaps));
   std::map<int, std::size_t> seen;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string p = "/lap_metrics/" + std::to_string(i) + "/";
+    const std::string p = at + "/lap_metrics/" + std::to_string(i) + "/";
     LapMetrics m;
     m.record.index = static_cast<int>(doc.integer(p + "lap", 1, r.laps_total));
     if (const auto [it, fresh] = seen.emplace(m.record.index, i); !fresh)
       doc.fail(p + "lap", "lap " + std::to_string(m.record.index) + " again (lap_metrics[" + std::to_string(it->second) + "])");
-    if (!r.shard.has(m.record.index)) doc.fail(p + "lap", "not a lap of shard " + doc.string("/shard", 64));
+    if (!r.shard.has(m.record.index)) doc.fail(p + "lap", "not a lap of shard " + doc.string(at + "/shard", 64));
     m.record.start_t_s = doc.number(p + "start_t_s", 0.0, kBig);
     m.record.end_t_s = doc.number(p + "end_t_s", m.record.start_t_s, kBig);
     m.record.max_speed_mps = doc.number(p + "max_speed_mps", 0.0, kBig);

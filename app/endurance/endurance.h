@@ -13,7 +13,9 @@
 // expert's speed at the same arc length (1 m bins visited by both), max |filtered jerk|
 // (comfort.h), and what the run's figures are made of (ticks, engaged ticks, acceleration range,
 // the jerk histogram, the CAN link's counts). Over the run (summarize()): accel range outside
-// emergencies, filtered-jerk p99, lap-time ratio, engaged share, CAN totals.
+// emergencies, filtered-jerk p99, lap-time ratio, engaged share, CAN totals. A suite is the
+// same run on several tracks (one result per track, suite_json()); shards of a suite merge
+// track by track.
 //
 // Contract: deterministic for (track, options); a lap that exceeds the sim's max lap time is a
 // failed lap (the validator's Timeout), so a run always ends. endurance_json() and
@@ -116,8 +118,18 @@ std::string endurance_table(const EnduranceResult& result);
 /// summary_json's fields plus interventions, emergency_brakes, takeovers, comfort figures,
 /// lap_time_ratio and the per-lap table (lap_metrics: everything a merge needs).
 std::string endurance_json(const EnduranceResult& result);
-EnduranceResult read_endurance_json(const std::string& path);
+/// A suite (several tracks): {"suite": [one endurance_json per track, in run order], and the
+/// totals over every lap: tracks, laps, laps_failed, failed_laps_per_100, collisions, off_track,
+/// barrier_violations, timeouts, emergency_brakes, takeover_requests, takeovers,
+/// engaged_fraction}; one track: endurance_json().
+std::string suite_json(const std::vector<EnduranceResult>& tracks);
+/// The track summaries of an endurance_json() or suite_json() file.
+std::vector<EnduranceResult> read_endurance_json(const std::string& path);
 /// The same from text in memory (`source` names it in messages; the fuzz target).
-EnduranceResult parse_endurance_json(const std::string& text, const std::string& source);
+std::vector<EnduranceResult> parse_endurance_json(const std::string& text, const std::string& source);
+/// `endurance merge`: the summaries of several files grouped by track (in the order they first
+/// appear) and each group merged (merge_endurance()); throws what merge_endurance() throws.
+std::vector<EnduranceResult> merge_endurance_files(const std::vector<std::vector<EnduranceResult>>& files,
+                                                   const std::vector<std::string>& names);
 
 }  // namespace sp::app

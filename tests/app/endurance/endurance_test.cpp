@@ -13,6 +13,8 @@
 #include "app/runlog/replay.h"
 #include "nets/dataset/types.h"
 
+#include <nlohmann/json.hpp>
+
 namespace sp::app {
 namespace {
 
@@ -39,7 +41,9 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }
 
 EnduranceResult through_file(const EnduranceResult& r, const std::string& name) {
-  return read_endurance_json(temp_file(name, endurance_json(r)));
+  const std::vector<EnduranceResult> back = read_endurance_json(temp_file(name, endurance_json(r)));
+  EXPECT_EQ(back.size(), 1u);
+  return back.front();
 }
 
 TEST(Endurance, ShardsMergeIntoExactlyTheUnshardedRun) {
@@ -119,6 +123,31 @@ TEST(Endurance, AMalformedSummaryIsRefusedWithFileLineAndField) {
     refused("\"lap\": 2", "\"lap\": 1", "lap_metrics[1].lap: lap 1 again (lap_metrics[0])");
   }
   refused("\"lap_metrics\": [", "\"lap_metrics\": [}", "");              // syntax
+}
+
+// A suite (the same run on several tracks) sharded and merged is the unsharded suite, and its
+// totals count every track's laps.
+TEST(Endurance, ASuiteShardedAndMergedIsTheUnshardedSuite) {
+  static const sim::Track reversed = sim::Track::load("assets/tracks/heldout/test_track_reversed.yaml");
+  const std::vector<const sim::Track*> tracks{&replica(), &reversed};
+  std::vector<EnduranceResult> whole;
+  for (const sim::Track* t : tracks) whole.push_back(run_endurance(*t, oracle_run(2, 9)));
+  const std::string expected = suite_json(whole);
+  const nlohmann::json j = nlohmann::json::parse(expected);
+  EXPECT_EQ(j["tracks"], 2);
+  EXPECT_EQ(j["laps"], 4);
+  EXPECT_EQ(j["laps_failed"], whole[0].run.laps_failed() + whole[1].run.laps_failed());
+  ASSERT_EQ(j["suite"].size(), 2u);
+  EXPECT_EQ(j["suite"][1]["track"], reversed.name());
+  std::vector<std::vector<EnduranceResult>> files;
+  for (int i : {2, 1}) {
+    std::vector<EnduranceResult> shard;
+    for (const sim::Track* t : tracks) shard.push_back(run_endurance(*t, oracle_run(2, 9, {i, 2})));
+    files.push_back(read_endurance_json(temp_file("suite" + std::to_string(i) + ".json", suite_json(shard))));
+    EXPECT_EQ(files.back().size(), 2u);
+  }
+  // The merge keeps the tracks in the order they first appear: shard 2's file lists them in run order too.
+  EXPECT_EQ(suite_json(merge_endurance_files(files, {"s2.json", "s1.json"})), expected);
 }
 
 TEST(Endurance, AShardIsIOfNWithIBetweenOneAndN) {
