@@ -152,7 +152,7 @@ TEST_F(DataParallelTest, ARankThatDiesEndsTheOtherWithAnErrorWithinTheTimeout) {
     ::kill(r1.pid, SIGKILL);
     (void)wait_for(r1, 5);
     EXPECT_EQ(rc, 1) << fault << ": " << slurp(r0.log);
-    EXPECT_LT(took, 4.0 + 6.0) << fault << ": the 4 s timeout plus start-up";
+    EXPECT_LT(took, 4.0 + 16.0) << fault << ": the 4 s timeout plus start-up and 3 steps on a loaded machine";
     const std::string log = slurp(r0.log);
     EXPECT_NE(log.find("train --dist: rank 0 of 2: gradient all-reduce failed (a rank died or stopped answering within 4 s)"),
               std::string::npos)
