@@ -21,9 +21,14 @@ void ProgressBar::update(std::size_t done, const std::string& extra) {
   draw(done, extra);
 }
 
+ProgressBar::~ProgressBar() {
+  if (drawn_ && !finished_) out_ << "\n" << std::flush;
+}
+
 void ProgressBar::finish(const std::string& extra) {
   draw(total_, extra);
   out_ << "\n" << std::flush;
+  finished_ = true;
 }
 
 void ProgressBar::draw(std::size_t done, const std::string& extra) {
@@ -37,6 +42,7 @@ void ProgressBar::draw(std::size_t done, const std::string& extra) {
   std::snprintf(buf, sizeof buf, " %3.0f%% %zu/%zu ETA %d:%02d ", 100.0 * frac, done, total_,
                 static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
   out_ << "\r" << prefix_ << " [" << bar << "]" << buf << extra << "   " << std::flush;
+  drawn_ = true;
 }
 
 void write_train_log(const std::string& model, const std::vector<EpochLog>& epochs,

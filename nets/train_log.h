@@ -19,6 +19,11 @@ namespace sp::nets {
 class ProgressBar {
  public:
   ProgressBar(std::ostream& out, std::size_t total, std::string prefix);
+  /// A bar left unfinished (an error unwinding the step loop) ends its line, so the error
+  /// message that follows starts on a line of its own.
+  ~ProgressBar();
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
   void update(std::size_t done, const std::string& extra);
   void finish(const std::string& extra);
 
@@ -28,6 +33,7 @@ class ProgressBar {
   std::size_t total_;
   std::string prefix_;
   std::chrono::steady_clock::time_point start_, last_draw_;
+  bool drawn_ = false, finished_ = false;
 };
 
 /// step_loss: the training loss of every step (plotted smoothed), for the first panel.
