@@ -18,6 +18,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "nets/dataset/seed_mix.h"
+
 namespace sp::nets {
 
 struct DataParallel::Group {
@@ -29,13 +31,6 @@ namespace {
 
 std::string where(const DistConfig& c) {
   return "train --dist: rank " + std::to_string(c.rank) + " of " + std::to_string(c.world_size);
-}
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {  // splitmix64 of a ^ b's golden-ratio step
-  std::uint64_t z = a + 0x9E3779B97F4A7C15ull * (b + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
 }
 
 /// c10's messages carry a backtrace after the first line.
@@ -227,7 +222,7 @@ std::vector<std::size_t> shard_sequences(std::size_t n, std::uint64_t seed, std:
   std::vector<std::size_t> all(n);
   std::iota(all.begin(), all.end(), std::size_t{0});
   if (world == 1) return all;
-  std::mt19937_64 rng(mix(seed, 0x5AA4D000ull + epoch));
+  std::mt19937_64 rng(data::mix3(seed, 0x5AA4D000ull, epoch));
   std::shuffle(all.begin(), all.end(), rng);
   std::vector<std::size_t> mine;
   for (std::size_t k = static_cast<std::size_t>(rank); k < n; k += static_cast<std::size_t>(world)) mine.push_back(all[k]);

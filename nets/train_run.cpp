@@ -8,6 +8,7 @@
 
 #include "nets/dataset/json_doc.h"
 #include "nets/dataset/metadata_json.h"
+#include "nets/dataset/seed_mix.h"
 #include "nets/metrics.h"
 #include "nets/model_io.h"
 #include "nets/sequence_predict.h"
@@ -19,13 +20,6 @@ constexpr int kStateVersion = 1;
 
 std::string state_path(const std::string& stem) { return stem + ".state.json"; }
 std::string optim_path(const std::string& stem) { return stem + ".optim.pt"; }
-
-std::uint64_t splitmix(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 nlohmann::json to_json(const PhaseState& s, const std::string& digest) {
   nlohmann::json epochs = nlohmann::json::array();
@@ -126,7 +120,7 @@ std::optional<PhaseState> resume_checkpoint(Run& run, const std::string& stem, c
 
 std::mt19937_64 epoch_engine(const Run& run, const std::string& phase, int epoch) {
   const std::uint64_t p = phase == "frames" ? 1 : phase == "head" ? 2 : 3;
-  return std::mt19937_64(splitmix(splitmix(splitmix(run.cfg.seed) ^ p) ^ static_cast<std::uint64_t>(epoch)) ^
+  return std::mt19937_64(data::mix3(run.cfg.seed, p, static_cast<std::uint64_t>(epoch)) ^
                          static_cast<std::uint64_t>(run.dp.rank()) * 0xD1B54A32D192ED03ull);
 }
 
