@@ -98,23 +98,17 @@ void print_result(const EnduranceResult& r) {
 void print_suite(const std::vector<EnduranceResult>& tracks) {
   if (tracks.size() < 2) return;
   std::printf("\n track                      laps  failed  collisions  off-track  ebrakes  tor  takeovers  engaged\n");
-  int laps = 0, failed = 0;
-  using K = sim::LapEvent::Kind;
   for (const EnduranceResult& r : tracks) {
-    std::printf(" %-24s  %5zu  %6d  %10d  %9d  %7d  %3d  %9d  %6.1f%%\n", r.track.c_str(), r.laps.size(),
-                r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack), r.run.count(K::EmergencyBrake),
-                r.takeover_requests(), r.run.count(K::Takeover), 100.0 * r.engaged_fraction);
-    laps += static_cast<int>(r.laps.size());
-    failed += r.run.laps_failed();
+    const SuiteTotals t = suite_totals({r});
+    std::printf(" %-24s  %5d  %6d  %10d  %9d  %7d  %3d  %9d  %6.1f%%\n", r.track.c_str(), t.laps, t.laps_failed,
+                t.collisions, t.off_track, t.emergency_brakes, t.takeover_requests, t.takeovers,
+                100.0 * r.engaged_fraction);
   }
-  std::printf("suite: %zu tracks, %d laps, %d failed (%.2f per 100 laps)\n", tracks.size(), laps, failed,
-              laps > 0 ? 100.0 * failed / laps : 0.0);
-}
-
-int failed_laps(const std::vector<EnduranceResult>& tracks) {
-  int n = 0;
-  for (const EnduranceResult& r : tracks) n += r.run.laps_failed();
-  return n;
+  const SuiteTotals all = suite_totals(tracks);
+  std::printf("suite: %d tracks, %d laps, %d failed (%.2f per 100 laps), collisions %d, emergency brakes %d, "
+              "takeover requests %d, engaged %.1f%%\n",
+              all.tracks, all.laps, all.laps_failed, all.failed_per_100(), all.collisions, all.emergency_brakes,
+              all.takeover_requests, 100.0 * all.engaged_fraction);
 }
 
 void write_json(const std::vector<EnduranceResult>& tracks, const std::string& path) {
@@ -138,7 +132,7 @@ int merge(const MergeArgs& a) {
   }
   print_suite(tracks);
   write_json(tracks, a.json);
-  return failed_laps(tracks) == 0 ? 0 : 1;
+  return suite_totals(tracks).laps_failed == 0 ? 0 : 1;
 }
 
 int run(const EnduranceArgs& a) {
@@ -194,7 +188,7 @@ int run(const EnduranceArgs& a) {
     write_plots(results.front(), a.plots);
     std::printf("plots: %s/speed_vs_s.png, %s/lap_times.png\n", a.plots.c_str(), a.plots.c_str());
   }
-  return failed_laps(results) == 0 ? 0 : 1;
+  return suite_totals(results).laps_failed == 0 ? 0 : 1;
 }
 
 }  // namespace

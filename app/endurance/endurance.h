@@ -118,6 +118,16 @@ std::string endurance_table(const EnduranceResult& result);
 /// summary_json's fields plus interventions, emergency_brakes, takeovers, comfort figures,
 /// lap_time_ratio and the per-lap table (lap_metrics: everything a merge needs).
 std::string endurance_json(const EnduranceResult& result);
+/// The totals of a suite over every lap of every track (what suite_json() and the CLI report).
+struct SuiteTotals {
+  int tracks = 0, laps = 0, laps_failed = 0;
+  int collisions = 0, off_track = 0, barrier_violations = 0, timeouts = 0;
+  int emergency_brakes = 0, takeover_requests = 0, takeovers = 0;
+  double engaged_fraction = 0.0;  ///< engaged ticks / ticks, over all laps
+  [[nodiscard]] double failed_per_100() const { return laps > 0 ? 100.0 * laps_failed / laps : 0.0; }
+};
+SuiteTotals suite_totals(const std::vector<EnduranceResult>& tracks);
+
 /// A suite (several tracks): {"suite": [one endurance_json per track, in run order], and the
 /// totals over every lap: tracks, laps, laps_failed, failed_laps_per_100, collisions, off_track,
 /// barrier_violations, timeouts, emergency_brakes, takeover_requests, takeovers,
