@@ -34,16 +34,17 @@ std::vector<bool> start_frames(const std::vector<data::FrameLabel>& labels, doub
   return out;
 }
 
-std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, const EvalOptions& opt) {
+std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, const EvalTrack& track,
+                                       const EvalOptions& opt) {
   std::vector<std::string> s{"all"};
   if (start) s.emplace_back("start");
   if (l.stop_cause == "barrier" && std::isfinite(l.stop_dist_m) && l.stop_dist_m >= 0.0 &&
       l.stop_dist_m <= opt.approach_barrier_m && l.speed_mps >= 0.1)
     s.emplace_back("approach_barrier");
   if (l.speed_mps < 0.1) s.emplace_back("stopped");
-  const double k = opt.track_curvature_1pm ? opt.track_curvature_1pm(l.s_m) : l.curvature_1pm;
+  const double k = track.curvature_1pm ? track.curvature_1pm(l.s_m) : l.curvature_1pm;
   if (std::abs(k) > 0.05) s.emplace_back("turn");
-  for (const auto& [a, b] : opt.chicane_s_m)
+  for (const auto& [a, b] : track.chicane_s_m)
     if (l.s_m >= a && l.s_m <= b) s.emplace_back("chicane");
   return s;
 }
@@ -52,6 +53,13 @@ std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, co
 
 std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,
                                 const EvalOptions& opt, std::ostream& progress) {
+  if (opt.tracks.size() > 1 && opt.tracks.size() != data_dirs.size())
+    throw std::invalid_argument("eval: " + std::to_string(opt.tracks.size()) + " tracks for " +
+                                std::to_string(data_dirs.size()) + " datasets (give one track, or one per dataset)");
+  const EvalTrack no_track;
+  const auto track_of = [&](std::size_t d) -> const EvalTrack& {
+    return opt.tracks.empty() ? no_track : opt.tracks[opt.tracks.size() == 1 ? 0 : d];
+  };
   torch::set_num_threads(opt.threads);
   std::vector<data::Dataset> sets;
   for (const auto& d : data_dirs) sets.push_back(data::Dataset::open(d));
@@ -61,7 +69,8 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
     const bool speed = is_speed(m.card.net.arch);
     ModelEval ev{model_stem(models[mi]), to_string(m.card.net.arch), speed, {}, {}};
     std::map<std::string, std::map<std::string, Acc>> acc;
-    for (const auto& ds : sets) {
+    for (std::size_t d = 0; d < sets.size(); ++d) {
+      const auto& ds = sets[d];
       const double dt_s = 1.0 / ds.meta().camera.rate_hz;
       for (std::size_t s = 0; s < ds.size(); ++s) {
         if (ds.info(s).kind != "drive") continue;
@@ -77,7 +86,7 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
                    fl = frame_accel(label, dt_s);
         const std::vector<bool> start = start_frames(labels, opt.start_s);
         for (std::size_t k = 0; k < labels.size(); ++k)
-          for (const auto& sit : situations_of(labels[k], start[k], opt))
+          for (const auto& sit : situations_of(labels[k], start[k], track_of(d), opt))
             for (Acc* a : {&acc[ds.id()][sit], &acc["*"][sit]}) {
               a->mae.add(pred[k] * (speed ? kMpsToKph : 1.0), label[k] * (speed ? kMpsToKph : 1.0));
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);

@@ -10,7 +10,8 @@
 //   stopped           speed_mps < 0.1
 //   start             standing start: in a sequence whose first frame is at rest, the frames
 //                     from the first one moving (speed >= 0.1 m/s) to start_s (3 s) later
-//   turn              |track curvature at s| > 0.05 1/m (label curvature when no track is given)
+//   turn              |track curvature at s| > 0.05 1/m (label curvature when no track is given;
+//                     each dataset has its own track, EvalOptions::tracks)
 //   chicane           s inside a chicane's [s_m, s_m + length_m]
 //
 // Contract: throws DatasetError / ModelError naming the file for unreadable inputs.
@@ -39,9 +40,16 @@ struct ModelEval {
   std::map<std::string, ErrorStats> overall;                            ///< situation -> stats, all datasets
 };
 
+/// The track a dataset was recorded on, for its "turn" and "chicane" situations.
+struct EvalTrack {
+  std::vector<std::pair<double, double>> chicane_s_m;  ///< [start, end] arc-length ranges
+  std::function<double(double)> curvature_1pm;         ///< of s; empty: use the label's curvature
+};
+
 struct EvalOptions {
-  std::vector<std::pair<double, double>> chicane_s_m;           ///< [start, end] arc-length ranges
-  std::function<double(double)> track_curvature_1pm;            ///< of s; empty: use the label's curvature
+  /// One per dataset (in data_dirs' order), or one for all of them; none: the label's curvature
+  /// and no chicanes. Any other count is refused (std::invalid_argument).
+  std::vector<EvalTrack> tracks;
   double approach_barrier_m = 40.0;
   double start_s = 3.0;                                         ///< length of the "start" situation
   int threads = 2;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "app/cli/commands.h"
 #include "plot/figure.h"
@@ -19,7 +20,8 @@ namespace {
 
 struct EvalCliOptions {
   std::vector<std::string> models, data;
-  std::string json, out, track;
+  std::string json, out;
+  std::vector<std::string> tracks;
   int threads = 2;
 };
 
@@ -33,9 +35,16 @@ void run_eval(EvalCliOptions o) {
   if (o.models.empty()) o.models.push_back(asset_path("assets/models/speednet"));
   nets::EvalOptions opt;
   opt.threads = o.threads;
-  const sim::Track track = sim::Track::load(o.track);
-  for (const auto& c : track.spec().chicanes) opt.chicane_s_m.emplace_back(c.s_m, c.s_m + c.length_m);
-  opt.track_curvature_1pm = [&track](double s) { return track.lane_curvature_1pm(s); };
+  if (o.tracks.size() > 1 && o.tracks.size() != o.data.size())
+    throw std::invalid_argument("eval: " + std::to_string(o.tracks.size()) + " --track files for " +
+                                std::to_string(o.data.size()) + " --data sets (give one, or one per data set)");
+  for (const auto& file : o.tracks) {
+    const auto track = std::make_shared<const sim::Track>(sim::Track::load(file));
+    nets::EvalTrack t;
+    for (const auto& c : track->spec().chicanes) t.chicane_s_m.emplace_back(c.s_m, c.s_m + c.length_m);
+    t.curvature_1pm = [track](double s) { return track->lane_curvature_1pm(s); };
+    opt.tracks.push_back(std::move(t));
+  }
   // Keep the first sequence that contains a stop, for the speed-trace plot.
   std::string trace_seq;
   std::vector<std::vector<double>> trace_pred(o.models.size());
@@ -97,13 +106,15 @@ void run_eval(EvalCliOptions o) {
 
 void register_eval(CLI::App& app) {
   auto o = std::make_shared<EvalCliOptions>();
-  o->track = asset_path("assets/tracks/test_track.yaml");
+  o->tracks = {asset_path("assets/tracks/test_track.yaml")};
   CLI::App* cmd = app.add_subcommand("eval", "Offline speed / acceleration / curvature errors of models on datasets");
   cmd->add_option("--model", o->models, "Models (default: the shipped SpeedNet)")->expected(1, -1);
   cmd->add_option("--data", o->data, "Dataset directories")->required()->expected(1, -1);
   cmd->add_option("--json", o->json, "Write the scores as JSON");
   cmd->add_option("--out", o->out, "Directory for Table 1 (md, csv, png) and the speed-trace plot");
-  cmd->add_option("--track", o->track, "Track file (turn and chicane situations)")->capture_default_str();
+  cmd->add_option("--track", o->tracks,
+                  "Track file of the turn and chicane situations: one for every --data set, or one per set, in order")
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Torch threads")->capture_default_str();
   cmd->callback([o] { run_eval(*o); });
 }

@@ -11,9 +11,10 @@
 
 namespace sp::nets::testing {
 
-inline void write_synthetic_speed_dataset(const std::string& dir, int sequences = 6, int frames = 48) {
+inline void write_synthetic_speed_dataset(const std::string& dir, int sequences = 6, int frames = 48,
+                                          const std::string& id = "synthetic-speed") {
   data::DatasetMeta meta;
-  meta.id = "synthetic-speed";
+  meta.id = id;
   meta.track = "none";
   data::DatasetWriter w(dir, meta);
   for (int s = 0; s < sequences; ++s) {

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The shipped networks, from nothing: records the training and held-out data, trains SpeedNet
+# (vanilla, LSTM, LSTM + Lp with the end-to-end phase) and LateralNet, and scores them offline.
+# This is the exact pipeline docs/results.md reports ("How the models were made").
+#
+#   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
+#
+# Training data: procedural tracks of seeds 1-12 (seeds 9001-9999 are held out, see
+# assets/tracks/heldout/README.md), each driven both ways round, one lap each, plus 10 laps of the
+# replica; one expert style (normal). Held-out data: other seeds, the replica (6 laps) and three
+# tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
+# A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
+# files to train it again). BUILD_DIR (build) and THREADS (2) can be set; ~1.5 h on 2 cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
+MODELS=${2:?usage: scripts/train_models.sh DATA MODELS}
+SP=${BUILD_DIR:-build}/bin/speedpilot
+THREADS=${THREADS:-2}
+export OMP_WAIT_POLICY=PASSIVE
+mkdir -p "$DATA" "$MODELS"
+log() { printf '\n== %s: %s\n' "$(date -u +%H:%M:%S)" "$*" >&2; }
+
+# --- data ----------------------------------------------------------------------------------
+if [[ ! -d $DATA/tracks ]]; then
+  log "training tracks"
+  mkdir -p "$DATA/tracks.tmp"
+  "$SP" track generate --seed 1 --count 12 --out "$DATA/tracks.tmp/gen"
+  for f in "$DATA"/tracks.tmp/gen-*.yaml; do "$SP" track reverse "$f" --out "${f%.yaml}_rev.yaml"; done
+  mv "$DATA/tracks.tmp" "$DATA/tracks"
+fi
+record() {  # OUT ARGS...: record into OUT unless it is there (written to OUT.tmp, then renamed)
+  local out=$1; shift
+  [[ -d $out ]] && return 0
+  log "record $out"
+  rm -rf "$out.tmp"
+  "$SP" record "$@" --out "$out.tmp"
+  mv "$out.tmp" "$out"
+}
+record "$DATA/train/generated" --track "$DATA/tracks" --laps 1 --seed 1000
+record "$DATA/train/replica" --track assets/tracks/test_track.yaml --laps 10 --seed 1
+record "$DATA/heldout/replica" --track assets/tracks/test_track.yaml --laps 6 --seed 202 --no-lateral-aug
+record "$DATA/heldout/generated" --track assets/tracks/heldout/gen_9001.yaml assets/tracks/heldout/gen_9005.yaml \
+  assets/tracks/heldout/gen_9009.yaml --laps 2 --seed 303 --no-lateral-aug
+
+TRAIN=("$DATA"/train/generated/*/ "$DATA/train/replica")
+HELDOUT=("$DATA/heldout/replica" "$DATA"/heldout/generated/*/)
+
+# --- training --------------------------------------------------------------------------------
+train() {  # OUT ARGS...
+  local out=$1; shift
+  [[ -f $out.json ]] && return 0
+  local resume=()
+  [[ -f $out.last.state.json || -f $out.frames.last.state.json ]] && resume=(--resume)
+  log "train $out ${resume[*]}"
+  "$SP" train --data "${TRAIN[@]}" --threads "$THREADS" --val-frames 3000 --cache-mb 12000 "${resume[@]}" "$@" \
+    --out "$out"
+}
+train "$MODELS/speednet_vanilla" --arch vanilla --epochs 6 --patience 3
+train "$MODELS/speednet_lstm" --arch lstm --init-from "$MODELS/speednet_vanilla"
+train "$MODELS/speednet_head" --arch lstm_lp --init-from "$MODELS/speednet_vanilla"
+train "$MODELS/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet_head" --e2e-steps 600
+train "$MODELS/lateralnet" --arch lateral --epochs 6 --patience 3
+
+# --- offline scores (Table 1) ----------------------------------------------------------------
+log "eval"
+TRACKS=(assets/tracks/test_track.yaml assets/tracks/heldout/gen_9001.yaml assets/tracks/heldout/gen_9005.yaml
+  assets/tracks/heldout/gen_9009.yaml)
+"$SP" eval --model "$MODELS/speednet_vanilla" "$MODELS/speednet_lstm" "$MODELS/speednet_head" "$MODELS/speednet" \
+  --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$MODELS/eval.json" --out "$MODELS/eval"
+"$SP" eval --model "$MODELS/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
+  --json "$MODELS/eval_lateral.json"

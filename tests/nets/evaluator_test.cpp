@@ -1,0 +1,89 @@
+#include "nets/evaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "nets/model_io.h"
+#include "nets/synthetic_dataset.h"
+#include "nets/tiny_spec.h"
+
+namespace sp::nets {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Evaluator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sp_evaluator_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    torch::manual_seed(5);
+    NetSpec spec = testing::tiny_spec(Arch::kVanilla);
+    spec.input_w = 300;  // the default input: the synthetic frames are camera frames (320 x 240)
+    spec.input_h = 240;
+    Net net(spec);
+    ModelCard card;
+    card.output = "label_speed_mps";
+    card.data_ids = {"synthetic"};
+    model_ = (dir_ / "m").string();
+    save_model(model_, net, card);
+    testing::write_synthetic_speed_dataset((dir_ / "a").string(), 2, 20, "set-a");
+    testing::write_synthetic_speed_dataset((dir_ / "b").string(), 3, 20, "set-b");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::vector<ModelEval> run(const EvalOptions& opt) {
+    std::ostringstream progress;
+    return evaluate({model_}, {(dir_ / "a").string(), (dir_ / "b").string()}, opt, progress);
+  }
+
+  fs::path dir_;
+  std::string model_;
+};
+
+std::size_t frames(const ModelEval& e, const std::string& id, const std::string& situation) {
+  const auto& sits = e.by_dataset.at(id);
+  const auto it = sits.find(situation);
+  return it == sits.end() ? 0 : it->second.frames;
+}
+
+TEST_F(Evaluator, EachDatasetTakesTurnsAndChicanesFromItsOwnTrack) {
+  EvalOptions opt;
+  EvalTrack curved, straight;
+  curved.curvature_1pm = [](double) { return 0.1; };
+  curved.chicane_s_m = {{-1.0, 1.0}};  // the synthetic frames all sit at s = 0
+  straight.curvature_1pm = [](double) { return 0.0; };
+  opt.tracks = {curved, straight};
+  const auto e = run(opt).at(0);
+  EXPECT_EQ(frames(e, "set-a", "all"), 40u);
+  EXPECT_EQ(frames(e, "set-a", "turn"), 40u);
+  EXPECT_EQ(frames(e, "set-a", "chicane"), 40u);
+  EXPECT_EQ(frames(e, "set-b", "all"), 60u);
+  EXPECT_EQ(frames(e, "set-b", "turn"), 0u);
+  EXPECT_EQ(frames(e, "set-b", "chicane"), 0u);
+  EXPECT_EQ(e.overall.at("turn").frames, 40u);
+
+  opt.tracks = {curved};  // one track: every dataset's
+  const auto one = run(opt).at(0);
+  EXPECT_EQ(frames(one, "set-b", "turn"), 60u);
+  EXPECT_EQ(one.overall.at("chicane").frames, 100u);
+}
+
+TEST_F(Evaluator, ATrackCountThatIsNeitherOneNorOnePerDatasetIsRefused) {
+  EvalOptions opt;
+  opt.tracks.resize(3);
+  try {
+    run(opt);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("3 tracks for 2 datasets"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sp::nets
