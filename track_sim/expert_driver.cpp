@@ -1,4 +1,5 @@
 #include "track_sim/expert_driver.h"
+#include "track_sim/powertrain.h"
 
 #include <algorithm>
 #include <cmath>
@@ -130,6 +131,29 @@ ActuatorCommand ExpertDriver::drive(const GroundTruth& truth, double dt_s) {
   last_accel_mps2_ = accel;
   cmd.accel_mps2 = accel;
   return cmd;
+}
+
+double expert_speed_after(const ExpertDriver& expert, const GroundTruth& truth, double achieved_accel_mps2,
+                          double horizon_s, double dt_s, const VehicleParams& vehicle) {
+  ExpertDriver e = expert;
+  GroundTruth g = truth;
+  LongitudinalModel car(vehicle, std::max(0.0, truth.ego.speed_mps), achieved_accel_mps2);
+  const long steps = std::lround(horizon_s / dt_s);
+  for (long k = 0; k < steps; ++k) {
+    const ActuatorCommand cmd = e.drive(g, dt_s);
+    const double v0 = g.ego.speed_mps;
+    const double v1 = car.step(cmd.accel_mps2, dt_s);
+    const double ds = 0.5 * (v0 + v1) * dt_s;
+    g.t_s += dt_s;
+    g.ego_s_m += ds;
+    g.ego.pose.x_m += std::cos(g.ego.pose.yaw_rad) * ds;
+    g.ego.pose.y_m += std::sin(g.ego.pose.yaw_rad) * ds;
+    g.ego.speed_mps = v1;
+    g.ego.accel_mps2 = car.accel_mps2();
+    for (Hazard& h : g.hazards)
+      if (h.kind == Hazard::Kind::LeadVehicle) h.s_m += h.speed_mps * dt_s;
+  }
+  return car.speed_mps();
 }
 
 }  // namespace sp::sim

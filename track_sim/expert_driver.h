@@ -64,4 +64,15 @@ class ExpertDriver {
   std::string stop_cause_;
 };
 
+/// The speed the expert would reach `horizon_s` after `truth` if it drove from there on: a copy
+/// of `expert` (its reaction-delay buffer and last command as they are) commands a point-mass car
+/// with the vehicle's powertrain (lag from `achieved_accel_mps2`, limits, drag and rolling
+/// resistance: LongitudinalModel) along its heading, the hazards where they are, lead vehicles
+/// moving on at their speed, for round(horizon_s / dt_s) steps. The on-policy (DAgger) speed
+/// label: on the expert's own states it is the speed the expert's recording measures
+/// horizon_s later (tests/track_sim/expert_driver_test.cpp says how close).
+[[nodiscard]] double expert_speed_after(const ExpertDriver& expert, const GroundTruth& truth,
+                                        double achieved_accel_mps2, double horizon_s, double dt_s,
+                                        const VehicleParams& vehicle = {});
+
 }  // namespace sp::sim

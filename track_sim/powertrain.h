@@ -21,7 +21,7 @@ class Powertrain {
   [[nodiscard]] double resistance_mps2(double speed_mps) const;
 
   [[nodiscard]] double achieved_accel_mps2() const { return achieved_mps2_; }
-  void reset() { achieved_mps2_ = 0.0; }
+  void reset(double achieved_mps2 = 0.0) { achieved_mps2_ = achieved_mps2; }
 
  private:
   VehicleParams p_;
@@ -32,8 +32,11 @@ class Powertrain {
 /// Used by controller tests and benchmarks; the Box2D vehicle uses the same Powertrain.
 class LongitudinalModel {
  public:
-  explicit LongitudinalModel(const VehicleParams& params, double speed_mps = 0.0)
-      : powertrain_(params), speed_mps_(speed_mps) {}
+  /// `achieved_accel_mps2`: the actuator's state to start from (what Powertrain achieved last).
+  explicit LongitudinalModel(const VehicleParams& params, double speed_mps = 0.0, double achieved_accel_mps2 = 0.0)
+      : powertrain_(params), speed_mps_(speed_mps) {
+    powertrain_.reset(achieved_accel_mps2);
+  }
 
   /// Returns the new speed (m/s).
   double step(double accel_cmd_mps2, double dt_s);

@@ -91,6 +91,8 @@ class World {
 
   /// The ego's arc length on the centreline (tracked, so it never jumps across the infield).
   [[nodiscard]] double ego_s_m() const { return ego_s_m_; }
+  /// The ego's powertrain state: the traction/brake acceleration it achieved last step (m/s^2).
+  [[nodiscard]] double ego_achieved_accel_mps2() const { return powertrain_.achieved_accel_mps2(); }
 
  private:
   struct Barrier {

@@ -156,7 +156,7 @@ int run(const EnduranceArgs& a) {
   ro.models_dir = asset_path("assets/models");
   ro.speed_model = a.speed_model;
   ro.lateral_model = a.lateral_model;
-  ro.car.op = endurance_operator();
+  ro.car.op = rt::safety_driver_operator();
   ro.dbc_file = asset_path(ro.dbc_file);
   ro.loop.tree_file = asset_path(ro.loop.tree_file);
   ro.loop.speed_controller_file = asset_path(ro.loop.speed_controller_file);

@@ -21,6 +21,8 @@ struct RecordArgs {
   bool mix_styles = false;
   bool no_appearance_random = false;
   bool no_lateral_aug = false;
+  std::string policy = "expert";
+  std::string speed_model = "speednet", lateral_model = "lateralnet";
   std::string out;
 };
 
@@ -40,8 +42,12 @@ rec::RecordSummary record_one(const RecordArgs& a, const std::string& track_file
   o.seed = seed;
   o.styles = split_csv(styles);
   o.randomize_appearance = !a.no_appearance_random;
-  o.lateral_aug = !a.no_lateral_aug;
+  o.lateral_aug = !a.no_lateral_aug && a.policy == "expert";  // on policy: the visited states instead
   o.track_file = track_file;
+  o.policy = a.policy;
+  o.models_dir = asset_path("assets/models");
+  o.speed_model = a.speed_model;
+  o.lateral_model = a.lateral_model;
   if (const std::string e = o.validate(); !e.empty()) throw std::invalid_argument(e);
   // Wall time is read here, at the edge, for the progress line only; the recording itself is
   // a function of the seed.
@@ -54,9 +60,12 @@ rec::RecordSummary record_one(const RecordArgs& a, const std::string& track_file
                  p.sim_time_s, e, eta);
     if (p.lap == p.laps) std::fprintf(stderr, "\n");
   };
-  std::printf("record: track %s, %d laps, seed %llu, styles %s, appearance %s, lateral aug %s -> %s\n",
-              track.name().c_str(), a.laps, static_cast<unsigned long long>(seed), styles.c_str(),
-              o.randomize_appearance ? "random" : "neutral", o.lateral_aug ? "on" : "off", out.c_str());
+  std::printf("record: track %s, %d laps, seed %llu, %s, styles %s, appearance %s, lateral aug %s -> %s\n",
+              track.name().c_str(), a.laps, static_cast<unsigned long long>(seed),
+              a.policy == "net" ? ("the networks drive (" + a.speed_model + ", " + a.lateral_model +
+                                   "), the expert labels").c_str()
+                                : "the expert drives",
+              styles.c_str(), o.randomize_appearance ? "random" : "neutral", o.lateral_aug ? "on" : "off", out.c_str());
   install_sigint_stop();
   o.should_stop = [] { return stop_requested(); };
   const rec::RecordSummary s = rec::record_dataset(track, out, o);
@@ -66,6 +75,9 @@ rec::RecordSummary record_one(const RecordArgs& a, const std::string& track_file
   std::printf("summary: id %s\n  %d/%d laps valid, %zu sequences, %zu frames (%zu lateral_aug), %.0f s simulated in %.1f s\n",
               s.id.c_str(), s.laps_valid, s.laps, s.sequences, s.frames, s.lateral_frames, s.sim_time_s, elapsed());
   for (const auto& [cause, n] : s.stops_by_cause) std::printf("  stops behind %s: %d\n", cause.c_str(), n);
+  if (a.policy == "net")
+    std::printf("  the system drove %zu of %zu frames (%.1f %%)\n", s.engaged_frames, s.frames - s.lateral_frames,
+                s.frames > s.lateral_frames ? 100.0 * double(s.engaged_frames) / double(s.frames - s.lateral_frames) : 0.0);
   return s;
 }
 
@@ -95,7 +107,8 @@ void run_record(const RecordArgs& a) {
 
 void register_record(CLI::App& app) {
   auto args = std::make_shared<RecordArgs>();
-  CLI::App* cmd = app.add_subcommand("record", "Record a dataset: the expert drives randomized laps under the camera");
+  CLI::App* cmd = app.add_subcommand(
+      "record", "Record a dataset: the expert (or, with --policy net, the networks) drives randomized laps under the camera");
   cmd->add_option("--laps", args->laps, "Number of laps")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", args->seed, "Scenario and appearance seed")->capture_default_str();
   cmd->add_option("--track", args->tracks,
@@ -110,6 +123,16 @@ void register_record(CLI::App& app) {
   style->excludes(mix);
   cmd->add_flag("--no-appearance-random", args->no_appearance_random, "Clear noon, no noise, no jitter");
   cmd->add_flag("--no-lateral-aug", args->no_lateral_aug, "Do not record lateral_aug frames");
+  cmd->add_option("--policy", args->policy,
+                  "Who drives: expert (the paper's data), or net: the networks drive under the supervisor and the "
+                  "safety driver, each lap an episode, and the expert labels every frame with what it would command "
+                  "there (on-policy relabelling, DAgger; no lateral_aug frames)")
+      ->check(CLI::IsMember({"expert", "net"}))
+      ->capture_default_str();
+  cmd->add_option("--speed-model", args->speed_model, "With --policy net: SpeedNet model, a name in assets/models or a path")
+      ->capture_default_str();
+  cmd->add_option("--lateral-model", args->lateral_model, "With --policy net: LateralNet model, a name in assets/models or a path")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output dataset directory (new or empty)")->required();
   cmd->callback([args] { run_record(*args); });
 }

@@ -131,15 +131,6 @@ EnduranceShard EnduranceShard::parse(const std::string& text) {
   return s;
 }
 
-rt::OperatorConfig endurance_operator() {
-  rt::OperatorConfig op;
-  op.expert_longitudinal = true;  // the safety driver drives when the system does not
-  op.engage_at_s = 1.0;
-  op.auto_engage_after_s = 3.0;
-  op.takeover_after_s = 1.0;
-  return op;
-}
-
 EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& options) {
   if (options.laps < 1) throw std::invalid_argument("endurance: laps must be >= 1");
   if (options.shard.count < 1 || options.shard.index < 1 || options.shard.index > options.shard.count)

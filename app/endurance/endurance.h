@@ -54,11 +54,6 @@ struct EnduranceOptions {
   std::function<void(const rt::TickRecord&)> observer;  ///< every tick (run log)
 };
 
-/// The safety driver of endurance runs: engages at 1 s, answers a takeover request after 1 s
-/// (cancel, then drives like the expert), drives like the expert whenever the system does not,
-/// and re-engages after 3 s disengaged.
-rt::OperatorConfig endurance_operator();
-
 /// The CAN link's health over an --over-can lap (the app's receive side).
 struct CanLinkFigures {
   std::uint64_t frames = 0;          ///< frames put on the bus

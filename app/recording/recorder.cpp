@@ -14,6 +14,8 @@
 #include "nets/dataset/stop_segmenter.h"
 #include "common/units.h"
 #include "nets/dataset/dataset_writer.h"
+#include "runtime/sim/operator.h"
+#include "runtime/sim/sim_run.h"
 #include "track_sim/camera_renderer.h"
 #include "track_sim/expert_driver.h"
 #include "track_sim/rng.h"
@@ -51,6 +53,14 @@ std::string RecordOptions::validate() const {
   if (!(lateral_aug_per_s >= 0.0 && lateral_aug_per_s <= camera_rate_hz)) return "lateral_aug_per_s must be in [0, camera rate]";
   if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 100.0)) return "camera_rate_hz must be in (0, 100]";
   if (!(label_horizon_s * camera_rate_hz >= 1.0)) return "label_horizon_s must be at least one camera frame";
+  if (policy != "expert" && policy != "net") return "--policy must be expert or net, not '" + policy + "'";
+  if (policy == "net" && lateral_aug)
+    return "--policy net records the states the networks reach: lateral augmentation is for the expert's data "
+           "(add --no-lateral-aug)";
+  if (policy == "net" && !randomize_appearance)
+    return "--policy net: the run's camera draws its appearance per lap (--no-appearance-random is for the expert)";
+  if (policy == "net" && std::lround(1.0 / camera_rate_hz / 0.01) != 5)
+    return "--policy net records at the run's camera rate (20 Hz)";
   return {};
 }
 
@@ -123,86 +133,165 @@ std::string dataset_id(const std::string& track_name, const RecordOptions& o) {
   add(o.randomize_appearance ? "A1" : "A0");
   add(o.lateral_aug ? "L1" : "L0");
   add(std::to_string(o.lateral_aug_per_s) + std::to_string(o.camera_rate_hz) + std::to_string(o.label_horizon_s));
+  if (o.policy == "net") add("net:" + o.speed_model + "," + o.lateral_model);  // expert ids stay what they were
   char hex[16];
   std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(fnv.value() & 0xffffffffu));
-  return "sim-" + track_name + "-seed" + std::to_string(o.seed) + "-laps" + std::to_string(o.laps) + "-" + hex;
+  return std::string(o.policy == "net" ? "sim-dagger-" : "sim-") + track_name + "-seed" + std::to_string(o.seed) + "-laps" + std::to_string(o.laps) + "-" + hex;
 }
 
-RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir, const RecordOptions& o) {
-  if (const std::string e = o.validate(); !e.empty()) throw std::invalid_argument(e);
+namespace {
+
+/// Frames -> sequences -> the writer, for both drivers. A sequence ends where the car comes to
+/// rest and the next opens where it departs (StopSegmenter), and at each lap; the expert's frames
+/// wait label_horizon frames for their label (the speed measured then), the on-policy ones come
+/// labelled. Lateral-augmentation frames are written as one sequence after each drive sequence.
+class SequenceStream {
+ public:
+  SequenceStream(data::DatasetWriter& writer, std::size_t horizon, RecordSummary& sum)
+      : writer_(writer), horizon_(horizon), sum_(sum) {}
+
+  /// A lap begins: the next frame opens a sequence of `info` (is_restart when the car stands).
+  void begin_lap(const data::SequenceInfo& info, const data::SequenceInfo& lateral_info, bool restart) {
+    lap_info_ = info;
+    lateral_info_ = lateral_info;
+    open_next_ = true;
+    next_restart_ = restart;
+    prev_stop_ = false;
+    prev_cause_.clear();
+  }
+  /// The camera frame of this instant; `stop_cause` is what holds the driver now. `labelled`:
+  /// l.label_speed_mps is set (on-policy); otherwise it becomes the speed horizon frames later.
+  void frame(cv::Mat img, const data::FrameLabel& l, const std::string& stop_cause, bool labelled) {
+    switch (seg_.update(l.speed_mps)) {
+      case data::StopSegmenter::Event::CameToRest: rest_cause_ = stop_cause; break;
+      case data::StopSegmenter::Event::Departed:
+        open_next_ = true;
+        next_restart_ = true;
+        prev_stop_ = true;
+        prev_cause_ = rest_cause_;
+        break;
+      case data::StopSegmenter::Event::None: break;
+    }
+    // Frames horizon frames old now know their label.
+    while (!pending_.empty() && pending_.size() >= horizon_) write_front(l.speed_mps);
+    Pending p;
+    p.img = std::move(img);
+    p.label = l;
+    if (open_next_) {
+      p.opens_sequence = true;
+      p.info = lap_info_;
+      p.info.is_restart = next_restart_;
+      p.prev_ends_with_stop = prev_stop_;
+      p.prev_stop_cause = prev_cause_;
+      open_next_ = false;
+    }
+    pending_.push_back(std::move(p));
+    if (labelled) write_front(pending_.front().label.label_speed_mps);
+  }
+  void lateral(cv::Mat img, const data::FrameLabel& l) { lateral_.emplace_back(std::move(img), l); }
+  /// The recording ends: what waits is labelled with `last_speed`, the open sequence closed.
+  void finish(double last_speed, const std::string& stop_cause) {
+    while (!pending_.empty()) write_front(last_speed);
+    if (writer_.sequence_open()) writer_.end_sequence(seg_.at_rest(), seg_.at_rest() ? stop_cause : "");
+    if (seg_.at_rest() && !stop_cause.empty()) ++sum_.stops_by_cause[stop_cause];
+    flush_lateral();
+  }
+  /// The next lap is its own episode: the sequence in progress ends with the lap.
+  void end_episode(double last_speed, const std::string& stop_cause) {
+    finish(last_speed, stop_cause);
+    seg_ = data::StopSegmenter{};
+  }
+  [[nodiscard]] bool at_rest() const { return seg_.at_rest(); }
+
+ private:
+  void flush_lateral() {
+    if (lateral_.empty()) return;
+    writer_.begin_sequence(lateral_info_);
+    for (auto& [img, l] : lateral_) writer_.add_frame(img, l);
+    writer_.end_sequence(false, "");
+    sum_.lateral_frames += lateral_.size();
+    lateral_.clear();
+  }
+  void write_front(double label_speed) {
+    Pending& p = pending_.front();
+    p.label.label_speed_mps = label_speed;
+    if (p.opens_sequence) {
+      if (writer_.sequence_open()) {
+        writer_.end_sequence(p.prev_ends_with_stop, p.prev_stop_cause);
+        if (p.prev_ends_with_stop) ++sum_.stops_by_cause[p.prev_stop_cause.empty() ? "other" : p.prev_stop_cause];
+        flush_lateral();
+      }
+      writer_.begin_sequence(p.info);
+    }
+    writer_.add_frame(p.img, p.label);
+    pending_.pop_front();
+  }
+
+  data::DatasetWriter& writer_;
+  std::size_t horizon_;
+  RecordSummary& sum_;
+  std::deque<Pending> pending_;
+  std::vector<std::pair<cv::Mat, data::FrameLabel>> lateral_;
+  data::SequenceInfo lap_info_, lateral_info_;
+  data::StopSegmenter seg_;
+  bool open_next_ = true, next_restart_ = false, prev_stop_ = false;
+  std::string rest_cause_, prev_cause_;
+};
+
+/// The label fields every driver fills from the ground truth and the labelling expert.
+data::FrameLabel state_label(const sim::GroundTruth& now, const sim::SimSession& session, const sim::ExpertDriver& expert,
+                             double curvature_1pm, int lap) {
+  data::FrameLabel l;
+  l.t_s = now.t_s;
+  l.speed_mps = now.ego.speed_mps;
+  l.accel_mps2 = now.ego.accel_mps2;
+  l.target_speed_mps = expert.target_speed_mps();
+  l.curvature_1pm = curvature_1pm;
+  l.steer_rad = now.ego.steer_angle_rad;
+  l.s_m = now.ego_s_m;
+  l.lateral_m = now.lateral_m;
+  l.heading_err_rad = now.heading_error_rad;
+  l.stop_cause = expert.stop_cause();
+  l.stop_dist_m = l.stop_cause.empty() ? std::numeric_limits<double>::infinity() : std::max(0.0, expert.stop_distance_m());
+  l.barrier_state = session.world().barrier_count() > 0 ? sim::to_string(session.scenario().barrier_state(0)) : "";
+  l.lap = lap;
+  l.scenario_id = scenario_id(session.scenario().plan());
+  return l;
+}
+
+const std::string& style_of_lap(const RecordOptions& o, int lap) {
+  return o.styles[static_cast<std::size_t>(lap - 1) % o.styles.size()];
+}
+
+/// The expert drives all laps in one session; its frames get the speed measured later.
+void drive_expert(const sim::Track& track, const RecordOptions& o, data::DatasetWriter& writer, SequenceStream& out,
+                  RecordSummary& sum) {
   sim::SimConfig cfg;
   cfg.seed = o.seed;
   sim::SimSession session(track, cfg);
   const double dt = cfg.physics_dt_s;
   const auto every = static_cast<std::uint64_t>(std::lround(1.0 / (o.camera_rate_hz * dt)));
-  const std::size_t horizon = static_cast<std::size_t>(std::lround(o.label_horizon_s * o.camera_rate_hz));
   const auto lateral_every = o.lateral_aug && o.lateral_aug_per_s > 0
                                  ? static_cast<std::uint64_t>(std::lround(o.camera_rate_hz / o.lateral_aug_per_s))
                                  : 0;
-
-  data::DatasetMeta meta;
-  meta.id = dataset_id(track.name(), o);
-  meta.source = "sim";
-  meta.track = track.name();
-  meta.seed = o.seed;
-  meta.camera.rate_hz = o.camera_rate_hz;
-  data::DatasetWriter writer(out_dir, meta);
   sim::CameraRenderer camera(track);
-
-  RecordSummary sum;
-  sum.id = meta.id;
-  std::deque<Pending> pending;
-  std::vector<std::pair<cv::Mat, data::FrameLabel>> lateral;
-  data::SequenceInfo lateral_info;
-
-  auto flush_lateral = [&] {
-    if (lateral.empty()) return;
-    writer.begin_sequence(lateral_info);
-    for (auto& [img, l] : lateral) writer.add_frame(img, l);
-    writer.end_sequence(false, "");
-    sum.lateral_frames += lateral.size();
-    lateral.clear();
-  };
-  auto write_front = [&](double label_speed) {
-    Pending& p = pending.front();
-    p.label.label_speed_mps = label_speed;
-    if (p.opens_sequence) {
-      if (writer.sequence_open()) {
-        writer.end_sequence(p.prev_ends_with_stop, p.prev_stop_cause);
-        if (p.prev_ends_with_stop) ++sum.stops_by_cause[p.prev_stop_cause.empty() ? "other" : p.prev_stop_cause];
-        flush_lateral();
-      }
-      writer.begin_sequence(p.info);
-    }
-    writer.add_frame(p.img, p.label);
-    pending.pop_front();
-  };
-
   int lap = 1;
-  std::size_t style_i = 0;
-  auto expert = std::make_unique<sim::ExpertDriver>(track, sim::driver_style(o.styles[0]));
-  auto lap_info = [&](bool restart) {
-    data::SequenceInfo info;
-    info.lap = lap;
-    info.seed = sim::mix_seed(o.seed, static_cast<std::uint64_t>(lap));
-    info.style = expert->style().name;
-    info.appearance_json = camera.appearance().to_json();
-    info.is_restart = restart;
-    return info;
-  };
-  auto set_lap_appearance = [&] {
+  auto expert = std::make_unique<sim::ExpertDriver>(track, sim::driver_style(style_of_lap(o, lap)));
+  auto begin_lap = [&](bool restart) {
     const std::uint64_t s = sim::mix_seed(o.seed, static_cast<std::uint64_t>(lap));
     camera.set_appearance(o.randomize_appearance ? sim::Appearance::draw(s) : sim::Appearance::neutral(s));
-    lateral_info = lap_info(false);
+    data::SequenceInfo info;
+    info.lap = lap;
+    info.seed = s;
+    info.style = expert->style().name;
+    info.appearance_json = camera.appearance().to_json();
+    data::SequenceInfo lateral_info = info;
     lateral_info.kind = "lateral_aug";
+    out.begin_lap(info, lateral_info, restart);
   };
-  set_lap_appearance();
-  data::StopSegmenter seg;
-  bool open_next = true, next_restart = false, prev_stop = false;
-  std::string rest_cause, prev_cause;
+  begin_lap(false);
   sim::Rng lat_rng(sim::mix_seed(o.seed, 0x1A7));
   std::uint64_t frame_no = 0;
-
   while (lap <= o.laps) {
     if (o.should_stop && o.should_stop()) {
       sum.interrupted = true;
@@ -216,52 +305,17 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
       if (r.lap_finished->valid()) ++sum.laps_valid;
       if (o.on_progress) o.on_progress({sum.laps, o.laps, writer.frames_written(), session.clock().now_s()});
       if (++lap > o.laps) break;
-      expert = std::make_unique<sim::ExpertDriver>(track, sim::driver_style(o.styles[++style_i % o.styles.size()]));
-      set_lap_appearance();
-      open_next = true;
-      next_restart = seg.at_rest();
-      prev_stop = false;
-      prev_cause.clear();
+      expert = std::make_unique<sim::ExpertDriver>(track, sim::driver_style(style_of_lap(o, lap)));
+      begin_lap(out.at_rest());
     }
     if (session.step_count() % every != 0) continue;
     const sim::GroundTruth now = session.ground_truth();
     const double v = now.ego.speed_mps;
-    switch (seg.update(v)) {
-      case data::StopSegmenter::Event::CameToRest: rest_cause = expert->stop_cause(); break;
-      case data::StopSegmenter::Event::Departed:
-        open_next = true;
-        next_restart = true;
-        prev_stop = true;
-        prev_cause = rest_cause;
-        break;
-      case data::StopSegmenter::Event::None: break;
-    }
-    // Frames 0.5 s old now know their label.
-    while (!pending.empty() && pending.size() >= horizon) write_front(v);
-    Pending p;
-    p.img = camera.render(session.world(), frame_no++);
-    data::FrameLabel& l = p.label;
-    l.t_s = now.t_s;
-    l.speed_mps = v;
-    l.accel_mps2 = now.ego.accel_mps2;
-    l.target_speed_mps = expert->target_speed_mps();
-    l.curvature_1pm = cmd.curvature_1pm;
-    l.steer_rad = now.ego.steer_angle_rad;
-    l.s_m = now.ego_s_m;
-    l.lateral_m = now.lateral_m;
-    l.heading_err_rad = now.heading_error_rad;
-    l.stop_cause = expert->stop_cause();
-    l.stop_dist_m = l.stop_cause.empty() ? std::numeric_limits<double>::infinity() : std::max(0.0, expert->stop_distance_m());
-    l.barrier_state = session.world().barrier_count() > 0 ? sim::to_string(session.scenario().barrier_state(0)) : "";
-    l.lap = lap;
-    l.scenario_id = scenario_id(session.scenario().plan());
-    if (open_next) {
-      p.opens_sequence = true;
-      p.info = lap_info(next_restart);
-      p.prev_ends_with_stop = prev_stop;
-      p.prev_stop_cause = prev_cause;
-      open_next = false;
-    }
+    data::FrameLabel l = state_label(now, session, *expert, cmd.curvature_1pm, lap);
+    if (o.on_frame) o.on_frame(now, l);
+    cv::Mat img = camera.render(session.world(), frame_no++);
+    cv::Mat lateral;
+    data::FrameLabel lateral_label;
     if (lateral_every > 0 && frame_no % lateral_every == 0 && v > 1.0) {
       const double shift = (lat_rng.bernoulli(0.5) ? 1 : -1) * lat_rng.uniform(0.5, 1.0);
       const double yaw = (lat_rng.bernoulli(0.5) ? 1 : -1) * lat_rng.uniform(deg_to_rad(3.0), deg_to_rad(6.0));
@@ -276,18 +330,92 @@ RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir
       ll.lateral_m = l.lateral_m + shift;
       ll.heading_err_rad = l.heading_err_rad + yaw;
       ll.curvature_1pm = lateral_correction_curvature(track, pose, now.ego_s_m, v);
-      lateral.emplace_back(camera.render(pose, sim::capture_scene(session.world(), track), frame_no + (1ull << 40)), ll);
+      lateral = camera.render(pose, sim::capture_scene(session.world(), track), frame_no + (1ull << 40));
+      lateral_label = ll;
     }
-    pending.push_back(std::move(p));
+    out.frame(std::move(img), l, expert->stop_cause(), /*labelled=*/false);
+    if (!lateral.empty()) out.lateral(std::move(lateral), lateral_label);
   }
-  const double last_v = session.ground_truth().ego.speed_mps;
-  while (!pending.empty()) write_front(last_v);
-  if (writer.sequence_open()) writer.end_sequence(seg.at_rest(), seg.at_rest() ? expert->stop_cause() : "");
-  if (seg.at_rest() && !expert->stop_cause().empty()) ++sum.stops_by_cause[expert->stop_cause()];
-  flush_lateral();
+  out.finish(session.ground_truth().ego.speed_mps, expert->stop_cause());
+  sum.sim_time_s = session.clock().now_s();
+}
+
+/// The networks drive (rt::SimRun under the supervisor and the safety driver), each lap its own
+/// episode; the expert shadows the run (fed every step, its commands not executed) and labels
+/// each camera frame the networks saw with what it would command there.
+void drive_on_policy(const sim::Track& track, const RecordOptions& o, data::DatasetWriter& writer, SequenceStream& out,
+                     RecordSummary& sum) {
+  for (int lap = 1; lap <= o.laps && !sum.interrupted; ++lap) {
+    rt::SimRunOptions ro;
+    ro.policy = "net";
+    ro.models_dir = o.models_dir;
+    ro.speed_model = o.speed_model;
+    ro.lateral_model = o.lateral_model;
+    ro.seed = o.seed;
+    ro.style = style_of_lap(o, lap);
+    ro.car.op = rt::safety_driver_operator();
+    ro.car.sim.first_lap = lap;
+    rt::SimRun run(track, ro);
+    const sim::SimConfig& cfg = run.session().config();
+    sim::ExpertDriver expert(track, sim::driver_style(ro.style), cfg.vehicle);
+    bool lap_open = false;
+    for (;;) {
+      if (o.should_stop && o.should_stop()) {
+        sum.interrupted = true;
+        break;
+      }
+      const sim::GroundTruth gt = run.session().ground_truth();
+      const double achieved = run.session().world().ego_achieved_accel_mps2();
+      const sim::ExpertDriver before = expert;  // the rollout starts from the expert as it is now
+      const ActuatorCommand cmd = expert.drive(gt, cfg.physics_dt_s);
+      const rt::TickRecord& tick = run.tick();
+      if (tick.new_frame && !run.loop().frame().image.empty()) {
+        if (!lap_open) {
+          data::SequenceInfo info;
+          info.lap = lap;
+          info.seed = ro.seed;
+          info.style = ro.style;
+          info.appearance_json = run.car().camera().appearance_json();
+          out.begin_lap(info, info, false);
+          lap_open = true;
+        }
+        data::FrameLabel l = state_label(gt, run.session(), expert, cmd.curvature_1pm, lap);
+        l.label_speed_mps = sim::expert_speed_after(before, gt, achieved, o.label_horizon_s, cfg.physics_dt_s, cfg.vehicle);
+        if (tick.outputs->decision.active) ++sum.engaged_frames;
+        if (o.on_frame) o.on_frame(gt, l);
+        out.frame(run.loop().frame().image.clone(), l, expert.stop_cause(), /*labelled=*/true);
+      }
+      if (const auto& done = run.car().last_step().lap_finished) {
+        ++sum.laps;
+        if (done->valid()) ++sum.laps_valid;
+        if (o.on_progress) o.on_progress({sum.laps, o.laps, writer.frames_written(), sum.sim_time_s + run.session().clock().now_s()});
+        break;
+      }
+    }
+    out.end_episode(run.session().ground_truth().ego.speed_mps, expert.stop_cause());
+    sum.sim_time_s += run.session().clock().now_s();
+  }
+}
+
+}  // namespace
+
+RecordSummary record_dataset(const sim::Track& track, const std::string& out_dir, const RecordOptions& o) {
+  if (const std::string e = o.validate(); !e.empty()) throw std::invalid_argument(e);
+  data::DatasetMeta meta;
+  meta.id = dataset_id(track.name(), o);
+  meta.source = "sim";  // on-policy sets say so by their id (sim-dagger-...)
+  meta.track = track.name();
+  meta.seed = o.seed;
+  meta.camera.rate_hz = o.camera_rate_hz;
+  data::DatasetWriter writer(out_dir, meta);
+  RecordSummary sum;
+  sum.id = meta.id;
+  const std::size_t horizon = static_cast<std::size_t>(std::lround(o.label_horizon_s * o.camera_rate_hz));
+  SequenceStream out(writer, horizon, sum);
+  if (o.policy == "net") drive_on_policy(track, o, writer, out, sum);
+  else drive_expert(track, o, writer, out, sum);
   sum.sequences = writer.sequences().size();
   sum.frames = writer.frames_written();
-  sum.sim_time_s = session.clock().now_s();
   return sum;
 }
 

@@ -14,6 +14,16 @@
 // into the ordered list of track files; record over N > 1 tracks writes one dataset per track
 // into OUT/<index>_<track name>/ with seed + index (track_dataset_dir(), track_seed()).
 // Styles: one per dataset by default (`styles` holds one name); several only when asked for.
+//
+// On-policy relabelling (DAgger), policy "net": the networks drive instead of the expert
+// (rt::SimRun with the net policy under the supervisor and the safety driver, each lap its own
+// episode from lap k's standing start, like endurance) while the expert shadows the run — fed
+// the ground truth every physics step, its commands never executed — and labels every frame the
+// networks saw with what it would command in that state: curvature_1pm its pure-pursuit
+// curvature, target_speed_mps its wanted speed, label_speed_mps the speed its rollout from the
+// state reaches label_horizon_s later (sim::expert_speed_after; on the expert's own states that
+// is the measured future speed of the off-policy label, within 0.03 kph). No lateral_aug frames:
+// the visited states are the off-lane ones.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +33,8 @@
 #include <vector>
 
 #include "common/vehicle_state.h"
+#include "nets/dataset/types.h"
+#include "track_sim/sim_session.h"
 #include "track_sim/track.h"
 
 namespace sp::rec {
@@ -44,6 +56,13 @@ struct RecordOptions {
   double camera_rate_hz = 20.0;
   double label_horizon_s = 0.5;
   std::string track_file;   ///< for the dataset id and metadata
+  std::string policy = "expert";  ///< who drives: "expert" or "net" (on-policy, above)
+  std::string models_dir = "assets/models";  ///< policy net: the networks (rt::SimRunOptions)
+  std::string speed_model = "speednet";
+  std::string lateral_model = "lateralnet";
+  /// Called for every drive frame with the state it was taken in and its label
+  /// (label_speed_mps is final for policy net only; the expert's is known horizon frames later).
+  std::function<void(const sim::GroundTruth&, const data::FrameLabel&)> on_frame;
   std::function<void(const RecordProgress&)> on_progress;
   /// Polled every physics step: true ends the recording there, as if the last lap had ended
   /// (pending frames labelled and written, the open sequence closed; the dataset stays valid).
@@ -60,6 +79,7 @@ struct RecordSummary {
   std::size_t lateral_frames = 0;
   std::map<std::string, int> stops_by_cause;
   double sim_time_s = 0.0;
+  std::size_t engaged_frames = 0;  ///< policy net: drive frames in which the system drove
   std::string id;
   bool interrupted = false;  ///< should_stop ended it before the last lap
 };

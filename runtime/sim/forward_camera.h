@@ -16,6 +16,7 @@ class ForwardCamera final : public SimCamera {
   ForwardCamera(const sim::Track& track, std::uint64_t seed, bool randomize_appearance = true);
   cv::Mat capture(const sim::SimSession& session, std::uint64_t sequence) override;
   [[nodiscard]] const sim::Appearance& appearance() const { return renderer_.appearance(); }
+  [[nodiscard]] std::string appearance_json() const override { return renderer_.appearance().to_json(); }
 
  private:
   sim::CameraRenderer renderer_;

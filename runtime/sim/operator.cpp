@@ -97,4 +97,13 @@ OperatorAction Operator::act(const sim::GroundTruth& truth, const CarDisplay& ca
   return a;
 }
 
+OperatorConfig safety_driver_operator() {
+  OperatorConfig op;
+  op.expert_longitudinal = true;  // the safety driver drives when the system does not
+  op.engage_at_s = 1.0;
+  op.auto_engage_after_s = 3.0;
+  op.takeover_after_s = 1.0;
+  return op;
+}
+
 }  // namespace sp::rt

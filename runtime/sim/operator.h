@@ -63,6 +63,11 @@ struct OperatorConfig {
   double button_press_s = 0.1;        ///< how long a tapped button stays pressed
 };
 
+/// The safety driver of unattended simulated runs (endurance, record --policy net): engages at
+/// 1 s, answers a takeover request after 1 s (cancel, then drives like the expert), drives like
+/// the expert whenever the system does not, and re-engages after 3 s disengaged.
+OperatorConfig safety_driver_operator();
+
 /// What the car shows the driver, one tick late (a human reacts to what they saw).
 struct CarDisplay {
   sup::State state = sup::State::kDisengaged;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "track_sim/map_renderer.h"
@@ -25,6 +26,8 @@ class SimCamera {
  public:
   virtual ~SimCamera() = default;
   virtual cv::Mat capture(const sim::SimSession& session, std::uint64_t sequence) = 0;
+  /// The look of the last capture as JSON (sim::Appearance::to_json()); "{}" when it has none.
+  [[nodiscard]] virtual std::string appearance_json() const { return "{}"; }
 };
 
 struct ChaseMapCameraConfig {

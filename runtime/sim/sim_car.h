@@ -61,6 +61,7 @@ class SimCar {
   [[nodiscard]] sim::SimSession& session() { return session_; }
   [[nodiscard]] const sim::SimSession& session() const { return session_; }
   [[nodiscard]] Operator& operator_model() { return operator_; }
+  [[nodiscard]] const SimCamera& camera() const { return *camera_; }
   [[nodiscard]] const SimCarConfig& config() const { return config_; }
   [[nodiscard]] const ActuatorCommand& executed() const { return executed_; }
   [[nodiscard]] bool system_drives() const { return display_.system_drives; }

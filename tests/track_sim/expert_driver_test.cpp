@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
+#include <limits>
 
 #include "support/test_tracks.h"
 #include "track_sim/expert_run.h"
@@ -48,6 +50,49 @@ TEST(ExpertDriver, StopsBeforeAClosedBarrierWithAMarginAndRestartsWhenItOpens) {
   ASSERT_TRUE(lap.has_value());
   EXPECT_TRUE(lap->valid());
   EXPECT_EQ(lap->stops, 1);
+}
+
+// The on-policy (DAgger) speed label against the off-policy one: on the expert's own drive (a lap
+// of the replica with its barrier stop and standing start), the speed its rollout predicts for
+// 0.5 s later is the speed the car has 0.5 s later, up to what the point-mass model leaves out
+// (Box2D's tyres, the lap's barrier moving in the meantime).
+TEST(ExpertDriver, ItsRolloutPredictsTheSpeedItsOwnDriveReachesHalfASecondLater) {
+  const Track track = Track::load(test::kDefaultTrack);
+  SimConfig cfg;
+  cfg.seed = 3;
+  SimSession s(track, cfg);
+  ExpertDriver expert(track, driver_style("normal"));
+  const int horizon = 50;  // steps of 10 ms
+  std::deque<double> predicted;
+  double err_sum = 0.0, err_max = 0.0, moving_err_sum = 0.0;
+  int n = 0, moving = 0;
+  for (int step = 0; step < 6000; ++step) {
+    const GroundTruth g = s.ground_truth();
+    if (step % 5 == 0) {  // the camera rate
+      predicted.push_back(
+          expert_speed_after(expert, g, s.world().ego_achieved_accel_mps2(), 0.5, cfg.physics_dt_s, cfg.vehicle));
+    } else {
+      predicted.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    s.step(expert.drive(g, cfg.physics_dt_s));
+    if (predicted.size() > static_cast<std::size_t>(horizon)) {
+      const double p = predicted.front();
+      predicted.pop_front();
+      if (std::isnan(p)) continue;
+      // After `horizon` steps the state the prediction was made from is 0.5 s old.
+      const double v = s.ground_truth().ego.speed_mps;
+      const double e = std::abs(p - v) * 3.6;
+      err_sum += e, err_max = std::max(err_max, e), ++n;
+      if (v > 1.0) moving_err_sum += e, ++moving;
+    }
+  }
+  ASSERT_GT(n, 1000);
+  ASSERT_GT(moving, 800);
+  const double mae = err_sum / n;
+  RecordProperty("mae_kph", std::to_string(mae));
+  RecordProperty("max_kph", std::to_string(err_max));
+  EXPECT_LT(mae, 0.1) << "max " << err_max << " kph, moving " << moving_err_sum / moving;
+  EXPECT_LT(err_max, 1.0);
 }
 
 TEST(ExpertDriver, SpeedProfileRespectsLateralAccelAndTheCap) {

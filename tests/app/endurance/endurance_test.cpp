@@ -29,7 +29,7 @@ EnduranceOptions oracle_run(int laps, std::uint64_t seed, EnduranceShard shard =
   opt.shard = shard;
   opt.run.seed = seed;
   opt.run.camera = "chase";  // the oracle needs no pixels
-  opt.run.car.op = endurance_operator();
+  opt.run.car.op = rt::safety_driver_operator();
   return opt;
 }
 
