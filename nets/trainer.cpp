@@ -72,7 +72,6 @@ void TrainConfig::validate() const {
   if (head_rounds < 1 || head_rounds > head_steps) fail("--head-rounds must be in [1, head-steps]");
   if (!(head_lr > 0.0)) fail("--head-lr must be > 0");
   if (crop_copies < 1) fail("--crop-copies must be >= 1");
-  if (!init_from.empty() && arch != "lstm" && arch != "lstm_lp") fail("--init-from is for lstm and lstm_lp");
   if (cache_mb < 0) fail("--cache-mb must be >= 0");
   if (batch < 1) fail("--batch must be >= 1");
   if (!(lr > 0.0)) fail("--lr must be > 0");
@@ -191,6 +190,18 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
            << net.parameter_count() << " parameters; label scale " << card.label_scale << "\n";
 
   if (!recurrent) {
+    if (!cfg.init_from.empty()) {
+      // Warm start (e.g. a DAgger round on the aggregated data): every parameter, the input
+      // normalization and the label scale from a trained model of the same arch.
+      LoadedModel init = load_model(cfg.init_from);
+      if (init.card.net.arch != arch)
+        throw std::invalid_argument("train --init-from: " + cfg.init_from + " is a " + to_string(init.card.net.arch) +
+                                    " model; " + cfg.arch + " starts from a " + cfg.arch + " model");
+      copy_parameters(init.net, net, {}, "train --init-from");
+      card.input = init.card.input;
+      card.label_scale = init.card.label_scale;
+      card.training["init_from_metrics"] = init.card.metrics;
+    }
     frame_phase(run, net, card, cfg.out, {0.0, weights.lambda_reg});
     return report;
   }

@@ -112,11 +112,32 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   EXPECT_EQ(compared, 2 * 7 + 2 * 2);  // 7 convs + fc1 + fc2, weight and bias each
 }
 
-TEST_F(TrainerTest, InitFromMustBeAVanillaModel) {
+// A DAgger round's warm start: vanilla from a trained vanilla model goes on from its weights.
+TEST_F(TrainerTest, AVanillaWarmStartTakesEveryWeightAndGoesOnFromThere) {
   std::ostringstream sink;
-  TrainConfig c = config("vanilla", "v");
-  c.init_from = (root_ / "missing").string();
-  EXPECT_THROW(train(c, sink), std::invalid_argument);  // only lstm / lstm_lp take --init-from
+  const TrainReport cold = train(config("vanilla", "v"), sink);
+  TrainConfig c = config("vanilla", "w");
+  c.init_from = (root_ / "v").string();
+  c.epochs = 1;
+  c.lr = 1e-9;  // a step that moves nothing: the first validation is the model's own
+  const TrainReport warm = train(c, sink);
+  ASSERT_EQ(warm.epochs.size(), 1u);
+  EXPECT_NEAR(warm.epochs.front().val_mae, cold.epochs.back().val_mae, 1e-3)
+      << "the warm start begins where the model it starts from ended";
+  const LoadedModel v = load_model((root_ / "v").string());
+  const LoadedModel w = load_model((root_ / "w").string());
+  EXPECT_EQ(w.card.label_scale, v.card.label_scale);
+  EXPECT_EQ(w.card.input.mean, v.card.input.mean);
+  EXPECT_TRUE(w.card.training.contains("init_from_metrics"));
+
+  TrainConfig lateral = config("lateral", "l");
+  lateral.init_from = (root_ / "v").string();
+  try {
+    train(lateral, sink);
+    FAIL() << "a lateral warm start from a vanilla model must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lateral starts from a lateral model"), std::string::npos) << e.what();
+  }
 }
 
 // A run killed right after any checkpoint (a phase's first epoch or round committed) and then
