@@ -19,6 +19,10 @@ std::string LoopConfig::validate() const {
       supervisor.path.recovery_min_speed_mps != curvature.min_speed_mps)
     return "supervisor.path.recovery_max_* / recovery_min_speed_mps must equal the curvature limiter's bounds "
            "(the guard models the wheel the limiter lets through)";
+  if (curvature.max_lateral_accel_mps2 < kCurveCapHeadroom * supervisor.speed.a_lat_max_mps2)
+    return "curvature.max_lateral_accel_mps2 must be at least " + std::to_string(kCurveCapHeadroom).substr(0, 4) +
+           " x supervisor.speed.a_lat_max_mps2 (at the curve cap's speed the limiter must pass more than the "
+           "curve's own curvature, or a car drifting out in the curve cannot be pulled back)";
   if (supervisor.path.recovery_lookahead_min_m != map.follow_lookahead_min_m ||
       supervisor.path.recovery_lookahead_s != map.follow_lookahead_s)
     return "supervisor.path.recovery_lookahead_* must equal map.follow_lookahead_* (the guard models the "

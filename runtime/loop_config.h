@@ -13,6 +13,11 @@
 
 namespace sp::rt {
 
+/// The curvature limiter's lateral-acceleration bound over the curve cap's: at the cap speed
+/// the limiter passes this many times the curve's own curvature (gen_9010 of the held-out suite
+/// went off the road with the two bounds equal: docs/results.md, "Held-out suite").
+inline constexpr double kCurveCapHeadroom = 1.15;
+
 struct LoopConfig {
   std::string tree_file = "assets/trees/demo.xml";
   std::string speed_controller_file = "assets/controllers/speed_controller.yaml";

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The shipped networks, from nothing: records the training and held-out data, trains SpeedNet
 # (vanilla, LSTM, LSTM + Lp with the end-to-end phase) and LateralNet, and scores them offline.
-# This is the exact pipeline docs/results.md reports ("How the models were made").
+# Then one on-policy round (DAgger): the round-0 networks drive the training tracks while the
+# expert labels what they see (record --policy net), and round 1 goes on from round 0 on the
+# expert and on-policy data together. This is the exact pipeline docs/results.md reports ("How
+# the models were made"); the shipped models are MODELS/round1/{speednet,lateralnet}.
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
 #
@@ -10,7 +13,7 @@
 # replica; one expert style (normal). Held-out data: other seeds, the replica (6 laps) and three
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
-# files to train it again). BUILD_DIR (build) and THREADS (2) can be set; ~1.5 h on 2 cores.
+# files to train it again). BUILD_DIR (build) and THREADS (2) can be set; ~2.5 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
@@ -63,10 +66,33 @@ train "$MODELS/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet_head" --e2e
 train "$MODELS/lateralnet" --arch lateral --epochs 6 --patience 3
 
 # --- offline scores (Table 1) ----------------------------------------------------------------
-log "eval"
 TRACKS=(assets/tracks/test_track.yaml assets/tracks/heldout/gen_9001.yaml assets/tracks/heldout/gen_9005.yaml
   assets/tracks/heldout/gen_9009.yaml)
+[[ -f $MODELS/eval_lateral.json ]] || {
+log "eval"
 "$SP" eval --model "$MODELS/speednet_vanilla" "$MODELS/speednet_lstm" "$MODELS/speednet_head" "$MODELS/speednet" \
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$MODELS/eval.json" --out "$MODELS/eval"
 "$SP" eval --model "$MODELS/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
   --json "$MODELS/eval_lateral.json"
+}
+
+# --- DAgger round 1 ----------------------------------------------------------------------------
+R1=$MODELS/round1
+mkdir -p "$R1"
+ls "$DATA"/tracks/gen-???.yaml > "$DATA/tracks_forward.txt.tmp" && mv "$DATA/tracks_forward.txt.tmp" "$DATA/tracks_forward.txt"
+record "$DATA/dagger1/generated" --policy net --speed-model "$MODELS/speednet" --lateral-model "$MODELS/lateralnet" \
+  --track "$DATA/tracks_forward.txt" --laps 1 --seed 2000 --no-lateral-aug
+record "$DATA/dagger1/replica" --policy net --speed-model "$MODELS/speednet" --lateral-model "$MODELS/lateralnet" \
+  --track assets/tracks/test_track.yaml --laps 4 --seed 2100 --no-lateral-aug
+TRAIN+=("$DATA"/dagger1/generated/*/ "$DATA/dagger1/replica")
+train "$R1/speednet_vanilla" --arch vanilla --init-from "$MODELS/speednet_vanilla" --epochs 2 --lr 3e-4
+train "$R1/speednet_head" --arch lstm_lp --init-from "$R1/speednet_vanilla"
+train "$R1/speednet" --arch lstm_lp --e2e-from "$R1/speednet_head" --e2e-steps 600
+train "$R1/lateralnet" --arch lateral --init-from "$MODELS/lateralnet" --epochs 2 --lr 3e-4
+[[ -f $R1/eval_lateral.json ]] || {
+log "eval round 1"
+"$SP" eval --model "$R1/speednet_vanilla" "$R1/speednet_head" "$R1/speednet" \
+  --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R1/eval.json" --out "$R1/eval"
+"$SP" eval --model "$R1/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
+  --json "$R1/eval_lateral.json"
+}

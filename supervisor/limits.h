@@ -19,7 +19,10 @@ inline constexpr double kAbsoluteSpeedCeiling_mps = kph_to_mps(60.0);
 
 struct SpeedLimits {
   double global_cap_mps = kph_to_mps(40.0);  ///< track cap (<= 40 kph on the track, < 60 anywhere)
-  double a_lat_max_mps2 = 3.0;          ///< lateral accel bound for the curvature cap (comfort)
+  /// Lateral accel bound for the curvature cap (comfort). Below the curvature limiter's bound
+  /// (3.0, LoopConfig checks the margin): at the cap speed the limiter still passes 20 % more
+  /// than the curve's own curvature, so a car drifting out in a curve can be pulled back in.
+  double a_lat_max_mps2 = 2.5;
   double min_curvature_1pm = 1e-4;      ///< |kappa| below this is a straight (no curvature cap)
   double max_curvature_1pm = 0.3;       ///< largest curvature command (steer limit, ~3.3 m radius)
   double a_lat_command_mps2 = 5.0;      ///< curvature command clamp |k| <= this / v^2 (> a_lat_max)

@@ -78,5 +78,17 @@ TEST(LoopConfigRecoveryModel, MustMatchTheFollowerAndTheLimiter) {
   refused([](LoopConfig& c) { c.map.corridor_margin_m = 0.8; }, "map.corridor_margin_m");
 }
 
+// The curve cap leaves the curvature limiter room to correct: equal bounds are refused.
+TEST(LoopConfigCurveCap, MustStayBelowTheCurvatureLimitersBound) {
+  LoopConfig c;
+  c.tree_file = "t.xml";
+  c.speed_controller_file = "s.yaml";
+  EXPECT_LE(kCurveCapHeadroom * c.supervisor.speed.a_lat_max_mps2, c.curvature.max_lateral_accel_mps2);
+  c.supervisor.speed.a_lat_max_mps2 = c.curvature.max_lateral_accel_mps2;
+  const std::string e = c.validate();
+  EXPECT_NE(e.find("supervisor.speed.a_lat_max_mps2"), std::string::npos) << e;
+  EXPECT_NE(e.find("pulled back"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace sp::rt

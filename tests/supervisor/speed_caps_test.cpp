@@ -10,8 +10,16 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The limits with a round lateral-acceleration bound (3 m/s^2, not the default), so the
+/// expected caps below read as numbers: 3 / 0.125 = 24.
+SpeedLimits limits_3g() {
+  SpeedLimits l;
+  l.a_lat_max_mps2 = 3.0;
+  return l;
+}
+
 TEST(SupSpeedCaps, CurvatureCapIsSqrtOfLateralAccelOverCurvature) {
-  const SpeedLimits l;
+  const SpeedLimits l = limits_3g();
   // Hairpin of the default track: 16 m diameter -> kappa = 1/8.
   EXPECT_NEAR(curvature_speed_cap_mps(0.125, l), std::sqrt(3.0 / 0.125), 1e-12);
   EXPECT_NEAR(curvature_speed_cap_mps(-0.125, l), std::sqrt(3.0 / 0.125), 1e-12) << "sign-free";
@@ -21,7 +29,7 @@ TEST(SupSpeedCaps, CurvatureCapIsSqrtOfLateralAccelOverCurvature) {
 }
 
 TEST(SupSpeedCaps, CurvatureAheadCapsBySpeedThatStillBrakesToTheCurveSpeed) {
-  const SpeedLimits l;  // a = 2.0 m/s^2, response 1 s, margin 2 m
+  const SpeedLimits l = limits_3g();  // a = 2.0 m/s^2, response 1 s, margin 2 m
   // Hairpin 23 m ahead: v + (v^2 - 24) / 4 = 21  ->  v = -2 + sqrt(4 + 24 + 84) = -2 + sqrt(112).
   const double v23 = -2.0 + std::sqrt(112.0);
   EXPECT_NEAR(curvature_preview_cap_mps(0.125, 23.0, l), v23, 1e-12);
@@ -57,7 +65,7 @@ TEST(SupSpeedCaps, ZoneCapResolvesBadValuesToZero) {
 }
 
 TEST(SupSpeedCaps, EffectiveCapIsTheMinimumAndNamesItsSource) {
-  const SpeedLimits l;
+  const SpeedLimits l = limits_3g();
   struct Case {
     double zone, curvature, stop, expected;
     CapSource source;

@@ -208,7 +208,7 @@ void check_sequences(int full_cases, Prop prop) {
 // clang-format off
 enum Prop { kInsideLimits, kNotEngagedInactive, kBrakeWins, kCapNoAccel, kStopBrakes,
             kFiniteActuation, kNoAutoReengage, kMrmJerk, kGuardTakeover, kLiveness, kPropCount };
-constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 1000, 500, 500};
+constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 1000, 500, 1000};
 // clang-format on
 static_assert(std::accumulate(std::begin(kCases), std::end(kCases), 0) >= 10000);
 

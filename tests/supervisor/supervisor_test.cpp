@@ -118,17 +118,17 @@ TEST(SupSupervisor, CapsLimitTheTargetAndForbidPositiveAccelAboveThem) {
   EXPECT_EQ(sup.counters().speed_cap_applied, 1u);
 
   in = healthy_input(k++, 5.0);
-  in.path_curvature_1pm = 0.125;  // hairpin: cap sqrt(24) ~ 4.9 m/s
+  in.path_curvature_1pm = 0.125;  // hairpin: cap sqrt(2.5 * 8) ~ 4.5 m/s
   d = sup.step(in);
-  EXPECT_NEAR(d.target_speed_mps, std::sqrt(24.0), 1e-9);
+  EXPECT_NEAR(d.target_speed_mps, std::sqrt(20.0), 1e-9);
   EXPECT_EQ(d.caps.binding, CapSource::kCurvature);
   EXPECT_EQ(d.accel.max_mps2, 0.0);
 
   in = healthy_input(k++, 5.0);
   in.path_curvature_1pm = 0.125;
-  in.path_curvature_distance_m = 9.0;  // the hairpin 9 m ahead: -2 + sqrt(4 + 24 + 4 * 7) ~ 5.5 m/s
+  in.path_curvature_distance_m = 9.0;  // the hairpin 9 m ahead: -2 + sqrt(4 + 20 + 4 * 7) ~ 5.2 m/s
   d = sup.step(in);
-  EXPECT_NEAR(d.caps.curvature_mps, -2.0 + std::sqrt(56.0), 1e-9);
+  EXPECT_NEAR(d.caps.curvature_mps, -2.0 + std::sqrt(52.0), 1e-9);
   EXPECT_EQ(d.accel.max_mps2, 2.0) << "5 m/s is under the preview cap";
 
 
@@ -310,7 +310,7 @@ TEST(SupSupervisor, BadTimeAndBadStateAreCriticalFaults) {
   in.path_curvature_distance_m = -1.0;  // a curve behind the car: a bad scenario input
   d = sup4.step(in);
   EXPECT_TRUE(d.faults.test(Fault::kScenarioInputInvalid));
-  EXPECT_NEAR(d.caps.curvature_mps, std::sqrt(24.0), 1e-9) << "treated as under the car";
+  EXPECT_NEAR(d.caps.curvature_mps, std::sqrt(20.0), 1e-9) << "treated as under the car";
 }
 
 TEST(SupSupervisor, FaultRaisedAndClearedEvents) {
