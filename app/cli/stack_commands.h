@@ -24,7 +24,7 @@ inline constexpr std::array<StackCommand, 12> kStackCommands{{
     {"replay", "Re-run supervisor and controllers on a run log; report differences"},
     {"drive", "Drive a car over CAN: camera + networks + supervisor + tree"},
     {"car-sim", "Run the simulated car as the other end of a CAN bus"},
-    {"record", "Record a dataset: the expert drives randomized laps under the camera"},
+    {"record", "Record a dataset: the expert (or, with --policy net, the networks) drives randomized laps under the camera"},
     {"import", "Import a real recording (video + speed log CSV t_s,speed_mps) as a dataset"},
     {"dataset", "Dataset tools"},
     {"train", "Train SpeedNet or LateralNet on recorded datasets"},
