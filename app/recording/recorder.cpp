@@ -368,6 +368,8 @@ void drive_on_policy(const sim::Track& track, const RecordOptions& o, data::Data
       const double achieved = run.session().world().ego_achieved_accel_mps2();
       const sim::ExpertDriver before = expert;  // the rollout starts from the expert as it is now
       const ActuatorCommand cmd = expert.drive(gt, cfg.physics_dt_s);
+      // The label of the state the tick's frame (if one is due) shows: before the physics steps.
+      data::FrameLabel l = state_label(gt, run.session(), expert, cmd.curvature_1pm, lap);
       const rt::TickRecord& tick = run.tick();
       if (tick.new_frame && !run.loop().frame().image.empty()) {
         if (!lap_open) {
@@ -379,7 +381,6 @@ void drive_on_policy(const sim::Track& track, const RecordOptions& o, data::Data
           out.begin_lap(info, info, false);
           lap_open = true;
         }
-        data::FrameLabel l = state_label(gt, run.session(), expert, cmd.curvature_1pm, lap);
         l.label_speed_mps = sim::expert_speed_after(before, gt, achieved, o.label_horizon_s, cfg.physics_dt_s, cfg.vehicle);
         if (tick.outputs->decision.active) ++sum.engaged_frames;
         if (o.on_frame) o.on_frame(gt, l);
