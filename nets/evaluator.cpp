@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include "nets/dataset/dataset.h"
@@ -107,14 +109,21 @@ std::string write_table(const std::vector<ModelEval>& evals, const std::string& 
                    "|---|---|---:|---:|---:|---:|\n";
   std::string csv = "model,arch,situation,frames,speed_mae_kph,accel_mae_mps2,accel_f2f_mae_mps2\n";
   std::vector<std::vector<std::string>> rows;
-  char buf[256];
+  char buf[512];
+  // A model is named by its arch, and by arch and file when two models share an arch.
+  std::map<std::string, int> per_arch;
+  for (const auto& e : evals) ++per_arch[e.arch];
+  bool long_labels = false;
   for (const auto& e : evals) {
     if (!e.speed) continue;
+    const std::string label =
+        per_arch[e.arch] > 1 ? e.arch + " " + std::filesystem::path(e.model).filename().string() : e.arch;
+    long_labels = long_labels || label.size() > 10;
     for (const auto& sit : sits) {
       auto it = e.overall.find(sit);
       if (it == e.overall.end()) continue;
       const ErrorStats& s = it->second;
-      std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %.2f | %.3f | %.3f |\n", e.arch.c_str(), sit.c_str(), s.frames,
+      std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %.2f | %.3f | %.3f |\n", label.c_str(), sit.c_str(), s.frames,
                     s.mae, s.accel_mae_mps2, s.accel_f2f_mae_mps2);
       md += buf;
       std::snprintf(buf, sizeof buf, "%s,%s,%s,%zu,%.4f,%.5f,%.5f\n", e.model.c_str(), e.arch.c_str(), sit.c_str(),
@@ -124,7 +133,7 @@ std::string write_table(const std::vector<ModelEval>& evals, const std::string& 
       std::snprintf(a, sizeof a, "%.2f", s.mae);
       std::snprintf(b, sizeof b, "%.3f", s.accel_mae_mps2);
       std::snprintf(c, sizeof c, "%.3f", s.accel_f2f_mae_mps2);
-      rows.push_back({e.arch, sit, std::to_string(s.frames), a, b, c});
+      rows.push_back({label, sit, std::to_string(s.frames), a, b, c});
     }
   }
   auto write = [](const std::string& path, const std::string& text) {
@@ -135,8 +144,9 @@ std::string write_table(const std::vector<ModelEval>& evals, const std::string& 
   write(stem + ".csv", csv);
   // PNG: the table drawn as text (OpenCV Hershey, ASCII).
   const std::vector<std::string> head{"model", "situation", "frames", "speed MAE kph", "accel MAE 1s m/s^2", "accel f2f m/s^2"};
-  const std::vector<int> col_x{12, 110, 290, 380, 530, 720};
-  const int row_h = 26, w = 900, h = row_h * static_cast<int>(rows.size() + 2) + 10;
+  const int off = long_labels ? 200 : 0;  // room for "arch file" names
+  const std::vector<int> col_x{12, 110 + off, 290 + off, 380 + off, 530 + off, 720 + off};
+  const int row_h = 26, w = 900 + off, h = row_h * static_cast<int>(rows.size() + 2) + 10;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   auto put = [&](const std::string& t, int col, int row, bool bold) {
     cv::putText(img, t, {col_x[static_cast<std::size_t>(col)], row_h * (row + 1)}, cv::FONT_HERSHEY_SIMPLEX, 0.5,

@@ -13,7 +13,8 @@
 # replica; one expert style (normal). Held-out data: other seeds, the replica (6 laps) and three
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
-# files to train it again). BUILD_DIR (build) and THREADS (2) can be set; ~2.5 h on 2 cores.
+# files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (1; 0 stops after round
+# 0) can be set; ~1.7 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
@@ -63,7 +64,7 @@ train "$MODELS/speednet_vanilla" --arch vanilla --epochs 6 --patience 3
 train "$MODELS/speednet_lstm" --arch lstm --init-from "$MODELS/speednet_vanilla"
 train "$MODELS/speednet_head" --arch lstm_lp --init-from "$MODELS/speednet_vanilla"
 train "$MODELS/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet_head" --e2e-steps 600
-train "$MODELS/lateralnet" --arch lateral --epochs 6 --patience 3
+train "$MODELS/lateralnet" --arch lateral --epochs 4 --patience 2
 
 # --- offline scores (Table 1) ----------------------------------------------------------------
 TRACKS=(assets/tracks/test_track.yaml assets/tracks/heldout/gen_9001.yaml assets/tracks/heldout/gen_9005.yaml
@@ -77,6 +78,7 @@ log "eval"
 }
 
 # --- DAgger round 1 ----------------------------------------------------------------------------
+[[ ${ROUNDS:-1} -ge 1 ]] || exit 0  # ROUNDS=0: stop after round 0 (e.g. to drive it closed loop first)
 R1=$MODELS/round1
 mkdir -p "$R1"
 ls "$DATA"/tracks/gen-???.yaml > "$DATA/tracks_forward.txt.tmp" && mv "$DATA/tracks_forward.txt.tmp" "$DATA/tracks_forward.txt"
@@ -85,13 +87,13 @@ record "$DATA/dagger1/generated" --policy net --speed-model "$MODELS/speednet" -
 record "$DATA/dagger1/replica" --policy net --speed-model "$MODELS/speednet" --lateral-model "$MODELS/lateralnet" \
   --track assets/tracks/test_track.yaml --laps 4 --seed 2100 --no-lateral-aug
 TRAIN+=("$DATA"/dagger1/generated/*/ "$DATA/dagger1/replica")
-train "$R1/speednet_vanilla" --arch vanilla --init-from "$MODELS/speednet_vanilla" --epochs 2 --lr 3e-4
-train "$R1/speednet_head" --arch lstm_lp --init-from "$R1/speednet_vanilla"
-train "$R1/speednet" --arch lstm_lp --e2e-from "$R1/speednet_head" --e2e-steps 600
-train "$R1/lateralnet" --arch lateral --init-from "$MODELS/lateralnet" --epochs 2 --lr 3e-4
+# Round 1 goes on from round 0 on the aggregated data: SpeedNet end to end (trunk + LSTM),
+# LateralNet one epoch at a lower learning rate.
+train "$R1/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet" --e2e-steps 600
+train "$R1/lateralnet" --arch lateral --init-from "$MODELS/lateralnet" --epochs 1 --lr 3e-4
 [[ -f $R1/eval_lateral.json ]] || {
 log "eval round 1"
-"$SP" eval --model "$R1/speednet_vanilla" "$R1/speednet_head" "$R1/speednet" \
+"$SP" eval --model "$MODELS/speednet" "$R1/speednet" \
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R1/eval.json" --out "$R1/eval"
 "$SP" eval --model "$R1/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
   --json "$R1/eval_lateral.json"

@@ -85,5 +85,16 @@ TEST_F(Evaluator, ATrackCountThatIsNeitherOneNorOnePerDatasetIsRefused) {
   }
 }
 
+TEST_F(Evaluator, TwoModelsOfOneArchAreToldApartInTable1) {
+  std::ostringstream progress;
+  fs::copy_file(model_ + ".pt", (dir_ / "m2.pt").string());
+  fs::copy_file(model_ + ".json", (dir_ / "m2.json").string());
+  const auto evals = evaluate({model_, (dir_ / "m2").string()}, {(dir_ / "a").string()}, EvalOptions{}, progress);
+  const std::string md = write_table(evals, (dir_ / "table1").string());
+  EXPECT_NE(md.find("| vanilla m | all | 40 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| vanilla m2 | all | 40 |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir_ / "table1.png"));
+}
+
 }  // namespace
 }  // namespace sp::nets
