@@ -3,11 +3,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <stdexcept>
 
 #include "nets/dataset/dataset.h"
@@ -103,6 +103,12 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
   return out;
 }
 
+std::string model_label(const std::vector<ModelEval>& evals, std::size_t i) {
+  const ModelEval& e = evals.at(i);
+  const auto same_arch = std::count_if(evals.begin(), evals.end(), [&](const ModelEval& o) { return o.arch == e.arch; });
+  return same_arch > 1 ? e.arch + " " + std::filesystem::path(e.model).filename().string() : e.arch;
+}
+
 std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem) {
   const std::vector<std::string> sits{"all", "approach_barrier", "stopped", "start", "turn", "chicane"};
   std::string md = "| model | situation | frames | speed MAE [kph] | accel MAE 1 s [m/s²] | accel MAE frame-to-frame [m/s²] |\n"
@@ -110,14 +116,11 @@ std::string write_table(const std::vector<ModelEval>& evals, const std::string& 
   std::string csv = "model,arch,situation,frames,speed_mae_kph,accel_mae_mps2,accel_f2f_mae_mps2\n";
   std::vector<std::vector<std::string>> rows;
   char buf[512];
-  // A model is named by its arch, and by arch and file when two models share an arch.
-  std::map<std::string, int> per_arch;
-  for (const auto& e : evals) ++per_arch[e.arch];
   bool long_labels = false;
-  for (const auto& e : evals) {
+  for (std::size_t i = 0; i < evals.size(); ++i) {
+    const ModelEval& e = evals[i];
     if (!e.speed) continue;
-    const std::string label =
-        per_arch[e.arch] > 1 ? e.arch + " " + std::filesystem::path(e.model).filename().string() : e.arch;
+    const std::string label = model_label(evals, i);
     long_labels = long_labels || label.size() > 10;
     for (const auto& sit : sits) {
       auto it = e.overall.find(sit);

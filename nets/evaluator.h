@@ -61,6 +61,9 @@ struct EvalOptions {
 std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,
                                 const EvalOptions& opt, std::ostream& progress);
 
+/// How tables and plots name evals[i]: its arch, or arch and model file when two evals share an arch.
+std::string model_label(const std::vector<ModelEval>& evals, std::size_t i);
+
 /// The paper's Table 1 over the speed models: markdown, CSV and PNG next to `stem`
 /// (stem.md, stem.csv, stem.png); returns the markdown.
 std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem);

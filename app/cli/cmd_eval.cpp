@@ -94,8 +94,8 @@ void run_eval(EvalCliOptions o) {
         if (!evals[mi].speed || trace_pred[mi].size() != trace_label.size()) continue;
         std::vector<double> v;
         for (double x : trace_pred[mi]) v.push_back(3.6 * x);
-        p0.line(t, v, evals[mi].arch);
-        p1.line(t, nets::central_accel(trace_pred[mi], 0.05), evals[mi].arch);
+        p0.line(t, v, nets::model_label(evals, mi));
+        p1.line(t, nets::central_accel(trace_pred[mi], 0.05), nets::model_label(evals, mi));
       }
       fig.save(o.out + "/speed_trace.png");
     }
