@@ -104,9 +104,18 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
 }
 
 std::string model_label(const std::vector<ModelEval>& evals, std::size_t i) {
+  namespace fs = std::filesystem;
   const ModelEval& e = evals.at(i);
-  const auto same_arch = std::count_if(evals.begin(), evals.end(), [&](const ModelEval& o) { return o.arch == e.arch; });
-  return same_arch > 1 ? e.arch + " " + std::filesystem::path(e.model).filename().string() : e.arch;
+  const fs::path p(e.model);
+  bool same_arch = false, same_file = false;
+  for (std::size_t k = 0; k < evals.size(); ++k) {
+    if (k == i || evals[k].arch != e.arch) continue;
+    same_arch = true;
+    same_file = same_file || fs::path(evals[k].model).filename() == p.filename();
+  }
+  if (!same_arch) return e.arch;
+  // round0/speednet and round1/speednet: the folder tells them apart.
+  return e.arch + " " + (same_file ? (p.parent_path().filename() / p.filename()).string() : p.filename().string());
 }
 
 std::string write_table(const std::vector<ModelEval>& evals, const std::string& stem) {

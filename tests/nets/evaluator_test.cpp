@@ -94,6 +94,13 @@ TEST_F(Evaluator, TwoModelsOfOneArchAreToldApartInTable1) {
   EXPECT_NE(md.find("| vanilla m | all | 40 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| vanilla m2 | all | 40 |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(dir_ / "table1.png"));
+  // Two files of one name in two folders: the folder tells them apart.
+  fs::create_directories(dir_ / "r1");
+  fs::copy_file(model_ + ".pt", (dir_ / "r1" / "m.pt").string());
+  fs::copy_file(model_ + ".json", (dir_ / "r1" / "m.json").string());
+  const auto rounds = evaluate({model_, (dir_ / "r1" / "m").string()}, {(dir_ / "a").string()}, EvalOptions{}, progress);
+  EXPECT_EQ(model_label(rounds, 1), "vanilla r1/m");
+  EXPECT_EQ(model_label(rounds, 0), "vanilla " + dir_.filename().string() + "/m");
 }
 
 }  // namespace
