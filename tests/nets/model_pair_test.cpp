@@ -83,8 +83,8 @@ TEST_F(ModelPair, WeightsReplacedWithoutTheirCardAreRefused) {
 }
 
 TEST_F(ModelPair, CardsWithoutADigestStillLoad) {
-  // The shipped models predate the digest.
-  LoadedModel l = load_model("assets/models/lateralnet");
+  // The shipped ablation model (trained before 21 Dec 2026) predates the digest.
+  LoadedModel l = load_model("assets/models/speednet_noaug");
   EXPECT_TRUE(l.card.weights_digest.empty());
   EXPECT_EQ(l.card.parameter_count, l.net.parameter_count());
 }
