@@ -4,7 +4,8 @@
 # Then one on-policy round (DAgger): the round-0 networks drive the training tracks while the
 # expert labels what they see (record --policy net), and round 1 goes on from round 0 on the
 # expert and on-policy data together. This is the exact pipeline docs/results.md reports ("How
-# the models were made"); the shipped models are MODELS/round1/{speednet,lateralnet}.
+# the models were made"); the shipped models are MODELS/round1/{speednet,lateralnet} and
+# round 0's speednet_vanilla and speednet_lstm (assets/models).
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
 #
@@ -93,7 +94,8 @@ train "$R1/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet" --e2e-steps 60
 train "$R1/lateralnet" --arch lateral --init-from "$MODELS/lateralnet" --epochs 1 --lr 3e-4
 [[ -f $R1/eval_lateral.json ]] || {
 log "eval round 1"
-"$SP" eval --model "$MODELS/speednet" "$R1/speednet" \
+"$SP" eval --model "$MODELS/speednet_vanilla" "$MODELS/speednet_lstm" "$MODELS/speednet_head" "$MODELS/speednet" \
+  "$R1/speednet" \
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R1/eval.json" --out "$R1/eval"
 "$SP" eval --model "$R1/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
   --json "$R1/eval_lateral.json"
