@@ -25,7 +25,7 @@ CARD_VERSION = 1
 
 
 def _fnv1a64(data: bytes) -> str:
-    h = 1469598103934665603
+    h = 14695981039346656037  # FNV-1a 64 offset basis (common/fnv1a.h)
     for b in data:
         h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
     return "fnv1a64:%016x" % h
