@@ -1,10 +1,11 @@
 #include "track_sim/expert_driver.h"
-#include "track_sim/powertrain.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "track_sim/powertrain.h"
 
 namespace sp::sim {
 namespace {

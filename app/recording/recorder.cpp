@@ -1,5 +1,4 @@
 #include "app/recording/recorder.h"
-#include "common/fnv1a.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,9 +10,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "nets/dataset/stop_segmenter.h"
+#include "common/fnv1a.h"
 #include "common/units.h"
 #include "nets/dataset/dataset_writer.h"
+#include "nets/dataset/stop_segmenter.h"
 #include "runtime/sim/operator.h"
 #include "runtime/sim/sim_run.h"
 #include "track_sim/camera_renderer.h"
