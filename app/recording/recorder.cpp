@@ -59,8 +59,9 @@ std::string RecordOptions::validate() const {
            "(add --no-lateral-aug)";
   if (policy == "net" && !randomize_appearance)
     return "--policy net: the run's camera draws its appearance per lap (--no-appearance-random is for the expert)";
-  if (policy == "net" && std::lround(1.0 / camera_rate_hz / 0.01) != 5)
-    return "--policy net records at the run's camera rate (20 Hz)";
+  const double run_rate_hz = 1.0 / (rt::SimCarConfig{}.camera_period_steps * sim::SimConfig{}.physics_dt_s);
+  if (policy == "net" && std::abs(camera_rate_hz - run_rate_hz) > 1e-9)
+    return "--policy net records at the run's camera rate (" + std::to_string(std::lround(run_rate_hz)) + " Hz)";
   return {};
 }
 
