@@ -62,6 +62,7 @@ std::string StopDistanceParams::validate() const {
       {positive(cap_decel_mps2) && cap_decel_mps2 <= a_brake_mps2, "cap_decel_mps2: must be in (0, a_brake_mps2]"},
       {std::isfinite(cap_react_s) && cap_react_s >= t_react_s, "cap_react_s: must be >= t_react_s"},
       {std::isfinite(approach_band_mps) && approach_band_mps >= 0.0, "approach_band_mps: must be >= 0"},
+      {positive(cap_recovery_rate_1ps), "cap_recovery_rate_1ps: must be > 0"},
   });
 }
 

@@ -35,6 +35,14 @@ double stop_cap_speed_mps(double distance_m, const StopDistanceParams& p) {
   return max_speed_within(distance_m, p.cap_decel_mps2, p.cap_react_s, p.margin_m);
 }
 
+double stop_cap_accel_bound_mps2(double speed_mps, double distance_m, const StopDistanceParams& p) {
+  if (std::isinf(distance_m) && distance_m > 0.0) return std::numeric_limits<double>::infinity();
+  const double d = std::isnan(distance_m) || distance_m < 0.0 ? 0.0 : distance_m;
+  const double v = std::isfinite(speed_mps) ? std::max(0.0, speed_mps) : 0.0;
+  const double h = d - cap_stop_distance_m(v, p);
+  return (-v + p.cap_recovery_rate_1ps * h) / (p.cap_react_s + v / p.cap_decel_mps2);
+}
+
 StopDistanceCheck check_stop_distance(double speed_mps, double obstacle_distance_m,
                                       const StopDistanceParams& p) {
   StopDistanceCheck c;

@@ -27,6 +27,20 @@ namespace sp::sup {
 /// distance the cap plans to stop from v (the swept-path guard's preview horizon).
 [[nodiscard]] double cap_stop_distance_m(double speed_mps, const StopDistanceParams& p);
 
+/// The stop cap as a control barrier function (Ames et al., "Control Barrier Function Based
+/// Quadratic Programs for Safety Critical Systems", IEEE TAC 2017, whose example is adaptive
+/// cruise): h(v, d) = d - cap_stop_distance_m(v) >= 0 is the set under the cap, and with
+/// d' = -v, v' = a its derivative is h' = -v - (cap_react + v / cap_decel) a. The largest a with
+/// h' >= -cap_recovery_rate * h:
+///
+///   a_max(v, d) = (-v + cap_recovery_rate * h) / (cap_react + v / cap_decel)
+///
+/// At h = 0 it is the deceleration the cap itself falls at under the car; above the cap (h < 0)
+/// it brakes harder so that h returns to 0 (at the rate); well under the cap it is a large
+/// positive number. Continuous in v and d. +inf distance: +inf; unknown (NaN, < 0): as 0 m.
+[[nodiscard]] double stop_cap_accel_bound_mps2(double speed_mps, double distance_m,
+                                               const StopDistanceParams& p);
+
 struct StopDistanceCheck {
   double distance_m = 0.0;          ///< obstacle distance as used (unknown -> 0)
   double required_m = 0.0;          ///< required(v) at the current speed

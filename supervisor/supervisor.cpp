@@ -26,6 +26,9 @@ struct Supervisor::Checks {
   double tracking_offset_m = 0.0;   ///< filtered offset from the lane centre (LaneTrackingLimits)
   bool over_cap = false;
   bool closing_in = false;  ///< the stop cap binds and the speed is within approach_band of it
+  /// The stop cap's barrier bound (stop_cap_accel_bound_mps2) for the nearest of the obstacle,
+  /// the guard's conflict and the corridor's end, >= accel_min: the decision never allows more.
+  double barrier_max_mps2 = std::numeric_limits<double>::infinity();
   bool no_entry = false;  ///< some no-entry condition holds (see no_entry_reasons)
 };
 
@@ -60,6 +63,13 @@ std::string no_entry_reasons(const ChecksT& c, const OperatorInput& op) {
   }
   if (c.faults.any()) out += " [" + c.faults.names() + "]";
   return out;
+}
+
+/// The largest acceleration allowed under the caps: `free` when under them all; 0 over a cap
+/// or closing in on a binding stop cap; never more than the stop cap's barrier bound.
+template <typename ChecksT>
+double capped_max(const ChecksT& c, double free) {
+  return std::min(c.over_cap || c.closing_in ? 0.0 : free, c.barrier_max_mps2);
 }
 
 }  // namespace
@@ -276,6 +286,14 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
   c.closing_in = (c.caps.binding == CapSource::kStopDistance ||
                   c.caps.binding == CapSource::kSweptPath) &&
                  v >= c.caps.effective_mps - limits_.stop.approach_band_mps;
+  // The barrier bound brakes along the stop cap: a car above the cap is brought back onto it
+  // whatever the controller proposes (only taking positive acceleration away left the car to
+  // rolling resistance, which falls behind the cap near the obstacle: the replica's lap-40
+  // emergency brake at 0.17 m/s). Applied at every distance, it falls continuously as the car
+  // nears the cap instead of stepping at the approach band's edge.
+  c.barrier_max_mps2 = std::max(
+      limits_.accel.accel_min_mps2,
+      stop_cap_accel_bound_mps2(v, std::min({obstacle_m, conflict_m, c.path.corridor_end_m}), limits_.stop));
 
   // Liveness: standing engaged (longitudinal axis active) for longer than the bound.
   const bool standing = (state_ == State::kEngaged ||
@@ -374,14 +392,14 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
       break;
     case State::kEngaged:
     case State::kOverriding:
-      d.accel = {a.accel_min_mps2, c.over_cap || c.closing_in ? 0.0 : a.accel_max_mps2};
+      d.accel = {a.accel_min_mps2, capped_max(c, a.accel_max_mps2)};
       break;
     case State::kSoftDisabling: {
       // No positive accel while asking for a takeover: taken away at the soft-disable jerk
       // (a clamp straight to 0 stepped the command), at once when over / closing in on a cap.
       const double ramp = std::clamp(last_accel_mps2_ - limits_.takeover.soft_disable_jerk_mps3 * ramp_dt_s,
                                      0.0, a.accel_max_mps2);
-      d.accel = {a.accel_min_mps2, c.over_cap || c.closing_in ? 0.0 : ramp};
+      d.accel = {a.accel_min_mps2, capped_max(c, ramp)};
       break;
     }
     case State::kMinimalRiskStop:

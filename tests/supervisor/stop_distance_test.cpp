@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace sp::sup {
 namespace {
@@ -45,6 +46,35 @@ TEST(SupStopDistance, TheCapPlansAGentlerStopThatStaysOutsideTheEmergencyCurve) 
   bad = p;
   bad.cap_react_s = 0.1;  // quicker than the emergency assumption
   EXPECT_NE(bad.validate(), "");
+}
+
+// The barrier bound: at the cap it is the rate the cap falls at under the moving car, so a car
+// riding the cap and braking at the bound stays on it; above the cap it brakes harder, under it
+// less; a car at rest with room ahead may accelerate.
+TEST(SupStopDistance, TheCapsBarrierBoundIsTheRateTheCapFallsAtAndBrakesHarderAboveIt) {
+  const StopDistanceParams p;  // cap 1.5 s, 2.5 m/s^2, margin 1.5 m, recovery 1 1/s
+  for (double d : {1.8, 3.0, 10.0, 30.0}) {
+    const double v = stop_cap_speed_mps(d, p);
+    const double dt = 1e-6;
+    const double cap_rate = (stop_cap_speed_mps(d - v * dt, p) - v) / dt;  // d(cap)/dt at speed v
+    EXPECT_NEAR(stop_cap_accel_bound_mps2(v, d, p), cap_rate, 1e-4) << d;
+    EXPECT_LT(stop_cap_accel_bound_mps2(v + 0.2, d, p), stop_cap_accel_bound_mps2(v, d, p)) << d;
+    EXPECT_GT(stop_cap_accel_bound_mps2(0.5 * v, d, p), stop_cap_accel_bound_mps2(v, d, p)) << d;
+    // Above the cap, h = d - cap_stop_distance(v) < 0 returns at the recovery rate:
+    // h' = -v - (cap_react + v / cap_decel) a = -rate * h at a = the bound.
+    const double v_over = v + 0.3;
+    const double h = d - cap_stop_distance_m(v_over, p);
+    const double a = stop_cap_accel_bound_mps2(v_over, d, p);
+    EXPECT_NEAR(-v_over - (p.cap_react_s + v_over / p.cap_decel_mps2) * a, -p.cap_recovery_rate_1ps * h, 1e-9);
+  }
+  EXPECT_GT(stop_cap_accel_bound_mps2(0.0, 10.0, p), 0.0) << "at rest with room to move";
+  EXPECT_EQ(stop_cap_accel_bound_mps2(5.0, std::numeric_limits<double>::infinity(), p),
+            std::numeric_limits<double>::infinity());
+  EXPECT_EQ(stop_cap_accel_bound_mps2(5.0, std::nan(""), p), stop_cap_accel_bound_mps2(5.0, 0.0, p))
+      << "unknown distance is an obstacle at 0 m";
+  StopDistanceParams bad = p;
+  bad.cap_recovery_rate_1ps = 0.0;
+  EXPECT_NE(bad.validate().find("cap_recovery_rate_1ps"), std::string::npos);
 }
 
 TEST(SupStopDistance, InsideMeansTheCarCanNoLongerStopInTime) {

@@ -21,6 +21,8 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "support/harness.h"
 
@@ -182,8 +184,8 @@ double case_scale() {
 
 bool full_run() { return case_scale() == 1.0; }
 
-template <typename Prop>
-void check_sequences(int full_cases, Prop prop) {
+template <typename T, typename Prop>
+void check_cases(int full_cases, rc::Gen<T> gen, Prop prop) {
   const int cases = std::max(1, static_cast<int>(full_cases * case_scale()));
   const auto& config = rc::detail::configuration();
   rc::detail::TestParams params = config.testParams;
@@ -193,7 +195,7 @@ void check_sequences(int full_cases, Prop prop) {
   meta.id = std::string(info->test_suite_name()) + "/" + info->name();
   meta.description = info->name();
   const auto result = rc::detail::checkProperty(
-      rc::detail::toProperty([prop] { prop(*gen_sequence()); }), meta, params);
+      rc::detail::toProperty([prop, gen] { prop(*gen); }), meta, params);
   if (result.template is<rc::detail::SuccessResult>()) {
     EXPECT_EQ(result.template get<rc::detail::SuccessResult>().numSuccess, cases)
         << "every requested sequence must have run";
@@ -205,10 +207,16 @@ void check_sequences(int full_cases, Prop prop) {
   }
 }
 
+template <typename Prop>
+void check_sequences(int full_cases, Prop prop) {
+  check_cases(full_cases, gen_sequence(), prop);
+}
+
 // clang-format off
 enum Prop { kInsideLimits, kNotEngagedInactive, kBrakeWins, kCapNoAccel, kStopBrakes,
-            kFiniteActuation, kNoAutoReengage, kMrmJerk, kGuardTakeover, kLiveness, kPropCount };
-constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 1000, 500, 1000};
+            kFiniteActuation, kNoAutoReengage, kMrmJerk, kGuardTakeover, kLiveness, kApproach,
+            kPropCount };
+constexpr int kCases[kPropCount] = {2000, 1500, 1500, 1500, 1500, 1000, 1000, 1000, 500, 1000, 1000};
 // clang-format on
 static_assert(std::accumulate(std::begin(kCases), std::end(kCases), 0) >= 10000);
 
@@ -383,6 +391,83 @@ TEST(SupProperties, NeverStandsEngagedBeyondTheLivenessBound) {
   });
   if (full_run()) {
     EXPECT_GT(sequences_at_bound, 5) << "some sequences must reach the bound";
+  }
+}
+
+// An approach to a static obstacle in the lane (a closed barrier, a stopped car), from any
+// speed at or under its stop cap, with whatever the controller proposes: piecewise-constant
+// proposals in [-1, 3] m/s^2 (full throttle held, coasting, late and weak braking), the 0.3 s
+// actuator lag of the plant and rolling resistance 0..0.3 m/s^2. The supervisor alone keeps the
+// car out of the emergency distance and stops it before the obstacle's margin: no emergency
+// brake, ever. Taking positive acceleration away without braking along the cap (the rule before
+// the barrier bound) fails this: rolling resistance falls behind the cap as it closes.
+struct Approach {
+  int v0_dmps = 0;       // 0.1 m/s
+  int d0_dm = 0;         // 0.1 m
+  int target_dmps = 0;   // the network's wish, 0.1 m/s
+  int resist_cmps2 = 0;  // rolling resistance, 0.01 m/s^2
+  std::vector<std::pair<int, int>> proposals;  // {ticks, accel in 0.01 m/s^2}, cycled
+};
+
+void showValue(const Approach& a, std::ostream& os) {
+  os << "v0=" << a.v0_dmps * 0.1 << " d0=" << a.d0_dm * 0.1 << " target=" << a.target_dmps * 0.1
+     << " resist=" << a.resist_cmps2 * 0.01 << " proposals:";
+  for (const auto& [ticks, accel] : a.proposals) os << " " << accel * 0.01 << "x" << ticks;
+}
+
+rc::Gen<Approach> gen_approach() {
+  // Full-size ranges from the first case (inRange scales with rapidcheck's size otherwise).
+  const auto in = [](int lo, int hi) { return rc::gen::resize(100, rc::gen::inRange(lo, hi)); };
+  const auto piece = rc::gen::pair(in(1, 400), in(-100, 301));
+  return rc::gen::build<Approach>(
+      rc::gen::set(&Approach::v0_dmps, in(0, 141)),
+      rc::gen::set(&Approach::d0_dm, in(16, 801)),
+      rc::gen::set(&Approach::target_dmps, in(0, 141)),
+      rc::gen::set(&Approach::resist_cmps2, in(0, 31)),
+      rc::gen::set(&Approach::proposals, rc::gen::resize(100, rc::gen::nonEmpty(
+                                             rc::gen::container<std::vector<std::pair<int, int>>>(piece)))));
+}
+
+TEST(SupProperties, ApproachingAnObstacleNeverReachesTheEmergencyDistanceWhateverTheControllerProposes) {
+  int braked_by_the_bound = 0, ran = 0;
+  check_cases(kCases[kApproach], gen_approach(), [&](const Approach& a) {
+    const SupervisorLimits l;
+    const double d0 = a.d0_dm * 0.1;
+    const double v0 = std::min({a.v0_dmps * 0.1, stop_cap_speed_mps(d0, l.stop), l.speed.global_cap_mps});
+    Supervisor sup(l);
+    int k = test::engage(sup, v0);
+    RC_ASSERT(sup.state() == State::kEngaged);  // under the cap: nothing refuses the engage
+    ++ran;
+    test::Plant plant;
+    plant.speed_mps = v0;
+    plant.resist_mps2 = a.resist_cmps2 * 0.01;
+    std::size_t piece = 0;
+    int piece_ticks = 0, standing_ticks = 0;
+    bool bound_braked = false;
+    for (int i = 0; i < 12000 && standing_ticks < 100; ++i, ++k) {
+      SupervisorInput in = test::healthy_input(k, plant.speed_mps, a.target_dmps * 0.1);
+      in.obstacle_distance_m = d0 - plant.distance_m;
+      const SupervisorDecision d = sup.step(in);
+      RC_ASSERT(!d.stop.inside);
+      RC_ASSERT(d.state == State::kEngaged);
+      if (++piece_ticks > a.proposals[piece].first) {
+        piece = (piece + 1) % a.proposals.size();
+        piece_ticks = 1;
+      }
+      const double proposed = a.proposals[piece].second * 0.01;
+      const ActuatorCommand cmd = sup.gate(d, {proposed, 0.0});
+      bound_braked = bound_braked || (cmd.accel_mps2 < 0.0 && cmd.accel_mps2 < proposed);
+      plant.step(cmd.accel_mps2);
+      // Standing (the supervisor's standstill) for 1 s ends the approach: the barrier bound
+      // brings the car to the margin along the cap, exponentially at the end.
+      standing_ticks = plant.speed_mps <= l.mrm.standstill_speed_mps ? standing_ticks + 1 : 0;
+    }
+    RC_ASSERT(sup.counters().emergency_brakes == 0u);
+    RC_ASSERT(d0 - plant.distance_m >= l.stop.margin_m);
+    braked_by_the_bound += bound_braked;
+  });
+  if (full_run()) {
+    EXPECT_GT(braked_by_the_bound, ran / 4) << "the barrier bound must have braked in many approaches";
   }
 }
 

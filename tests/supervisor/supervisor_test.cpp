@@ -176,17 +176,31 @@ TEST(SupSupervisor, ObstacleInsideTheStopDistanceBrakesAtTheEmergencyLimit) {
   EXPECT_NEAR(d.caps.effective_mps, stop_cap_speed_mps(18.0, sup.limits().stop), 1e-9);
   EXPECT_EQ(d.accel.max_mps2, sup.limits().accel.accel_max_mps2) << "standing, far under the cap";
 
-  // Closing in: under the stop cap but within approach_band of it -> no positive acceleration.
+  // Closing in: under the stop cap but within approach_band of it -> no positive acceleration,
+  // and braking along the cap's barrier bound (here -1.0 m/s^2: the cap falls at 1.5 m/s^2
+  // under a car at 6 m/s).
   const double cap20 = stop_cap_speed_mps(20.0, sup.limits().stop);
-  in = healthy_input(k++, cap20 - 0.5 * sup.limits().stop.approach_band_mps);
+  const double v_close = cap20 - 0.5 * sup.limits().stop.approach_band_mps;
+  in = healthy_input(k++, v_close);
   in.obstacle_distance_m = 20.0;
   d = sup.step(in);
   EXPECT_EQ(d.caps.binding, CapSource::kStopDistance);
-  EXPECT_EQ(d.accel.max_mps2, 0.0) << "within the approach band of a binding stop cap";
+  EXPECT_LT(d.accel.max_mps2, 0.0) << "within the approach band of a binding stop cap";
+  EXPECT_DOUBLE_EQ(d.accel.max_mps2, stop_cap_accel_bound_mps2(v_close, 20.0, sup.limits().stop));
+  EXPECT_DOUBLE_EQ(sup.gate(d, {0.5, 0.0}).accel_mps2, d.accel.max_mps2) << "the gate brakes, not only stops accelerating";
+  EXPECT_DOUBLE_EQ(sup.gate(d, {-3.0, 0.0}).accel_mps2, -3.0) << "harder braking passes";
+  // At rest 0.2 m short of the margin's end the bound would allow accelerating: the band still says 0.
+  in = healthy_input(k++, 0.0);
+  in.obstacle_distance_m = sup.limits().stop.margin_m + 0.2;
+  d = sup.step(in);
+  EXPECT_EQ(d.accel.max_mps2, 0.0);
   in = healthy_input(k++, cap20 - 2.0 * sup.limits().stop.approach_band_mps);
   in.obstacle_distance_m = 20.0;
   d = sup.step(in);
-  EXPECT_EQ(d.accel.max_mps2, sup.limits().accel.accel_max_mps2) << "well under the cap";
+  EXPECT_GT(d.accel.max_mps2, 0.0) << "well under the cap";
+  EXPECT_DOUBLE_EQ(d.accel.max_mps2, std::min(sup.limits().accel.accel_max_mps2,
+                                              stop_cap_accel_bound_mps2(in.vehicle.speed_mps, 20.0, sup.limits().stop)))
+      << "the barrier bound is in force at every distance";
   EXPECT_LT(d.caps.effective_mps, max_speed_to_stop_within_mps(18.0, sup.limits().stop)) << "the cap plans gentler";
   EXPECT_EQ(sup.counters().emergency_brakes, 1u);
 }
@@ -393,7 +407,8 @@ TEST(SupSupervisor, ABarrierWaitShorterThanTheBoundStaysEngaged) {
     const bool open = standing_since >= 0 && k - standing_since > 1400;  // 14 s
     in.obstacle_distance_m = open ? kNoObstacle_m : 30.0 - plant.distance_m;
   };
-  const auto trace = test::run_loop(sup, plant, k0, 2500, barrier);
+  // 30 s: ~11 s braking along the stop cap to standstill, the 14 s wait, driving on.
+  const auto trace = test::run_loop(sup, plant, k0, 3000, barrier);
   ASSERT_GE(standing_since, 0);
   for (const auto& r : trace) EXPECT_FALSE(r.d.faults.test(Fault::kStandstillTimeout));
   EXPECT_EQ(trace.back().d.state, State::kEngaged);

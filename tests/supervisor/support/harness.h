@@ -35,15 +35,18 @@ inline SupervisorInput healthy_input(int tick, double speed_mps, double target_m
   return in;
 }
 
-/// Point-mass longitudinal plant with the sim's 0.3 s actuator lag; speed never negative.
+/// Point-mass longitudinal plant with the sim's 0.3 s actuator lag (and, optionally, rolling
+/// resistance while moving); speed never negative.
 struct Plant {
   double speed_mps = 0.0;
   double achieved_mps2 = 0.0;
   double distance_m = 0.0;
+  double resist_mps2 = 0.0;  ///< deceleration while moving, >= 0
   void step(double accel_cmd_mps2, double dt_s = kTick_s) {
     achieved_mps2 += (accel_cmd_mps2 - achieved_mps2) * (dt_s / 0.3);
     const double v0 = speed_mps;
-    speed_mps = std::max(0.0, speed_mps + achieved_mps2 * dt_s);
+    const double resist = v0 > 0.0 ? resist_mps2 : 0.0;
+    speed_mps = std::max(0.0, speed_mps + (achieved_mps2 - resist) * dt_s);
     distance_m += 0.5 * (v0 + speed_mps) * dt_s;
   }
 };
