@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The shipped networks, from nothing: records the training and held-out data, trains SpeedNet
 # (vanilla, LSTM, LSTM + Lp with the end-to-end phase) and LateralNet, and scores them offline.
-# Then one on-policy round (DAgger): the round-0 networks drive the training tracks while the
-# expert labels what they see (record --policy net), and round 1 goes on from round 0 on the
-# expert and on-policy data together. This is the exact pipeline docs/results.md reports ("How
-# the models were made"); the shipped models are MODELS/round1/{speednet,lateralnet} and
-# round 0's speednet_vanilla and speednet_lstm (assets/models).
+# Then two on-policy rounds (DAgger): the round-k networks drive the training tracks while the
+# expert labels what they see (record --policy net), and round k+1 goes on from round k on the
+# expert and all on-policy data together (round 2 retrains SpeedNet only). This is the exact
+# pipeline docs/results.md reports ("How the models were made"); the shipped models are
+# MODELS/round2/speednet, MODELS/round1/lateralnet and round 0's speednet_vanilla and
+# speednet_lstm (assets/models).
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
 #
@@ -14,8 +15,8 @@
 # replica; one expert style (normal). Held-out data: other seeds, the replica (6 laps) and three
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
-# files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (1; 0 stops after round
-# 0) can be set; ~1.7 h on 2 cores.
+# files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (2; 0 or 1 stops after
+# that round) can be set; ~1.9 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
@@ -79,7 +80,7 @@ log "eval"
 }
 
 # --- DAgger round 1 ----------------------------------------------------------------------------
-[[ ${ROUNDS:-1} -ge 1 ]] || exit 0  # ROUNDS=0: stop after round 0 (e.g. to drive it closed loop first)
+[[ ${ROUNDS:-2} -ge 1 ]] || exit 0  # ROUNDS=0: stop after round 0 (e.g. to drive it closed loop first)
 R1=$MODELS/round1
 mkdir -p "$R1"
 ls "$DATA"/tracks/gen-???.yaml > "$DATA/tracks_forward.txt.tmp" && mv "$DATA/tracks_forward.txt.tmp" "$DATA/tracks_forward.txt"
@@ -99,4 +100,20 @@ log "eval round 1"
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R1/eval.json" --out "$R1/eval"
 "$SP" eval --model "$R1/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" \
   --json "$R1/eval_lateral.json"
+}
+
+# --- DAgger round 2 (SpeedNet) -------------------------------------------------------------------
+[[ ${ROUNDS:-2} -ge 2 ]] || exit 0
+R2=$MODELS/round2
+mkdir -p "$R2"
+record "$DATA/dagger2/generated" --policy net --speed-model "$R1/speednet" --lateral-model "$R1/lateralnet" \
+  --track "$DATA/tracks_forward.txt" --laps 1 --seed 3000 --no-lateral-aug
+record "$DATA/dagger2/replica" --policy net --speed-model "$R1/speednet" --lateral-model "$R1/lateralnet" \
+  --track assets/tracks/test_track.yaml --laps 4 --seed 3100 --no-lateral-aug
+TRAIN+=("$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica")
+train "$R2/speednet" --arch lstm_lp --e2e-from "$R1/speednet" --e2e-steps 600
+[[ -f $R2/eval.json ]] || {
+log "eval round 2"
+"$SP" eval --model "$R1/speednet" "$R2/speednet" \
+  --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R2/eval.json" --out "$R2/eval"
 }
