@@ -68,8 +68,8 @@ struct StopDistanceParams {
   /// acceleration. The cap falls as the car closes in; a car still accelerating when the cap
   /// crosses its speed needs ~1 s (lag, jerk limit) to brake and grazes required(v).
   double approach_band_mps = 1.0;
-  /// While closing in on (or over) a binding stop cap, the largest allowed acceleration is the
-  /// cap's control barrier bound (stop_cap_accel_bound_mps2): the slack
+  /// The largest allowed acceleration is never above the stop cap's control barrier bound
+  /// (stop_cap_accel_bound_mps2, for the nearest obstacle / conflict / corridor end): the slack
   /// h = d - cap_stop_distance(v) may shrink no faster than cap_recovery_rate * h, so a car
   /// above the cap is braked back onto it at this rate whatever the controller proposes.
   double cap_recovery_rate_1ps = 1.0;  ///< > 0
