@@ -84,11 +84,14 @@ log "eval"
 R1=$MODELS/round1
 mkdir -p "$R1"
 ls "$DATA"/tracks/gen-???.yaml > "$DATA/tracks_forward.txt.tmp" && mv "$DATA/tracks_forward.txt.tmp" "$DATA/tracks_forward.txt"
-record "$DATA/dagger1/generated" --policy net --speed-model "$MODELS/speednet" --lateral-model "$MODELS/lateralnet" \
-  --track "$DATA/tracks_forward.txt" --laps 1 --seed 2000 --no-lateral-aug
-record "$DATA/dagger1/replica" --policy net --speed-model "$MODELS/speednet" --lateral-model "$MODELS/lateralnet" \
-  --track assets/tracks/test_track.yaml --laps 4 --seed 2100 --no-lateral-aug
-TRAIN+=("$DATA"/dagger1/generated/*/ "$DATA/dagger1/replica")
+dagger_data() {  # K SPEED LATERAL SEED: round K's on-policy data (SPEED and LATERAL drive), added to TRAIN
+  local out=$DATA/dagger$1 nets=(--policy net --speed-model "$2" --lateral-model "$3")
+  record "$out/generated" "${nets[@]}" --track "$DATA/tracks_forward.txt" --laps 1 --seed "$4" --no-lateral-aug
+  record "$out/replica" "${nets[@]}" --track assets/tracks/test_track.yaml --laps 4 --seed $(($4 + 100)) \
+    --no-lateral-aug
+  TRAIN+=("$out"/generated/*/ "$out/replica")
+}
+dagger_data 1 "$MODELS/speednet" "$MODELS/lateralnet" 2000
 # Round 1 goes on from round 0 on the aggregated data: SpeedNet end to end (trunk + LSTM),
 # LateralNet one epoch at a lower learning rate.
 train "$R1/speednet" --arch lstm_lp --e2e-from "$MODELS/speednet" --e2e-steps 600
@@ -106,11 +109,7 @@ log "eval round 1"
 [[ ${ROUNDS:-2} -ge 2 ]] || exit 0
 R2=$MODELS/round2
 mkdir -p "$R2"
-record "$DATA/dagger2/generated" --policy net --speed-model "$R1/speednet" --lateral-model "$R1/lateralnet" \
-  --track "$DATA/tracks_forward.txt" --laps 1 --seed 3000 --no-lateral-aug
-record "$DATA/dagger2/replica" --policy net --speed-model "$R1/speednet" --lateral-model "$R1/lateralnet" \
-  --track assets/tracks/test_track.yaml --laps 4 --seed 3100 --no-lateral-aug
-TRAIN+=("$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica")
+dagger_data 2 "$R1/speednet" "$R1/lateralnet" 3000
 train "$R2/speednet" --arch lstm_lp --e2e-from "$R1/speednet" --e2e-steps 600
 [[ -f $R2/eval.json ]] || {
 log "eval round 2"
