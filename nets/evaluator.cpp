@@ -51,6 +51,18 @@ std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, co
   return s;
 }
 
+void write_row(std::ofstream& f, const std::string& model, const std::string& dataset, const std::string& seq,
+               const data::FrameLabel& l, double speed, double label, double pred, const std::vector<std::string>& sits) {
+  char b[256];
+  std::snprintf(b, sizeof b, ",%d,%.3f,%.3f,%.4f,%.5f,%.5f,", l.frame, l.t_s, l.s_m, speed, label, pred);
+  f << model << ',' << dataset << ',' << seq << b << l.stop_cause << ',';
+  if (std::isfinite(l.stop_dist_m)) f << l.stop_dist_m;
+  f << ',' << l.barrier_state << ',' << l.scenario_id << ',';
+  for (std::size_t i = 1; i < sits.size(); ++i) f << (i > 1 ? ";" : "") << sits[i];  // sits[0] is "all"
+  f << '\n';
+  if (!f) throw std::runtime_error("eval: cannot write the frames CSV");
+}
+
 }  // namespace
 
 std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,
@@ -65,6 +77,13 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
   torch::set_num_threads(opt.threads);
   std::vector<data::Dataset> sets;
   for (const auto& d : data_dirs) sets.push_back(data::Dataset::open(d));
+  std::ofstream rows;
+  if (!opt.frames_csv.empty()) {
+    rows.open(opt.frames_csv);
+    rows << "model,dataset,sequence,frame,t_s,s_m,speed_kph,label,pred,stop_cause,stop_dist_m,barrier_state,scenario_id,"
+            "situations\n";
+    if (!rows) throw std::runtime_error(opt.frames_csv + ": cannot write");
+  }
   std::vector<ModelEval> out;
   for (std::size_t mi = 0; mi < models.size(); ++mi) {
     LoadedModel m = load_model(models[mi]);
@@ -87,12 +106,17 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
         if (speed) ap = central_accel(pred, dt_s), al = central_accel(label, dt_s), fp = frame_accel(pred, dt_s),
                    fl = frame_accel(label, dt_s);
         const std::vector<bool> start = start_frames(labels, opt.start_s);
-        for (std::size_t k = 0; k < labels.size(); ++k)
-          for (const auto& sit : situations_of(labels[k], start[k], track_of(d), opt))
+        const double unit = speed ? kMpsToKph : 1.0;
+        for (std::size_t k = 0; k < labels.size(); ++k) {
+          const auto sits = situations_of(labels[k], start[k], track_of(d), opt);
+          for (const auto& sit : sits)
             for (Acc* a : {&acc[ds.id()][sit], &acc["*"][sit]}) {
-              a->mae.add(pred[k] * (speed ? kMpsToKph : 1.0), label[k] * (speed ? kMpsToKph : 1.0));
+              a->mae.add(pred[k] * unit, label[k] * unit);
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
             }
+          if (rows.is_open()) write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k],
+                                        labels[k].speed_mps * kMpsToKph, label[k] * unit, pred[k] * unit, sits);
+        }
       }
     }
     for (auto& [id, sits] : acc)

@@ -53,6 +53,11 @@ struct EvalOptions {
   double approach_barrier_m = 40.0;
   double start_s = 3.0;                                         ///< length of the "start" situation
   int threads = 2;
+  /// When set, one CSV row per scored frame and model is written here (model, dataset, sequence,
+  /// frame, t_s, s_m, speed_kph, label and prediction in kph for speed nets or 1/m for LateralNet,
+  /// stop_cause, stop_dist_m, barrier_state, scenario_id, situations joined by ';'): where the
+  /// error is, for analysis outside the tool.
+  std::string frames_csv;
   /// Optional per-sequence hook with (model index, dataset id, sequence name, label, prediction) in SI.
   std::function<void(std::size_t, const std::string&, const std::string&, const std::vector<double>&,
                      const std::vector<double>&)> on_sequence;

@@ -20,7 +20,7 @@ namespace {
 
 struct EvalCliOptions {
   std::vector<std::string> models, data;
-  std::string json, out;
+  std::string json, out, frames_csv;
   std::vector<std::string> tracks;
   int threads = 2;
 };
@@ -35,6 +35,7 @@ void run_eval(EvalCliOptions o) {
   if (o.models.empty()) o.models.push_back(asset_path("assets/models/speednet"));
   nets::EvalOptions opt;
   opt.threads = o.threads;
+  opt.frames_csv = o.frames_csv;
   if (o.tracks.size() > 1 && o.tracks.size() != o.data.size())
     throw std::invalid_argument("eval: " + std::to_string(o.tracks.size()) + " --track files for " +
                                 std::to_string(o.data.size()) + " --data sets (give one, or one per data set)");
@@ -112,6 +113,7 @@ void register_eval(CLI::App& app) {
   cmd->add_option("--data", o->data, "Dataset directories")->required()->expected(1, -1);
   cmd->add_option("--json", o->json, "Write the scores as JSON");
   cmd->add_option("--out", o->out, "Directory for Table 1 (md, csv, png) and the speed-trace plot");
+  cmd->add_option("--frames-csv", o->frames_csv, "Write one row per scored frame and model (label, prediction, situations)");
   cmd->add_option("--track", o->tracks,
                   "Track file of the turn and chicane situations: one for every --data set, or one per set, in order")
       ->capture_default_str();

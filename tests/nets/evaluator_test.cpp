@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -72,6 +75,38 @@ TEST_F(Evaluator, EachDatasetTakesTurnsAndChicanesFromItsOwnTrack) {
   const auto one = run(opt).at(0);
   EXPECT_EQ(frames(one, "set-b", "turn"), 60u);
   EXPECT_EQ(one.overall.at("chicane").frames, 100u);
+}
+
+TEST_F(Evaluator, TheFramesCsvHoldsEveryScoredFrameAndReproducesTheMae) {
+  EvalOptions opt;
+  EvalTrack curved;
+  curved.curvature_1pm = [](double) { return 0.1; };
+  opt.tracks = {curved};
+  opt.frames_csv = (dir_ / "frames.csv").string();
+  const auto e = run(opt).at(0);
+  std::ifstream f(opt.frames_csv);
+  std::string line;
+  ASSERT_TRUE(std::getline(f, line));
+  EXPECT_EQ(line.rfind("model,dataset,sequence,frame,t_s,s_m,speed_kph,label,pred,", 0), 0u) << line;
+  std::map<std::string, std::size_t> rows;
+  double abs_sum = 0.0;
+  std::size_t n = 0, turns = 0;
+  while (std::getline(f, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    if (line.back() == ',') c.emplace_back();  // an empty last field (no situation)
+    ASSERT_EQ(c.size(), 14u) << line;
+    ++rows[c[1]];
+    abs_sum += std::abs(std::stod(c[8]) - std::stod(c[7]));
+    ++n;
+    turns += c[13].find("turn") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(rows["set-a"], 40u);
+  EXPECT_EQ(rows["set-b"], 60u);
+  EXPECT_EQ(turns, 100u);
+  EXPECT_NEAR(abs_sum / static_cast<double>(n), e.overall.at("all").mae, 1e-3);  // kph, 5 decimals written
+  EXPECT_GT(e.overall.at("all").mae, 0.0);
 }
 
 TEST_F(Evaluator, ATrackCountThatIsNeitherOneNorOnePerDatasetIsRefused) {
