@@ -39,6 +39,22 @@ torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
   return torch::from_blob(v.data(), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
 }
 
+// The state the head reaches over features[0, first) of each window's sequence (no gradient),
+// [1,B,hidden]; a window at frame 0 keeps the zero state.
+LstmState states_at(SpeedNet& sn, const std::vector<torch::Tensor>& feats, const std::vector<Window>& windows) {
+  torch::NoGradGuard no_grad;
+  const auto B = static_cast<int64_t>(windows.size());
+  auto h = torch::zeros({1, B, sn->spec().temporal}), c = torch::zeros({1, B, sn->spec().temporal});
+  for (int64_t b = 0; b < B; ++b) {
+    const Window& w = windows[static_cast<std::size_t>(b)];
+    if (w.first == 0) continue;
+    const LstmState s = sn->head(feats[w.seq].narrow(0, 0, static_cast<int64_t>(w.first)).unsqueeze(0)).second;
+    h.narrow(1, b, 1).copy_(s.h);
+    c.narrow(1, b, 1).copy_(s.c);
+  }
+  return {h, c};
+}
+
 }  // namespace
 
 void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) {
@@ -88,7 +104,9 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
   run.progress << "features: " << feats.size() << " training and " << val_feats.size() << " validation sequences in "
                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_feat).count() << " s\n";
 
-  const WindowSampler sampler(lengths, static_cast<std::size_t>(cfg.window), static_cast<std::size_t>(cfg.burn_in));
+  // From the start: every frame of a window counts and its state is the one before it (states_at).
+  const WindowSampler sampler(lengths, static_cast<std::size_t>(cfg.window),
+                              cfg.state_from_start ? 0 : static_cast<std::size_t>(cfg.burn_in));
   if (sampler.empty())
     throw std::invalid_argument("train: no training sequence has window + burn-in = " + std::to_string(sampler.length()) + " frames");
   const auto T = static_cast<int64_t>(sampler.length());
@@ -119,8 +137,10 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
         break;
       }
       std::vector<torch::Tensor> xs, ys, ms;
+      std::vector<Window> windows;
       for (int b = 0; b < cfg.batch; ++b) {
         const Window w = sampler.draw(rng);
+        windows.push_back(w);
         xs.push_back(feats[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         ys.push_back(labels[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         auto m = torch::zeros({T});
@@ -131,7 +151,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       const double lr = lr_at(cfg.head_lr, cfg.schedule, global_step++, per_round * cfg.head_rounds);
       set_lr(opt, lr);
       opt.zero_grad();
-      auto pred = sn->head(x).first;
+      auto pred = sn->head(x, cfg.state_from_start ? states_at(sn, feats, windows) : LstmState{}).first;
       LossTerms loss = speed_loss(pred, y, *sn, weights, mask);
       loss.total.backward();
       double total = loss.total.item<double>(), mse = loss.mse.item<double>(), lp = loss.lp.item<double>();

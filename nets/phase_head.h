@@ -3,7 +3,10 @@
 // per sequence, copy k at sub-crop offset crop_offset(seed, 1000 + k, seq) and mirrored when
 // flip_drawn(seed, 1000 + k, seq)); the LSTM + output layer train on them by truncated BPTT:
 // each step draws cfg.batch windows (WindowSampler, nets/window_sampler.h) of burn_in + window
-// frames from a zero state, the burn-in masked out of the loss. Loss MSE + lambda_p Lp +
+// frames from a zero state, the burn-in masked out of the loss; with cfg.state_from_start, windows
+// of `window` frames, all counted, each from the state the LSTM (no gradient) reaches over its
+// sequence's frames before it — the state it has there at inference, where the state is zero
+// only at a sequence's first frame. Loss MSE + lambda_p Lp +
 // lambda_reg L2 (loss.h) over head_steps steps, validated head_rounds times by streaming the
 // validation features through the head. Saves cfg.out at each improvement, cfg.out.last every
 // round.

@@ -167,8 +167,8 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   if (e2e) card.training["global_e2e_windows"] = cfg.e2e_batch * cfg.e2e_accum * dp.world();
   if (recurrent)
     card.training.update({{"head_steps", cfg.head_steps}, {"head_lr", cfg.head_lr}, {"batch", cfg.batch},
-                          {"window", cfg.window}, {"burn_in", cfg.burn_in}, {"crop_copies", cfg.crop_copies},
-                          {"init_from", cfg.init_from}});
+                          {"window", cfg.window}, {"burn_in", cfg.burn_in}, {"state_from_start", cfg.state_from_start},
+                          {"crop_copies", cfg.crop_copies}, {"init_from", cfg.init_from}});
   if (e2e)
     card.training.update({{"e2e_steps", cfg.e2e_steps}, {"e2e_rounds", cfg.e2e_rounds}, {"e2e_lr", cfg.e2e_lr},
                           {"e2e_window", cfg.e2e_window}, {"e2e_burn_in", cfg.e2e_burn_in},
@@ -244,9 +244,9 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
     }
   }
   LoadedModel init = load_model(frames_model);
-  if (init.card.net.arch != Arch::kVanilla)
+  if (init.card.net.arch != Arch::kVanilla && init.card.net.arch != arch)
     throw std::invalid_argument("train --init-from: " + frames_model + " is a " + to_string(init.card.net.arch) +
-                                " model, expected vanilla");
+                                " model, expected vanilla or " + cfg.arch);
   copy_parameters(init.net, net, frame_part, "train --init-from");
   card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;

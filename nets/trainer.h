@@ -98,13 +98,18 @@ struct TrainConfig {
   int epochs = 6;                 ///< frame-phase epochs
   int frame_batch = 32;           ///< frames per frame-phase step
   double lr = 1e-3;               ///< frame-phase Adam learning rate
-  std::string init_from;          ///< lstm / lstm_lp: the per-frame part of this vanilla model;
+  std::string init_from;          ///< lstm / lstm_lp: the per-frame part of this vanilla model (or
+                                  ///< of a model of the same arch);
                                   ///< vanilla / lateral: warm start from this model of the same arch
   int head_steps = 3000;          ///< temporal-head steps (lstm, lstm_lp)
   int head_rounds = 6;            ///< validations during the head phase
   double head_lr = 3e-3;          ///< temporal-head Adam learning rate
   int window = 32;                ///< head: frames per window that count in the loss
   int burn_in = 32;               ///< head: state warm-up frames before each window
+  /// head: each window starts from the state the LSTM reaches over its sequence's frames before
+  /// it (no gradient), the state it has there at inference, instead of a zero state burn_in
+  /// frames earlier; burn_in is then unused.
+  bool state_from_start = false;
   int batch = 32;                 ///< head: windows per step
   int crop_copies = 2;            ///< head: sub-crop feature copies per training sequence
   int e2e_steps = 0;              ///< end to end: Adam steps (0: the phase is off)

@@ -55,7 +55,7 @@ void register_train(CLI::App& app) {
   cmd->add_option("--epochs", cfg->epochs, "Frame-phase epochs")->capture_default_str();
   cmd->add_option("--frame-batch", cfg->frame_batch, "Frame phase: random frames per step")->capture_default_str();
   cmd->add_option("--lr", cfg->lr, "Frame phase: Adam learning rate")->capture_default_str();
-  cmd->add_option("--init-from", cfg->init_from, "lstm/lstm_lp: take the per-frame part of this vanilla model; vanilla/lateral: start from this model of the same arch (warm start, e.g. a DAgger round)")
+  cmd->add_option("--init-from", cfg->init_from, "lstm/lstm_lp: take the per-frame part of this vanilla model (or of a model of the same arch); vanilla/lateral: start from this model of the same arch (warm start, e.g. a DAgger round)")
       ->check(CLI::ExistingFile | CLI::Validator([](std::string& p) {
                 return std::filesystem::exists(p + ".json") ? std::string{} : p + ": no such model";
               }, "MODEL"));
@@ -66,6 +66,9 @@ void register_train(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--burn-in", cfg->burn_in, "Temporal head: state warm-up frames before each window")
       ->capture_default_str();
+  cmd->add_flag("--state-from-start", cfg->state_from_start,
+                "Temporal head: start each window from the state reached over its sequence's earlier frames (as at "
+                "inference) instead of a zero state --burn-in frames before it");
   cmd->add_option("--batch", cfg->batch, "Temporal head: windows per step")->capture_default_str();
   cmd->add_option("--crop-copies", cfg->crop_copies, "Temporal head: sub-crop feature copies per sequence")
       ->capture_default_str();

@@ -232,6 +232,61 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   EXPECT_NEAR(end.card.metrics.at("val_speed_mae_kph").get<double>(), r.best_val_mae, 1e-9);
 }
 
+// Every frame looks the same and the label is 0 for a sequence's first 24 frames, 4 m/s after:
+// only the time since the sequence began explains it. A head trained from zero states placed
+// anywhere (burn-in) cannot tell frame 30 from frame 10; one trained from the state each window
+// has at inference (state_from_start) can count, and the held-out sequence, streamed from its
+// first frame as at inference, shows it.
+TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceTheStartExplains) {
+  const std::string data = (root_ / "clock").string();
+  {
+    data::DatasetMeta meta;
+    meta.id = "clock";
+    meta.track = "none";
+    data::DatasetWriter w(data, meta);
+    for (int s = 0; s < 6; ++s) {
+      data::SequenceInfo info;
+      info.lap = s + 1;
+      w.begin_sequence(info);
+      for (int k = 0; k < 64; ++k) {
+        data::FrameLabel l;
+        l.frame = k;
+        l.t_s = 0.05 * k;
+        l.speed_mps = l.label_speed_mps = l.target_speed_mps = k < 24 ? 0.0 : 4.0;
+        l.lap = s + 1;
+        w.add_frame(cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 120, 150)), l);
+      }
+      w.end_sequence(false, "");
+    }
+  }
+  std::ostringstream sink;
+  auto cfg = [&](const std::string& out) {
+    TrainConfig c = config("vanilla", out);
+    c.data_dirs = {data};
+    c.zoom_stop = c.zero_cap = c.filtering = c.flip = c.sub_crop = false;
+    c.max_steps_per_epoch = 1;
+    c.epochs = 1;
+    return c;
+  };
+  train(cfg("v"), sink);  // a per-frame part: every frame gives the same features
+  auto head = [&](const std::string& out, bool from_start) {
+    TrainConfig c = cfg(out);
+    c.arch = "lstm";
+    c.init_from = (root_ / "v").string();
+    c.head_steps = 1500;
+    c.head_rounds = 3;
+    c.head_lr = 1e-2;
+    c.window = 16;
+    c.batch = 16;
+    c.state_from_start = from_start;
+    return train(c, sink).best_val_mae;
+  };
+  const double burn_in = head("burn", false), from_start = head("start", true);
+  // Measured here: burn-in 5.01 kph (train MSE 0.229), from the start 0.38 kph (0.027).
+  EXPECT_LT(from_start, 0.5 * burn_in) << "burn-in " << burn_in << " kph, from the start " << from_start << " kph";
+  EXPECT_EQ(load_model((root_ / "start").string()).card.training.at("state_from_start"), true);
+}
+
 TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
   std::ostringstream sink;
   TrainConfig c = config("vanilla", "x");
