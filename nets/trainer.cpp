@@ -93,6 +93,8 @@ void TrainConfig::validate() const {
     fail("--e2e-steps / --e2e-from are for lstm and lstm_lp");
   if (!e2e_from.empty() && e2e_steps < 1) fail("--e2e-from needs --e2e-steps >= 1");
   if (!e2e_from.empty() && !init_from.empty()) fail("--e2e-from and --init-from exclude each other");
+  if (state_from_start && arch != "lstm" && arch != "lstm_lp") fail("--state-from-start is for lstm and lstm_lp");
+  if (state_from_start && !e2e_from.empty()) fail("--state-from-start applies to the temporal head, which --e2e-from skips");
   if (!(flip_probability >= 0.0 && flip_probability <= 1.0)) fail("--flip-probability must be in [0, 1]");
   if (!style.empty() && mix_styles) fail("--style and --mix-styles exclude each other");
 }
@@ -247,7 +249,9 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   if (init.card.net.arch != Arch::kVanilla && init.card.net.arch != arch)
     throw std::invalid_argument("train --init-from: " + frames_model + " is a " + to_string(init.card.net.arch) +
                                 " model, expected vanilla or " + cfg.arch);
-  copy_parameters(init.net, net, frame_part, "train --init-from");
+  // A vanilla model gives the per-frame part; a model of this arch every weight (the head phase
+  // then goes on from its head, e.g. retrained with --state-from-start).
+  copy_parameters(init.net, net, init.card.net.arch == arch ? std::vector<std::string>{} : frame_part, "train --init-from");
   card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;
   card.training["frames_model_metrics"] = init.card.metrics;

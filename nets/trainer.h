@@ -98,8 +98,8 @@ struct TrainConfig {
   int epochs = 6;                 ///< frame-phase epochs
   int frame_batch = 32;           ///< frames per frame-phase step
   double lr = 1e-3;               ///< frame-phase Adam learning rate
-  std::string init_from;          ///< lstm / lstm_lp: the per-frame part of this vanilla model (or
-                                  ///< of a model of the same arch);
+  std::string init_from;          ///< lstm / lstm_lp: the per-frame part of this vanilla model, or
+                                  ///< every weight of a model of the same arch (head phase from its head);
                                   ///< vanilla / lateral: warm start from this model of the same arch
   int head_steps = 3000;          ///< temporal-head steps (lstm, lstm_lp)
   int head_rounds = 6;            ///< validations during the head phase

@@ -55,7 +55,7 @@ void register_train(CLI::App& app) {
   cmd->add_option("--epochs", cfg->epochs, "Frame-phase epochs")->capture_default_str();
   cmd->add_option("--frame-batch", cfg->frame_batch, "Frame phase: random frames per step")->capture_default_str();
   cmd->add_option("--lr", cfg->lr, "Frame phase: Adam learning rate")->capture_default_str();
-  cmd->add_option("--init-from", cfg->init_from, "lstm/lstm_lp: take the per-frame part of this vanilla model (or of a model of the same arch); vanilla/lateral: start from this model of the same arch (warm start, e.g. a DAgger round)")
+  cmd->add_option("--init-from", cfg->init_from, "lstm/lstm_lp: take the per-frame part of this vanilla model, or every weight of a model of the same arch (the head phase goes on from its head); vanilla/lateral: start from this model of the same arch (warm start, e.g. a DAgger round)")
       ->check(CLI::ExistingFile | CLI::Validator([](std::string& p) {
                 return std::filesystem::exists(p + ".json") ? std::string{} : p + ": no such model";
               }, "MODEL"));

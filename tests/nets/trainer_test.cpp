@@ -110,6 +110,23 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
     ++compared;
   }
   EXPECT_EQ(compared, 2 * 7 + 2 * 2);  // 7 convs + fc1 + fc2, weight and bias each
+
+  // From a model of the same arch the head phase goes on from its head: with a vanishing
+  // learning rate every weight, LSTM included, stays the given model's.
+  TrainConfig w = config("lstm_lp", "w");
+  w.init_from = (root_ / "r").string();
+  w.head_steps = 2;
+  w.head_rounds = 1;
+  w.head_lr = 1e-12;
+  train(w, sink);
+  auto wp = load_model((root_ / "w").string()).net.module()->named_parameters();
+  int lstm = 0;
+  for (const auto& p : lp) {
+    ASSERT_NE(wp.find(p.key()), nullptr) << p.key();
+    EXPECT_TRUE(torch::allclose(*wp.find(p.key()), p.value(), 0.0, 1e-6)) << p.key() << " was not taken";
+    lstm += p.key().rfind("lstm.", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(lstm, 4);  // weight_ih, weight_hh, bias_ih, bias_hh
 }
 
 // A DAgger round's warm start: vanilla from a trained vanilla model goes on from its weights.
@@ -302,6 +319,15 @@ TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
   c.style = "calm";
   c.mix_styles = true;
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = config("vanilla", "x");
+  c.state_from_start = true;
+  EXPECT_THROW(c.validate(), std::invalid_argument);  // no temporal head
+  c = config("lstm_lp", "x");
+  c.state_from_start = true;
+  EXPECT_NO_THROW(c.validate());
+  c.e2e_from = (root_ / "none").string();
+  c.e2e_steps = 4;
+  EXPECT_THROW(c.validate(), std::invalid_argument);  // --e2e-from skips the head
 }
 
 TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
