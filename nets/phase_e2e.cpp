@@ -8,6 +8,7 @@
 
 #include "nets/dataset/augment_flip.h"
 #include "nets/model_io.h"
+#include "nets/phase_head.h"
 #include "nets/preprocess.h"
 #include "nets/train_log.h"
 #include "nets/window_sampler.h"
@@ -21,8 +22,11 @@ struct MicroBatch {
   std::size_t burn_frames = 0;
 };
 
+// prefix_feats: empty, or (state from the start) the phase's cached features of every training
+// sequence, which give the state before each window's burn-in.
 MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const ModelCard& card, const BurnInSampler& sampler,
-                            const std::vector<std::size_t>& shard, std::uint64_t first_window) {
+                            const std::vector<std::size_t>& shard, std::uint64_t first_window,
+                            const std::vector<torch::Tensor>& prefix_feats) {
   const TrainConfig& cfg = run.cfg;
   const int max_offset = card.input.frame_w - card.input.crop_w;
   const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
@@ -57,24 +61,34 @@ MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const 
     for (std::size_t k = windows[b].start - windows[b].burn; k < windows[b].start; ++k)
       xb[at++].copy_(run.cache.sample(seq.frames[k], card.input, card.label_scale, crops[b], flips[b], true).x);
   }
-  mb.state = burn_in_state(sn, xb, counts);
+  LstmState from;
+  if (!prefix_feats.empty()) {
+    std::vector<torch::Tensor> prefixes;
+    for (const auto& w : windows)
+      prefixes.push_back(prefix_feats[w.seq].narrow(0, 0, static_cast<int64_t>(w.start - w.burn)));
+    from = states_after(sn, prefixes);
+  }
+  mb.state = burn_in_state(sn, xb, counts, from);
   return mb;
 }
 
 }  // namespace
 
-LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts) {
+LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts,
+                        const LstmState& from) {
   torch::NoGradGuard no_grad;
   const auto B = static_cast<int64_t>(counts.size());
   const int64_t hidden = sn->spec().temporal;
-  auto h = torch::zeros({1, B, hidden}), c = torch::zeros({1, B, hidden});
+  auto h = from.defined() ? from.h.clone() : torch::zeros({1, B, hidden});
+  auto c = from.defined() ? from.c.clone() : torch::zeros({1, B, hidden});
   if (burn.defined() && burn.size(0) > 0) {
     const torch::Tensor f = sn->features(burn);
     int64_t at = 0;
     for (int64_t b = 0; b < B; ++b) {
       const int64_t n = counts[static_cast<std::size_t>(b)];
-      if (n == 0) continue;  // the window starts at frame 0: the zero state is exact
-      const LstmState s = sn->head(f.narrow(0, at, n).unsqueeze(0)).second;
+      if (n == 0) continue;  // no burn-in: the state before it stands
+      const LstmState s0 = {h.narrow(1, b, 1).clone(), c.narrow(1, b, 1).clone()};
+      const LstmState s = sn->head(f.narrow(0, at, n).unsqueeze(0), s0).second;
       h.narrow(1, b, 1).copy_(s.h);
       c.narrow(1, b, 1).copy_(s.c);
       at += n;
@@ -110,6 +124,19 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
   };
   std::vector<std::size_t> shard;
   (void)sampler_for(1, shard);  // refuse before the first validation
+  // State from the start: the features of every training sequence (centre crop, not mirrored)
+  // with the per-frame part as the phase begins carry each window's state up to its burn-in,
+  // which then runs through the current net as without it.
+  std::vector<torch::Tensor> prefix_feats;
+  if (cfg.state_from_start) {
+    sn->eval();
+    ProgressBar bar(run.progress, run.set.train.size(), "prefix features");
+    for (std::size_t i = 0; i < run.set.train.size(); ++i) {
+      prefix_feats.push_back(sequence_features(sn, card, run.cache, run.set.train[i], centre_crop_x(card.input), false));
+      bar.update(i + 1, "");
+    }
+    bar.finish("");
+  }
 
   torch::optim::Adam opt(sn->parameters(), torch::optim::AdamOptions(cfg.e2e_lr));
   long global_step = 0;
@@ -164,7 +191,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
       for (int a = 0; a < cfg.e2e_accum; ++a) {
         // The windows' place among all ranks' windows of this micro-batch: (step, a, rank, b).
         MicroBatch mb = draw_micro_batch(run, rng, sn, card, sampler, shard,
-                                         window_index + static_cast<std::uint64_t>(dp.rank() * cfg.e2e_batch));
+                                         window_index + static_cast<std::uint64_t>(dp.rank() * cfg.e2e_batch), prefix_feats);
         window_index += static_cast<std::uint64_t>(cfg.e2e_batch * dp.world());
         burn_frames += mb.burn_frames;
         const LossTerms loss = e2e_backward(net, mb.x, mb.y, mb.state, weights, cfg.e2e_accum);

@@ -8,7 +8,9 @@
 // (BurnInSampler, nets/window_sampler.h), each with its own sub-crop offset (uniform, or the
 // centre without sub-crop) and mirror draw flip_drawn(seed, 3000, window index):
 //   burn-in   frames [start - burn, start), burn = min(e2e_burn_in, start), run through the net
-//             without gradient from a zero state; only the LSTM state they reach is kept. The
+//             without gradient from a zero state (cfg.state_from_start: from the state the
+//             head reaches over frames [0, start - burn) as features cached when the phase
+//             begins, centre crop, not mirrored); only the LSTM state they reach is kept. The
 //             burn-in thus counts in no loss and holds no activations (memory: the trunk stores
 //             activations for e2e_batch x e2e_window frames only);
 //   window    frames [start, start + e2e_window) from that state (detached), with gradient
@@ -37,10 +39,11 @@ namespace sp::nets {
 void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights);
 
 /// The two halves of a micro-batch, shared with bench/nets/nets_bench.cpp so that the benchmark
-/// times this code: the LSTM state [1,B,hidden] after each window's burn-in frames from a zero
-/// state, without gradient (burn [N,3,H,W] holds window b's counts[b] frames back to back; 0
-/// frames: zero state) ...
-LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts);
+/// times this code: the LSTM state [1,B,hidden] after each window's burn-in frames from `from`
+/// (undefined: the zero state), without gradient (burn [N,3,H,W] holds window b's counts[b]
+/// frames back to back; 0 frames: the state it started from) ...
+LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts,
+                        const LstmState& from = {});
 /// ... and forward x [B,W,3,H,W] from that state, loss against y [B,W], backward of loss / accum
 /// (gradients accumulate; the caller zeroes them and steps the optimizer).
 LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y, const LstmState& state,

@@ -15,9 +15,7 @@
 #include "nets/window_sampler.h"
 
 namespace sp::nets {
-namespace {
 
-// fc2 features of one sequence at one crop offset, [n, F].
 torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache& cache, const TrainSequence& seq,
                                 int crop_x, bool flip) {
   torch::NoGradGuard no_grad;
@@ -33,26 +31,26 @@ torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache
   return torch::cat(chunks);
 }
 
-torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
-  std::vector<float> v;
-  for (const auto& f : seq.frames) v.push_back(f.label / static_cast<float>(scale));
-  return torch::from_blob(v.data(), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
-}
-
-// The state the head reaches over features[0, first) of each window's sequence (no gradient),
-// [1,B,hidden]; a window at frame 0 keeps the zero state.
-LstmState states_at(SpeedNet& sn, const std::vector<torch::Tensor>& feats, const std::vector<Window>& windows) {
+LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes) {
   torch::NoGradGuard no_grad;
-  const auto B = static_cast<int64_t>(windows.size());
+  const auto B = static_cast<int64_t>(prefixes.size());
   auto h = torch::zeros({1, B, sn->spec().temporal}), c = torch::zeros({1, B, sn->spec().temporal});
   for (int64_t b = 0; b < B; ++b) {
-    const Window& w = windows[static_cast<std::size_t>(b)];
-    if (w.first == 0) continue;
-    const LstmState s = sn->head(feats[w.seq].narrow(0, 0, static_cast<int64_t>(w.first)).unsqueeze(0)).second;
+    const torch::Tensor& f = prefixes[static_cast<std::size_t>(b)];
+    if (!f.defined() || f.size(0) == 0) continue;
+    const LstmState s = sn->head(f.unsqueeze(0)).second;
     h.narrow(1, b, 1).copy_(s.h);
     c.narrow(1, b, 1).copy_(s.c);
   }
   return {h, c};
+}
+
+namespace {
+
+torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
+  std::vector<float> v;
+  for (const auto& f : seq.frames) v.push_back(f.label / static_cast<float>(scale));
+  return torch::from_blob(v.data(), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
 }
 
 }  // namespace
@@ -104,7 +102,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
   run.progress << "features: " << feats.size() << " training and " << val_feats.size() << " validation sequences in "
                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_feat).count() << " s\n";
 
-  // From the start: every frame of a window counts and its state is the one before it (states_at).
+  // From the start: every frame of a window counts and its state is the one before it (states_after).
   const WindowSampler sampler(lengths, static_cast<std::size_t>(cfg.window),
                               cfg.state_from_start ? 0 : static_cast<std::size_t>(cfg.burn_in));
   if (sampler.empty())
@@ -136,11 +134,10 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
         steps = step;
         break;
       }
-      std::vector<torch::Tensor> xs, ys, ms;
-      std::vector<Window> windows;
+      std::vector<torch::Tensor> xs, ys, ms, prefixes;
       for (int b = 0; b < cfg.batch; ++b) {
         const Window w = sampler.draw(rng);
-        windows.push_back(w);
+        if (cfg.state_from_start) prefixes.push_back(feats[w.seq].narrow(0, 0, static_cast<int64_t>(w.first)));
         xs.push_back(feats[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         ys.push_back(labels[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         auto m = torch::zeros({T});
@@ -151,7 +148,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       const double lr = lr_at(cfg.head_lr, cfg.schedule, global_step++, per_round * cfg.head_rounds);
       set_lr(opt, lr);
       opt.zero_grad();
-      auto pred = sn->head(x, cfg.state_from_start ? states_at(sn, feats, windows) : LstmState{}).first;
+      auto pred = sn->head(x, cfg.state_from_start ? states_after(sn, prefixes) : LstmState{}).first;
       LossTerms loss = speed_loss(pred, y, *sn, weights, mask);
       loss.total.backward();
       double total = loss.total.item<double>(), mse = loss.mse.item<double>(), lp = loss.lp.item<double>();

@@ -23,4 +23,12 @@ namespace sp::nets {
 
 void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights);
 
+/// fc2 features [n, F] of every frame of `seq` at sub-crop offset crop_x (mirrored if flip), no
+/// gradient; shared with the end-to-end phase's state from the start.
+torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache& cache, const TrainSequence& seq,
+                                int crop_x, bool flip);
+/// The LSTM state [1,B,hidden] the head reaches over each of `prefixes` (features [n_b, F]; an
+/// undefined or empty one: the zero state), no gradient.
+LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes);
+
 }  // namespace sp::nets

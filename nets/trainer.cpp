@@ -94,7 +94,6 @@ void TrainConfig::validate() const {
   if (!e2e_from.empty() && e2e_steps < 1) fail("--e2e-from needs --e2e-steps >= 1");
   if (!e2e_from.empty() && !init_from.empty()) fail("--e2e-from and --init-from exclude each other");
   if (state_from_start && arch != "lstm" && arch != "lstm_lp") fail("--state-from-start is for lstm and lstm_lp");
-  if (state_from_start && !e2e_from.empty()) fail("--state-from-start applies to the temporal head, which --e2e-from skips");
   if (!(flip_probability >= 0.0 && flip_probability <= 1.0)) fail("--flip-probability must be in [0, 1]");
   if (!style.empty() && mix_styles) fail("--style and --mix-styles exclude each other");
 }

@@ -108,7 +108,8 @@ struct TrainConfig {
   int burn_in = 32;               ///< head: state warm-up frames before each window
   /// head: each window starts from the state the LSTM reaches over its sequence's frames before
   /// it (no gradient), the state it has there at inference, instead of a zero state burn_in
-  /// frames earlier; burn_in is then unused.
+  /// frames earlier; burn_in is then unused. End to end: the e2e_burn_in frames start from the
+  /// state reached over the frames before them (features cached as the phase begins).
   bool state_from_start = false;
   int batch = 32;                 ///< head: windows per step
   int crop_copies = 2;            ///< head: sub-crop feature copies per training sequence

@@ -67,8 +67,8 @@ void register_train(CLI::App& app) {
   cmd->add_option("--burn-in", cfg->burn_in, "Temporal head: state warm-up frames before each window")
       ->capture_default_str();
   cmd->add_flag("--state-from-start", cfg->state_from_start,
-                "Temporal head: start each window from the state reached over its sequence's earlier frames (as at "
-                "inference) instead of a zero state --burn-in frames before it");
+                "Temporal head and end to end: start each window from the state reached over its sequence's earlier "
+                "frames (as at inference) instead of a zero state --burn-in / --e2e-burn-in frames before it");
   cmd->add_option("--batch", cfg->batch, "Temporal head: windows per step")->capture_default_str();
   cmd->add_option("--crop-copies", cfg->crop_copies, "Temporal head: sub-crop feature copies per sequence")
       ->capture_default_str();

@@ -302,6 +302,27 @@ TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceT
   // Measured here: burn-in 5.01 kph (train MSE 0.229), from the start 0.38 kph (0.027).
   EXPECT_LT(from_start, 0.5 * burn_in) << "burn-in " << burn_in << " kph, from the start " << from_start << " kph";
   EXPECT_EQ(load_model((root_ / "start").string()).card.training.at("state_from_start"), true);
+
+  // End to end from that head: windows whose burn-in starts from a zero state teach the LSTM
+  // that a fresh state is any frame; from the state over the frames before the burn-in (cached
+  // features) they agree with inference.
+  auto e2e = [&](const std::string& out, bool exact) {
+    TrainConfig c = cfg(out);
+    c.arch = "lstm";
+    c.e2e_from = (root_ / "start").string();
+    c.e2e_steps = 20;
+    c.e2e_rounds = 1;
+    c.e2e_lr = 1e-3;
+    c.e2e_window = 8;
+    c.e2e_burn_in = 4;
+    c.e2e_batch = 4;
+    c.e2e_accum = 1;
+    c.state_from_start = exact;
+    return train(c, sink).epochs.back().val_mae;  // the round's own figure (OUT keeps the best)
+  };
+  const double e2e_burn = e2e("e2e_burn", false), e2e_start = e2e("e2e_start", true);
+  // Measured here: from 0.38 kph, zero-state burn-in 1.96 kph after 20 steps, from the start 0.62.
+  EXPECT_LT(e2e_start, 0.5 * e2e_burn) << "zero-state burn-in " << e2e_burn << " kph, from the start " << e2e_start;
 }
 
 TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
@@ -325,9 +346,6 @@ TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
   c = config("lstm_lp", "x");
   c.state_from_start = true;
   EXPECT_NO_THROW(c.validate());
-  c.e2e_from = (root_ / "none").string();
-  c.e2e_steps = 4;
-  EXPECT_THROW(c.validate(), std::invalid_argument);  // --e2e-from skips the head
 }
 
 TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
