@@ -52,9 +52,9 @@ std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, co
 }
 
 void write_row(std::ofstream& f, const std::string& model, const std::string& dataset, const std::string& seq,
-               const data::FrameLabel& l, double speed, double label, double pred, const std::vector<std::string>& sits) {
+               const data::FrameLabel& l, double label, double pred, const std::vector<std::string>& sits) {
   char b[256];
-  std::snprintf(b, sizeof b, ",%d,%.3f,%.3f,%.4f,%.5f,%.5f,", l.frame, l.t_s, l.s_m, speed, label, pred);
+  std::snprintf(b, sizeof b, ",%d,%.3f,%.3f,%.4f,%.5f,%.5f,", l.frame, l.t_s, l.s_m, l.speed_mps * kMpsToKph, label, pred);
   f << model << ',' << dataset << ',' << seq << b << l.stop_cause << ',';
   if (std::isfinite(l.stop_dist_m)) f << l.stop_dist_m;
   f << ',' << l.barrier_state << ',' << l.scenario_id << ',';
@@ -114,8 +114,7 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
               a->mae.add(pred[k] * unit, label[k] * unit);
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
             }
-          if (rows.is_open()) write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k],
-                                        labels[k].speed_mps * kMpsToKph, label[k] * unit, pred[k] * unit, sits);
+          if (rows.is_open()) write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k], label[k] * unit, pred[k] * unit, sits);
         }
       }
     }

@@ -77,24 +77,16 @@ MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const 
 LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts,
                         const LstmState& from) {
   torch::NoGradGuard no_grad;
-  const auto B = static_cast<int64_t>(counts.size());
-  const int64_t hidden = sn->spec().temporal;
-  auto h = from.defined() ? from.h.clone() : torch::zeros({1, B, hidden});
-  auto c = from.defined() ? from.c.clone() : torch::zeros({1, B, hidden});
+  std::vector<torch::Tensor> prefixes(counts.size());  // undefined: no burn-in, the state stands
   if (burn.defined() && burn.size(0) > 0) {
-    const torch::Tensor f = sn->features(burn);
+    const torch::Tensor f = sn->features(burn);  // one trunk call over every window's burn-in
     int64_t at = 0;
-    for (int64_t b = 0; b < B; ++b) {
-      const int64_t n = counts[static_cast<std::size_t>(b)];
-      if (n == 0) continue;  // no burn-in: the state before it stands
-      const LstmState s0 = {h.narrow(1, b, 1).clone(), c.narrow(1, b, 1).clone()};
-      const LstmState s = sn->head(f.narrow(0, at, n).unsqueeze(0), s0).second;
-      h.narrow(1, b, 1).copy_(s.h);
-      c.narrow(1, b, 1).copy_(s.c);
-      at += n;
+    for (std::size_t b = 0; b < counts.size(); ++b) {
+      if (counts[b] > 0) prefixes[b] = f.narrow(0, at, counts[b]);
+      at += counts[b];
     }
   }
-  return {h, c};
+  return states_after(sn, prefixes, from);
 }
 
 LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y, const LstmState& state,

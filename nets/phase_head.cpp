@@ -31,14 +31,16 @@ torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache
   return torch::cat(chunks);
 }
 
-LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes) {
+LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes, const LstmState& from) {
   torch::NoGradGuard no_grad;
   const auto B = static_cast<int64_t>(prefixes.size());
-  auto h = torch::zeros({1, B, sn->spec().temporal}), c = torch::zeros({1, B, sn->spec().temporal});
+  auto h = from.defined() ? from.h.clone() : torch::zeros({1, B, sn->spec().temporal});
+  auto c = from.defined() ? from.c.clone() : torch::zeros({1, B, sn->spec().temporal});
   for (int64_t b = 0; b < B; ++b) {
     const torch::Tensor& f = prefixes[static_cast<std::size_t>(b)];
     if (!f.defined() || f.size(0) == 0) continue;
-    const LstmState s = sn->head(f.unsqueeze(0)).second;
+    const LstmState s0 = {h.narrow(1, b, 1).clone(), c.narrow(1, b, 1).clone()};
+    const LstmState s = sn->head(f.unsqueeze(0), s0).second;
     h.narrow(1, b, 1).copy_(s.h);
     c.narrow(1, b, 1).copy_(s.c);
   }

@@ -27,8 +27,9 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
 /// gradient; shared with the end-to-end phase's state from the start.
 torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache& cache, const TrainSequence& seq,
                                 int crop_x, bool flip);
-/// The LSTM state [1,B,hidden] the head reaches over each of `prefixes` (features [n_b, F]; an
-/// undefined or empty one: the zero state), no gradient.
-LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes);
+/// The LSTM state [1,B,hidden] the head reaches over each of `prefixes` (features [n_b, F]) from
+/// window b's slice of `from` (undefined: the zero state); an undefined or empty prefix keeps
+/// the state it starts from. No gradient.
+LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes, const LstmState& from = {});
 
 }  // namespace sp::nets
