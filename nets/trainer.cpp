@@ -124,6 +124,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   so.seed = cfg.seed;
   so.style = cfg.style;
   so.mix_styles = cfg.mix_styles;
+  so.val_dirs = cfg.val_data;
   TrainingSet set = build_training_set(cfg.data_dirs, so);
   const double dt_s = 1.0 / set.datasets.front().meta().camera.rate_hz;
 
@@ -150,7 +151,9 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                                 {"sub_crop", cfg.sub_crop}, {"filtering", cfg.filtering},
                                 {"flip", cfg.flip}, {"flip_probability", cfg.flip_probability}}},
                    {"styles", set.styles},
+                   {"val_data", set.val_ids()}, {"val_max_frames", cfg.val_max_frames},
                    {"train_sequences", set.train.size()}, {"val_sequences", set.val.size()},
+                   {"val_frames", set.val_frames()},
                    {"train_frames", set.train_frames()}, {"zoom_stop_sequences", set.zoom_stop_sequences},
                    {"dropped_sequences", set.dropped_sequences}, {"dropped_frames", set.dropped_frames}};
 
@@ -187,7 +190,8 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
     progress << "data parallel: " << dp.world() << " ranks (c10d Gloo), " << set.train.size()
              << " training sequences dealt among them; global frame batch " << cfg.frame_batch * dp.world() << "\n";
   progress << "train " << cfg.arch << ": " << set.train.size() << " sequences (" << set.train_frames()
-           << " frames, " << set.zoom_stop_sequences << " zoom-stop), " << set.val.size() << " validation; "
+           << " frames, " << set.zoom_stop_sequences << " zoom-stop), " << set.val.size() << " validation ("
+           << set.val_frames() << " frames" << (cfg.val_data.empty() ? "" : ", from --val-data") << "); "
            << net.parameter_count() << " parameters; label scale " << card.label_scale << "\n";
 
   if (!recurrent) {

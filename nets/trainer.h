@@ -131,6 +131,7 @@ struct TrainConfig {
   double lambda_p = -1.0;         ///< < 0: the arch default (lstm_lp 5, else 0)
   double lambda_reg = 1e-6;
   double val_fraction = 0.15;
+  std::vector<std::string> val_data;  ///< validation-only datasets (empty: val_fraction of data_dirs)
   int patience = 3;               ///< epochs without validation improvement before stopping
   int max_steps_per_epoch = 0;    ///< 0: every window once; else a cap (time budget)
   bool zoom_stop = true, zero_cap = true, sub_crop = true, filtering = true;

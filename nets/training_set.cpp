@@ -41,9 +41,21 @@ std::size_t TrainingSet::train_frames() const {
   return n;
 }
 
+std::size_t TrainingSet::val_frames() const {
+  std::size_t n = 0;
+  for (const auto& s : val) n += s.frames.size();
+  return n;
+}
+
 std::vector<std::string> TrainingSet::ids() const {
   std::vector<std::string> out;
-  for (const auto& d : datasets) out.push_back(d.id());
+  for (std::size_t d = 0; d < train_datasets; ++d) out.push_back(datasets[d].id());
+  return out;
+}
+
+std::vector<std::string> TrainingSet::val_ids() const {
+  std::vector<std::string> out;
+  for (std::size_t d = train_datasets; d < datasets.size(); ++d) out.push_back(datasets[d].id());
   return out;
 }
 
@@ -54,6 +66,16 @@ TrainingSet build_training_set(const std::vector<std::string>& dirs, const Train
     throw std::invalid_argument("val_fraction must be in (0, 1)");
   TrainingSet set;
   for (const auto& dir : dirs) set.datasets.push_back(data::Dataset::open(dir));
+  set.train_datasets = set.datasets.size();
+  for (const auto& dir : opt.val_dirs) {
+    data::Dataset ds = data::Dataset::open(dir);
+    for (std::size_t d = 0; d < set.train_datasets; ++d)
+      if (set.datasets[d].id() == ds.id())
+        throw std::invalid_argument("--val-data " + dir + ": the same dataset as --data " + dirs[d] +
+                                    " (validation must be data the training does not see)");
+    set.datasets.push_back(std::move(ds));
+  }
+  const bool val_split = opt.val_dirs.empty();
 
   // One style unless a mix is asked for.
   std::set<std::string> present;
@@ -77,20 +99,45 @@ TrainingSet build_training_set(const std::vector<std::string>& dirs, const Train
   else
     set.styles = {opt.style};
 
-  // Seeded validation draw over all drive sequences of all datasets.
+  // Seeded validation draw over all drive sequences of the training datasets (no validation
+  // datasets given).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> drives;
-  for (std::uint32_t d = 0; d < set.datasets.size(); ++d)
+  for (std::uint32_t d = 0; d < set.train_datasets; ++d)
     for (std::uint32_t s = 0; s < set.datasets[d].size(); ++s)
       if (set.datasets[d].info(s).kind == "drive" && style_ok(set.datasets[d].info(s))) drives.emplace_back(d, s);
   std::mt19937_64 rng(opt.seed);
   std::shuffle(drives.begin(), drives.end(), rng);
-  const auto n_val = std::max<std::size_t>(1, static_cast<std::size_t>(opt.val_fraction * drives.size() + 0.5));
-  if (drives.size() < n_val + 1) throw std::invalid_argument("need at least 2 drive sequences to split train/val");
+  const auto n_val =
+      val_split ? std::max<std::size_t>(1, static_cast<std::size_t>(opt.val_fraction * drives.size() + 0.5)) : 0;
+  if (val_split && drives.size() < n_val + 1)
+    throw std::invalid_argument("need at least 2 drive sequences to split train/val");
   std::vector<std::vector<bool>> is_val(set.datasets.size());
   for (std::uint32_t d = 0; d < set.datasets.size(); ++d) is_val[d].assign(set.datasets[d].size(), false);
   for (std::size_t i = 0; i < n_val; ++i) is_val[drives[i].first][drives[i].second] = true;
 
-  for (std::uint32_t d = 0; d < set.datasets.size(); ++d) {
+  // Validation datasets: every drive sequence of the style, round-robin over the datasets.
+  std::vector<std::vector<TrainSequence>> val_of(set.datasets.size());
+  for (std::uint32_t d = static_cast<std::uint32_t>(set.train_datasets); d < set.datasets.size(); ++d) {
+    const data::Dataset& ds = set.datasets[d];
+    for (std::uint32_t s = 0; s < ds.size(); ++s) {
+      if (ds.info(s).kind != "drive" || !style_ok(ds.info(s))) continue;
+      std::vector<std::size_t> all(ds.labels(s).size());
+      std::iota(all.begin(), all.end(), std::size_t{0});
+      val_of[d].push_back(refs(d, s, ds.labels(s), all, opt.speed, "drive"));
+    }
+  }
+  for (std::size_t round = 0;; ++round) {
+    bool any = false;
+    for (auto& seqs : val_of)
+      if (round < seqs.size()) set.val.push_back(std::move(seqs[round])), any = true;
+    if (!any) break;
+  }
+  if (!val_split && set.val.empty())
+    throw std::invalid_argument("--val-data: no drive sequence" +
+                                (opt.style.empty() ? std::string() : " of style " + opt.style) +
+                                " in the validation datasets");
+
+  for (std::uint32_t d = 0; d < set.train_datasets; ++d) {
     const data::Dataset& ds = set.datasets[d];
     const bool filter_speed = opt.speed && opt.filtering;
     std::vector<bool> keep_seq(ds.size(), true);

@@ -16,10 +16,17 @@
 // validation); with it empty the datasets must hold one style, unless `mix_styles` (the paper
 // imitates one driver: a mix makes the speed label ambiguous).
 // LateralNet: training = drive + "lateral_aug" sequences (zero cap only), validation = drive.
+// Validation datasets (`val_dirs`, `train --val-data`): every drive sequence of them (of the
+// style) is validation and nothing of the training datasets is held out. Recorded on tracks
+// and seeds the training never saw, they rank models by what they do away from the training
+// tracks, as the held-out sets do; a random 15 % of the training sequences, validated on its
+// first few thousand frames, did not (docs/results.md). Their sequences come round-robin over
+// the validation datasets, so a frame budget (`--val-frames`) spreads over every track.
 //
 // Contract: throws sp::data::DatasetError for an unreadable dataset and std::invalid_argument
-// for an invalid AugmentConfig, a style mix that was not asked for, an unknown style, or a plan
-// with no training or no validation sequence.
+// for an invalid AugmentConfig, a style mix that was not asked for, an unknown style, a
+// validation dataset that is also a training dataset, or a plan with no training or no
+// validation sequence.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -52,6 +59,7 @@ struct TrainingSetOptions {
   std::uint64_t seed = 1;
   std::string style;             ///< keep only this driver style ("" = the one style present)
   bool mix_styles = false;       ///< allow several styles in one training set
+  std::vector<std::string> val_dirs;  ///< validation-only datasets (empty: the val_fraction split)
 };
 
 struct TrainingSet {
@@ -61,8 +69,12 @@ struct TrainingSet {
   std::size_t dropped_frames = 0;     ///< by the zero cap and the acceleration filter
   std::size_t zoom_stop_sequences = 0;
   std::vector<std::string> styles;    ///< the driver styles of the drive sequences used, sorted
+  std::size_t train_datasets = 0;     ///< datasets[0, train_datasets) train; the rest validate only
   [[nodiscard]] std::size_t train_frames() const;
+  [[nodiscard]] std::size_t val_frames() const;
+  /// Ids of the training datasets, then (val_ids) of the validation-only ones.
   [[nodiscard]] std::vector<std::string> ids() const;
+  [[nodiscard]] std::vector<std::string> val_ids() const;
 };
 
 TrainingSet build_training_set(const std::vector<std::string>& dirs, const TrainingSetOptions& opt);

@@ -97,12 +97,16 @@ void register_train(CLI::App& app) {
   cmd->add_option("--lambda-p", cfg->lambda_p, "Temporal-difference weight (< 0: 5 for lstm_lp, else 0)")
       ->capture_default_str();
   cmd->add_option("--lambda-reg", cfg->lambda_reg, "Weight decay on weights")->capture_default_str();
-  cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
+  auto* val_fraction = cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
       ->capture_default_str();
   cmd->add_option("--patience", cfg->patience, "Early stop after N epochs without improvement")->capture_default_str();
   cmd->add_option("--max-steps", cfg->max_steps_per_epoch, "Cap on steps per epoch (0: all windows)")
       ->capture_default_str();
   cmd->add_option("--val-frames", cfg->val_max_frames, "Validation frames per epoch (0: all)")->capture_default_str();
+  cmd->add_option("--val-data", cfg->val_data,
+                  "Validation-only datasets (tracks and seeds the training never sees; replaces --val-fraction)")
+      ->expected(1, -1)
+      ->excludes(val_fraction);
   cmd->add_option("--cache-mb", cfg->cache_mb, "Decoded-frame cache budget in MiB (0: none)")->capture_default_str();
   cmd->add_flag("--no-augment", *no_augment, "Turn every augmentation off (ablation)");
   cmd->add_flag("--no-zoom-stop", *no_zoom, "Turn the zoom-stop augmentation off");
@@ -134,6 +138,7 @@ void register_train(CLI::App& app) {
     cfg->filtering = !(*no_augment || *no_filter);
     cfg->flip = !(*no_augment || *no_flip);
     cfg->data_dirs = expand_dataset_dirs(cfg->data_dirs);
+    cfg->val_data = expand_dataset_dirs(cfg->val_data);
     // A slip of --out must not replace a model (a long training, or a shipped one).
     cfg->out = nets::model_stem(cfg->out);
     if (cfg->resume && !std::filesystem::exists(cfg->out + ".last.state.json") &&

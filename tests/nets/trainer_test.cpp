@@ -18,6 +18,7 @@
 
 #include "nets/dataset/augment_flip.h"
 #include "nets/dataset/dataset_writer.h"
+#include "nets/evaluator.h"
 #include "nets/frame_cache.h"
 #include "nets/model_io.h"
 #include "nets/preprocess.h"
@@ -371,6 +372,60 @@ TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
   // SpeedNet: the same frame mirrored keeps its speed label.
   EXPECT_FLOAT_EQ(cache.sample(ref, in, 0.1, 3, true, true).label, 0.4F);
   EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/false, /*flipped=*/true), -0.04F);
+}
+
+TEST_F(TrainerTest, ValidationDatasetsAreAllValidationRoundRobinAndNeverTheTrainingData) {
+  const std::string va = (root_ / "val_a").string(), vb = (root_ / "val_b").string();
+  testing::write_synthetic_speed_dataset(va, 3, 20, "val-a");
+  testing::write_synthetic_speed_dataset(vb, 1, 30, "val-b");
+  TrainingSetOptions so;
+  so.val_dirs = {va, vb};
+  const TrainingSet set = build_training_set({data_}, so);
+  // Nothing of the training dataset is held out: its 6 drive sequences all train.
+  std::size_t drives = 0;
+  for (const auto& seq : set.train) {
+    drives += seq.kind == "drive" ? 1 : 0;
+    for (const auto& f : seq.frames) EXPECT_EQ(f.dataset, 0u);
+  }
+  EXPECT_EQ(drives, 6u);
+  // Every validation sequence, whole, taking turns over the validation datasets (a frame
+  // budget then covers both tracks): a, b, a, a.
+  ASSERT_EQ(set.val.size(), 4u);
+  const std::vector<std::uint32_t> order{1, 2, 1, 1};
+  for (std::size_t i = 0; i < set.val.size(); ++i) {
+    EXPECT_EQ(set.val[i].frames.front().dataset, order[i]) << i;
+    EXPECT_EQ(set.val[i].frames.size(), order[i] == 1 ? 20u : 30u) << i;
+  }
+  EXPECT_EQ(set.val_frames(), 90u);
+  EXPECT_EQ(set.ids(), (std::vector<std::string>{"synthetic-speed"}));
+  EXPECT_EQ(set.val_ids(), (std::vector<std::string>{"val-a", "val-b"}));
+  // Validating on the training data is refused, with the two paths.
+  so.val_dirs = {va, data_};
+  try {
+    build_training_set({data_}, so);
+    ADD_FAILURE() << "the training dataset as validation must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--val-data " + data_), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrainerTest, TheValidationMaeTheTrainerSelectsOnIsEvalsMaeOnTheValidationData) {
+  const std::string val = (root_ / "val").string();
+  testing::write_synthetic_speed_dataset(val, 2, 40, "val-set");
+  TrainConfig c = config("vanilla", "m");
+  c.val_data = {val};
+  c.val_max_frames = 0;
+  std::ostringstream sink;
+  const TrainReport r = train(c, sink);
+  const LoadedModel m = load_model(c.out);
+  EXPECT_EQ(m.card.data_ids, (std::vector<std::string>{"synthetic-speed"}));
+  EXPECT_EQ(m.card.training.at("val_data"), nlohmann::json::array({"val-set"}));
+  EXPECT_EQ(m.card.training.at("val_frames").get<int>(), 80);
+  EvalOptions eo;
+  eo.threads = 1;
+  const auto e = evaluate({c.out}, {val}, eo, sink).at(0);
+  EXPECT_NEAR(r.best_val_mae, e.overall.at("all").mae, 1e-3) << "the kept epoch scores on --val-data what eval scores";
+  EXPECT_GT(r.best_val_mae, 0.0);
 }
 
 TEST(BurnInSampler, WindowsStayInsideAndBurnInIsClippedAtTheSequenceStart) {
