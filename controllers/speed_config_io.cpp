@@ -34,6 +34,7 @@ const std::map<std::string, std::string> kFieldToKey = {
     {"standstill_hold_accel_mps2", "standstill.hold_accel_mps2"},
     {"feedforward_gain", "feedforward.gain"},
     {"feedforward_tau_s", "feedforward.tau_s"},
+    {"approach_jerk_mps3", "approach.jerk_mps3"},
 };
 
 int line_of(const YAML::Node& node) {
@@ -114,6 +115,7 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::
   const std::map<std::string, FieldSetter> feedforward = {
       {"gain", number(c.feedforward_gain)},
       {"tau_s", number(c.feedforward_tau_s)}};
+  const std::map<std::string, FieldSetter> approach = {{"jerk_mps3", number(c.approach_jerk_mps3)}};
   const std::map<std::string, FieldSetter> fuzzy = {
       {"enabled", [&](const YAML::Node& n) { c.adapt_gains = n.as<bool>(); }},
       {"rule_base", [&](const YAML::Node& n) { rule_base = n.as<std::string>(); }}};
@@ -128,6 +130,8 @@ SpeedControllerSetup parse_speed_setup(const std::string& yaml_text, const std::
        [&](const YAML::Node& n) { apply(n, "standstill.", standstill, source_name, lines); }},
       {"feedforward",
        [&](const YAML::Node& n) { apply(n, "feedforward.", feedforward, source_name, lines); }},
+      {"approach",
+       [&](const YAML::Node& n) { apply(n, "approach.", approach, source_name, lines); }},
       {"fuzzy", [&](const YAML::Node& n) { apply(n, "fuzzy.", fuzzy, source_name, lines); }}};
   if (!root.IsNull()) apply(root, "", sections, source_name, lines);
 

@@ -19,6 +19,8 @@ void SpeedController::reset(double accel_mps2) {
   pid_ = PidState{};
   has_prev_target_ = false;
   target_rate_f_ = 0.0;
+  has_prev_cap_ = false;
+  cap_rate_f_ = 0.0;
   last_cmd_mps2_ = std::isfinite(accel_mps2) ? accel_mps2 : 0.0;
 }
 
@@ -35,7 +37,7 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
   const bool finite_inputs =
       std::isfinite(in.target_speed_mps) && std::isfinite(in.measured_speed_mps) &&
       std::isfinite(dt_s) &&
-      (!in.emergency_min_accel_mps2 || std::isfinite(*in.emergency_min_accel_mps2));
+      (!in.emergency_min_accel_mps2 || std::isfinite(*in.emergency_min_accel_mps2)) && !std::isnan(in.cap_mps);
   if (!finite_inputs) return held(SpeedFault::kNonFiniteInput);
   if (dt_s == 0) return held(SpeedFault::kNone);
 
@@ -66,6 +68,19 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
   has_prev_target_ = true;
   const double ff = std::clamp(c.feedforward_gain * target_rate_f_, c.min_accel_mps2, c.max_accel_mps2);
 
+  // ---- the cap's rate (approach bound): raw rate clamped to the envelope, then low-passed ----
+  if (std::isfinite(in.cap_mps)) {
+    if (has_prev_cap_) {
+      const double rate = std::clamp((in.cap_mps - prev_cap_mps_) / dt_s, c.min_accel_mps2, c.max_accel_mps2);
+      cap_rate_f_ += (dt_s / (c.feedforward_tau_s + dt_s)) * (rate - cap_rate_f_);
+    }
+    prev_cap_mps_ = in.cap_mps;
+    has_prev_cap_ = true;
+  } else {
+    has_prev_cap_ = false;
+    cap_rate_f_ = 0.0;
+  }
+
   // ---- stop request at standstill: brake hold, no integral ----
   const double v = in.measured_speed_mps;
   if (in.target_speed_mps <= c.standstill_speed_mps && v <= c.stop_approach_speed_mps) {
@@ -76,6 +91,15 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
     out.accel_mps2 = std::clamp(c.standstill_hold_accel_mps2, lo_t, hi_t);
     last_cmd_mps2_ = out.accel_mps2;
     return out;
+  }
+
+  // ---- jerk-limited approach to the cap from below (approach_jerk_mps3) ----
+  if (c.approach_jerk_mps3 > 0 && std::isfinite(in.cap_mps) && v <= in.cap_mps) {
+    const double bound = cap_rate_f_ + std::sqrt(2.0 * c.approach_jerk_mps3 * (in.cap_mps - v));
+    if (bound < hi_t) {
+      hi_t = std::max(bound, lo_t);  // eased off at the jerk limit at most
+      out.approach_limited = true;
+    }
   }
 
   // ---- PID with (optionally) fuzzy-scaled gains ----

@@ -1,7 +1,7 @@
 // Longitudinal controller: target speed -> acceleration command, every physics tick.
 //
-// Pipeline per tick: guards -> envelope (nominal or emergency) -> jerk window -> PID whose
-// gains are scaled by the fuzzy scheduler (or fixed, the baseline) -> command.
+// Pipeline per tick: guards -> envelope (nominal or emergency) -> jerk window -> cap approach
+// bound -> PID whose gains are scaled by the fuzzy scheduler (or fixed, the baseline) -> command.
 //
 // Contract:
 //  - The command always lies in [lo, hi] of the active envelope and moves at most
@@ -10,17 +10,20 @@
 //    also while the command unwinds back into the nominal envelope afterwards.
 //  - The jerk window is part of the PID's output clamp, so anti-windup sees it.
 //  - dt_s == 0: returns the last command, no fault. dt_s < 0 or NaN: returns the last command,
-//    fault kBadDt. Non-finite speed/target/emergency input: returns the last command, fault
+//    fault kBadDt. Non-finite speed/target/emergency input or a NaN cap: returns the last command, fault
 //    kNonFiniteInput. State is left untouched in all three cases. Never throws in step().
 //  - Feed-forward (feedforward_gain > 0): ff = gain * low-passed d(target)/dt, clamped to the
 //    nominal envelope; the PID runs inside [lo - ff, hi - ff] so that anti-windup sees the
 //    sum, and the command is PID + ff. A target step gives a bounded kick, not an impulse.
+//  - Approach (approach_jerk_mps3 > 0): below a finite cap the window's top is at most
+//    d(cap)/dt + sqrt(2 * approach_jerk * (cap - speed)), never below the jerk window's bottom.
 //  - Stop request (target <= standstill_speed) near standstill (speed <= stop_approach_speed):
 //    ramps to the brake-hold command and clears the integral, so the car does not creep.
 //  - Construction throws std::invalid_argument for an invalid config, or when adapt_gains is
 //    set without a scheduler.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "controllers/fuzzy_gain_scheduler.h"
@@ -35,6 +38,9 @@ struct SpeedInput {
   /// Supervisor request to brake harder than min_accel_mps2 (m/s^2, negative); clamped to
   /// emergency_min_accel_floor_mps2. Empty, or not below min_accel_mps2: nominal envelope.
   std::optional<double> emergency_min_accel_mps2;
+  /// The supervisor's speed cap, the ceiling of target_speed_mps (m/s, +inf: none). Only the
+  /// approach bound reads it (approach_jerk_mps3); NaN is a non-finite input.
+  double cap_mps = std::numeric_limits<double>::infinity();
 };
 
 enum class SpeedFault {
@@ -49,6 +55,7 @@ struct SpeedOutput {
   bool emergency = false;  ///< emergency envelope / jerk in force this tick
   bool limited = false;    ///< the PID output was clipped by envelope or jerk window
   bool standstill_hold = false;
+  bool approach_limited = false;  ///< the cap-approach bound lowered the window this tick
   PidTerms terms{};   ///< diagnostics: this tick's P, I, D
   double feedforward_mps2 = 0.0;  ///< diagnostics: this tick's target-rate feed-forward
   GainScale scale{};  ///< diagnostics: this tick's gain scales
@@ -79,6 +86,9 @@ class SpeedController {
   double prev_target_mps_ = 0.0;   ///< feed-forward: last tick's target
   double target_rate_f_ = 0.0;     ///< feed-forward: low-passed d(target)/dt
   bool has_prev_target_ = false;
+  double prev_cap_mps_ = 0.0;      ///< approach: last tick's cap
+  double cap_rate_f_ = 0.0;        ///< approach: low-passed d(cap)/dt
+  bool has_prev_cap_ = false;      ///< false after reset or while the cap is +inf
 };
 
 }  // namespace sp::ctl

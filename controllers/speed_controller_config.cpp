@@ -25,6 +25,8 @@ std::string SpeedControllerConfig::validate() const {
   if (!finite(feedforward_gain) || feedforward_gain < 0 || feedforward_gain > 2)
     return "feedforward_gain must be in [0, 2]";
   if (!finite(feedforward_tau_s) || !(feedforward_tau_s > 0)) return "feedforward_tau_s must be > 0";
+  if (!finite(approach_jerk_mps3) || approach_jerk_mps3 < 0 || approach_jerk_mps3 > jerk_limit_mps3)
+    return "approach_jerk_mps3 must be in [0, jerk_limit_mps3]";
   return {};
 }
 

@@ -35,6 +35,17 @@ struct SpeedControllerConfig {
   double feedforward_gain = 0.0;     ///< dimensionless, in [0, 2]
   double feedforward_tau_s = 0.3;    ///< rate low-pass, > 0
 
+  /// Jerk-limited approach to the supervisor's speed cap (SpeedInput::cap_mps). Below the cap
+  /// the command is at most d(cap)/dt + sqrt(2 * approach_jerk * (cap - speed)): the largest
+  /// acceleration relative to the cap that can still be taken back at approach_jerk before the
+  /// speed meets it. A car accelerating hard under a cap that falls (a curve's braking curve
+  /// ahead, a stop cap) eases off early instead of overshooting and being clamped to 0 by the
+  /// supervisor (a command step). d(cap)/dt is low-passed with feedforward_tau_s, its raw value
+  /// clamped to the envelope (a cap that steps gives a blip, not an impulse). The bound never
+  /// moves the command faster than the jerk window. 0 turns it off (the baseline); else in
+  /// (0, jerk_limit_mps3].
+  double approach_jerk_mps3 = 0.0;
+
   /// Empty when usable, else the first problem found (field name first).
   [[nodiscard]] std::string validate() const;
 };

@@ -46,6 +46,7 @@ void ControlCore::control_speed(const TickInputs& in) {
   si.target_speed_mps = d.target_speed_mps;
   si.measured_speed_mps = v.speed_mps;
   si.emergency_min_accel_mps2 = d.forced_accel_mps2;
+  si.cap_mps = d.caps.effective_mps;
   out_.speed = speed_.step(si, in.supervisor.dt_s);
   out_.proposed.accel_mps2 = out_.speed.accel_mps2;
 }

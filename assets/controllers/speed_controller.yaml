@@ -22,6 +22,8 @@ standstill:
 feedforward:                       # target-rate feed-forward (docs/controllers.md)
   gain: 1.0                        # u += gain * d(target)/dt
   tau_s: 0.3                       # low-pass of the target rate
+approach:                          # eases off below a falling supervisor cap (docs/controllers.md)
+  jerk_mps3: 1.0                   # u <= d(cap)/dt + sqrt(2 * jerk * (cap - v)); 0: off
 fuzzy:
   enabled: true
   rule_base: speed_gain_rules.fll  # relative to this file

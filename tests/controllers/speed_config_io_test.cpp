@@ -26,6 +26,7 @@ TEST(SpeedConfigIo, ShippedConfigLoadsWithTheIsoEnvelopeAndItsRuleBase) {
   EXPECT_DOUBLE_EQ(s.config.min_accel_mps2, -3.5);
   EXPECT_DOUBLE_EQ(s.config.max_accel_mps2, 2.0);
   EXPECT_DOUBLE_EQ(s.config.jerk_limit_mps3, 2.5);
+  EXPECT_DOUBLE_EQ(s.config.approach_jerk_mps3, 1.0);
   EXPECT_TRUE(s.config.adapt_gains);
   EXPECT_EQ(s.rule_base_path, "assets/controllers/speed_gain_rules.fll");
   EXPECT_TRUE(make_speed_controller(kShipped).adaptive());
@@ -53,6 +54,10 @@ TEST(SpeedConfigIo, UnknownKeyWrongTypeAndInvalidValueNameTheirLine) {
 
   EXPECT_EQ(error_line("pid:\n  anti_windup: clamp\n", &msg), 2);
   EXPECT_NE(msg.find("anti_windup"), std::string::npos) << msg;
+
+  // An approach bound steeper than the jerk limit could not be followed.
+  EXPECT_EQ(error_line("envelope:\n  jerk_limit_mps3: 2.0\napproach:\n  jerk_mps3: 3.0\n", &msg), 4);
+  EXPECT_NE(msg.find("approach.jerk_mps3"), std::string::npos) << msg;
 }
 
 TEST(SpeedConfigIo, FuzzFindingAComplexKeyIsRefusedWithItsLine) {

@@ -74,6 +74,73 @@ TEST(SpeedControllerFeedForward, FollowsARampingTargetWithLessLagWithinTheLimits
   }
 }
 
+// The supervisor's cap ahead of a bend or an obstacle: a braking curve
+// v_cap(s) = sqrt(vc^2 + 2 b (s_c - s)) down to vc = 5 m/s at s_c = 60 m, the network's target
+// (9 m/s) above it, the car accelerating from v0 towards it. The supervisor's gate is modelled
+// as it acts: above cap + 0.05 m/s no positive command. Returns the ticks the gate clipped the
+// command and the largest step of the executed command.
+struct CapApproach {
+  double max_executed_step = 0.0;
+  int clipped_ticks = 0;
+};
+CapApproach run_cap_approach(SpeedController& c, double b, double v0) {
+  sim::LongitudinalModel car(sim::VehicleParams{}, v0);
+  c.reset(0.0);
+  CapApproach r;
+  double s = 0.0, prev = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double cap = std::sqrt(25.0 + 2.0 * b * std::max(0.0, 60.0 - s));
+    SpeedInput in{std::min(9.0, cap), car.speed_mps(), std::nullopt};
+    in.cap_mps = cap;
+    double cmd = c.step(in, kDt).accel_mps2;
+    if (car.speed_mps() > cap + 0.05 && cmd > 0.0) cmd = 0.0, ++r.clipped_ticks;
+    car.step(cmd, kDt);
+    s += car.speed_mps() * kDt;
+    if (k > 0) r.max_executed_step = std::max(r.max_executed_step, std::abs(cmd - prev));
+    prev = cmd;
+  }
+  return r;
+}
+
+TEST(SpeedControllerApproach, EasesOffBeforeAFallingCapInsteadOfBeingClampedByIt) {
+  SpeedControllerSetup setup = load_speed_setup(kConfig);
+  ASSERT_GT(setup.config.approach_jerk_mps3, 0.0) << "the shipped tuning has the approach bound";
+  setup.config.approach_jerk_mps3 = 0.0;  // the same controller without it
+  const SpeedControllerConfig off = setup.config;
+  int clipped_without = 0;
+  // Every braking curve the supervisor draws: the curve preview (2.0 m/s^2) and the stop cap
+  // (2.5 m/s^2) at most.
+  for (double b : {1.0, 1.5, 2.0, 2.5}) {
+    for (double v0 : {2.0, 4.0}) {
+      SpeedController with = make_speed_controller(kConfig);
+      SpeedController without(off, FuzzyGainScheduler::load(setup.rule_base_path));
+      const CapApproach a = run_cap_approach(with, b, v0), o = run_cap_approach(without, b, v0);
+      clipped_without += o.clipped_ticks;
+      // With the bound the car rides the cap down: the gate never clips it and the executed
+      // command stays inside the jerk limit on every tick.
+      EXPECT_EQ(a.clipped_ticks, 0) << "b " << b << " v0 " << v0;
+      EXPECT_LE(a.max_executed_step, 2.5 * kDt + 1e-9) << "b " << b << " v0 " << v0;
+      if (o.clipped_ticks > 0) {
+        EXPECT_GT(o.max_executed_step, 2.5 * kDt + 1e-9) << "b " << b << " v0 " << v0;
+      }
+    }
+  }
+  // Without it the car overshoots the steeper curves and the gate steps the command to 0.
+  EXPECT_GT(clipped_without, 0);
+}
+
+TEST(SpeedControllerApproach, NoCapOrACapFarAboveChangesNothing) {
+  SpeedController a = make(true), b = make(true);
+  for (int k = 0; k < 800; ++k) {
+    const double target = k < 400 ? 8.0 : 3.0;
+    SpeedInput plain{target, 0.01 * k, std::nullopt}, capped = plain;
+    capped.cap_mps = 1e3;  // far above: the sqrt term never binds
+    const SpeedOutput x = a.step(plain, kDt), y = b.step(capped, kDt);
+    ASSERT_DOUBLE_EQ(x.accel_mps2, y.accel_mps2) << "tick " << k;
+    EXPECT_FALSE(y.approach_limited);
+  }
+}
+
 class SpeedSteps : public ::testing::TestWithParam<bool> {};
 
 TEST_P(SpeedSteps, OvershootAndSettlingAreBounded) {
@@ -195,7 +262,7 @@ TEST(SpeedController, NonFiniteInputsHoldTheLastCommandAndReportAFault) {
   const double inf = std::numeric_limits<double>::infinity();
   for (const SpeedInput& in :
        {SpeedInput{kNaN, 1.0, std::nullopt}, SpeedInput{5.0, kNaN, std::nullopt},
-        SpeedInput{inf, 1.0, std::nullopt}, SpeedInput{5.0, 1.0, kNaN}}) {
+        SpeedInput{inf, 1.0, std::nullopt}, SpeedInput{5.0, 1.0, kNaN}, SpeedInput{5.0, 1.0, std::nullopt, kNaN}}) {
     const SpeedOutput out = c.step(in, kDt);
     EXPECT_EQ(out.fault, SpeedFault::kNonFiniteInput);
     EXPECT_DOUBLE_EQ(out.accel_mps2, last);
