@@ -72,9 +72,8 @@ struct TrainingSet {
   std::size_t train_datasets = 0;     ///< datasets[0, train_datasets) train; the rest validate only
   [[nodiscard]] std::size_t train_frames() const;
   [[nodiscard]] std::size_t val_frames() const;
-  /// Ids of the training datasets, then (val_ids) of the validation-only ones.
-  [[nodiscard]] std::vector<std::string> ids() const;
-  [[nodiscard]] std::vector<std::string> val_ids() const;
+  [[nodiscard]] std::vector<std::string> ids() const;      ///< of the training datasets
+  [[nodiscard]] std::vector<std::string> val_ids() const;  ///< of the validation-only datasets
 };
 
 TrainingSet build_training_set(const std::vector<std::string>& dirs, const TrainingSetOptions& opt);

@@ -97,8 +97,9 @@ void register_train(CLI::App& app) {
   cmd->add_option("--lambda-p", cfg->lambda_p, "Temporal-difference weight (< 0: 5 for lstm_lp, else 0)")
       ->capture_default_str();
   cmd->add_option("--lambda-reg", cfg->lambda_reg, "Weight decay on weights")->capture_default_str();
-  auto* val_fraction = cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
-      ->capture_default_str();
+  auto* val_fraction =
+      cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
+          ->capture_default_str();
   cmd->add_option("--patience", cfg->patience, "Early stop after N epochs without improvement")->capture_default_str();
   cmd->add_option("--max-steps", cfg->max_steps_per_epoch, "Cap on steps per epoch (0: all windows)")
       ->capture_default_str();
