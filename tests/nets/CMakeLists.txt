@@ -9,7 +9,8 @@ if(TARGET sp::nets)
   sp_add_test(nets_test
     SOURCES net_spec_test.cpp speed_net_test.cpp lateral_net_test.cpp loss_test.cpp metrics_test.cpp
             preprocess_test.cpp visual_backprop_test.cpp model_io_test.cpp train_step_test.cpp
-            trainer_test.cpp model_pair_test.cpp train_interrupt_test.cpp evaluator_test.cpp
+            trainer_test.cpp training_set_test.cpp model_pair_test.cpp train_interrupt_test.cpp
+            evaluator_test.cpp
     LIBS sp::nets)
   target_precompile_headers(nets_test PRIVATE <torch/torch.h> <gtest/gtest.h>)
 
