@@ -185,6 +185,8 @@ std::string LaneTrackingLimits::validate() const {
       {positive(max_offset_m), "max_offset_m: must be > 0"},
       {positive(time_constant_s), "time_constant_s: must be > 0"},
       {std::isfinite(edge_margin_m) && edge_margin_m >= 0.0, "edge_margin_m: must be >= 0"},
+      {positive(sustained_offset_m), "sustained_offset_m: must be > 0"},
+      {positive(sustained_distance_m), "sustained_distance_m: must be > 0"},
   });
 }
 

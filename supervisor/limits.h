@@ -245,10 +245,17 @@ struct LivenessLimits {
 /// raw offset is bounded too: the footprint's side (|offset| + footprint half width) closer than
 /// edge_margin_m to the corridor's edge raises the same fault at once. With the runtime's
 /// corridor (lane / 2 + 0.5 m) that is a 1.8 m car 0.1 m past a 4 m lane's edge.
+/// A policy that is only a little biased is held by its own correction at a steady offset under
+/// max_offset_m (0.2-0.35 m for a +0.03 1/m bias on LateralNet) for as long as it drives, so
+/// the offset is also averaged over distance (first order in arc length, sustained_distance_m:
+/// nothing accumulates standing still, and a curve's inside line alternates sides from curve to
+/// curve); |that| above sustained_offset_m raises the same fault.
 struct LaneTrackingLimits {
   double max_offset_m = 0.4;
   double time_constant_s = 1.0;
   double edge_margin_m = 0.6;
+  double sustained_offset_m = 0.2;
+  double sustained_distance_m = 50.0;
 
   [[nodiscard]] std::string validate() const;
 };

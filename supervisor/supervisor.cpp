@@ -24,6 +24,7 @@ struct Supervisor::Checks {
   LateralSource lateral_source = LateralSource::kNetwork;
   const char* lateral_reason = "";  ///< why the source is the fallback
   double tracking_offset_m = 0.0;   ///< filtered offset from the lane centre (LaneTrackingLimits)
+  double sustained_offset_m = 0.0;  ///< the offset averaged over distance (LaneTrackingLimits)
   bool over_cap = false;
   bool closing_in = false;  ///< the stop cap binds and the speed is within approach_band of it
   /// The stop cap's barrier bound (stop_cap_accel_bound_mps2) for the nearest of the obstacle,
@@ -248,21 +249,27 @@ Supervisor::Checks Supervisor::run_checks(const SupervisorInput& in, double dt_s
         steering_conflict &&
             c.path.conflict_s_m <= required_stop_distance_m(v, limits_.stop) + limits_.path.request_margin_m);
 
-  // Lane tracking (LaneTrackingLimits): the filtered offset from the lane centre while the
-  // system steers; it restarts from 0 whenever the system does not steer or has no corridor.
+  // Lane tracking (LaneTrackingLimits): the offset from the lane centre filtered over time and
+  // averaged over distance while the system steers; both restart from 0 whenever the system
+  // does not steer or has no corridor.
+  const LaneTrackingLimits& lt = limits_.tracking;
   const bool system_steers = is_active(state_) && !torque;
   const double offset_m = pin.corridor_usable ? corridor_offset_m(in.corridor) : std::nan("");
   if (system_steers && std::isfinite(offset_m)) {
-    const double alpha = dt_s / (limits_.tracking.time_constant_s + dt_s);
+    const double alpha = dt_s / (lt.time_constant_s + dt_s);
     tracking_offset_m_ += alpha * (offset_m - tracking_offset_m_);
+    const double ds_m = v * dt_s;
+    sustained_offset_m_ += ds_m / (lt.sustained_distance_m + ds_m) * (offset_m - sustained_offset_m_);
   } else {
-    tracking_offset_m_ = 0.0;
+    tracking_offset_m_ = sustained_offset_m_ = 0.0;
   }
   c.tracking_offset_m = tracking_offset_m_;
+  c.sustained_offset_m = sustained_offset_m_;
   const bool at_edge = system_steers && std::isfinite(offset_m) &&
                        std::abs(offset_m) + 0.5 * limits_.path.footprint.width_m >
-                           in.corridor.half_width_m - limits_.tracking.edge_margin_m;
-  f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > limits_.tracking.max_offset_m || at_edge);
+                           in.corridor.half_width_m - lt.edge_margin_m;
+  f.set(Fault::kLaneTrackingError, std::abs(tracking_offset_m_) > lt.max_offset_m ||
+                                       std::abs(sustained_offset_m_) > lt.sustained_offset_m || at_edge);
 
   // The network's own command steers into a conflict or off the lane centre while the system
   // steers: the fallback steers from this tick on (the network keeps the wheel only when there
@@ -384,6 +391,7 @@ void Supervisor::fill_commands(const SupervisorInput& in, const Checks& c, doubl
   d.target_curvature_1pm = c.curvature_1pm;
   d.lateral_source = c.lateral_source;
   d.tracking_offset_m = c.tracking_offset_m;
+  d.sustained_offset_m = c.sustained_offset_m;
 
   const AccelLimits& a = limits_.accel;
   switch (state_) {

@@ -69,6 +69,7 @@ class Supervisor {
   double last_valid_target_mps_ = 0.0;
   double last_valid_curvature_1pm_ = 0.0;
   double tracking_offset_m_ = 0.0;     ///< lane tracking filter (LaneTrackingLimits)
+  double sustained_offset_m_ = 0.0;    ///< lane tracking filter over distance
   bool steering_distrusted_ = false;  ///< a steering conflict latched the fallback until disengaged
   LateralSource last_lateral_source_ = LateralSource::kNetwork;
 

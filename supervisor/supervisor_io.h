@@ -103,6 +103,7 @@ struct SupervisorDecision {
   double target_curvature_1pm = 0.0; ///< from lateral_source (network held if invalid), clamped; finite
   LateralSource lateral_source = LateralSource::kNetwork;
   double tracking_offset_m = 0.0;    ///< filtered offset from the lane centre (LaneTrackingLimits)
+  double sustained_offset_m = 0.0;   ///< the offset averaged over distance (LaneTrackingLimits)
   SpeedCaps caps;
   StopDistanceCheck stop;            ///< against min(obstacle_distance_m, path.conflict_s_m)
   SweptPath path;                    ///< the swept-path guard's prediction this tick

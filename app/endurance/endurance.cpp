@@ -61,6 +61,7 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
     standing_s = (d.engaged && v.speed_mps < 0.1) ? standing_s + r.inputs->supervisor.dt_s : 0.0;
     m.standing_engaged_s = std::max(m.standing_engaged_s, standing_s);
     m.max_tracking_offset_m = std::max(m.max_tracking_offset_m, std::abs(d.tracking_offset_m));
+    m.max_sustained_offset_m = std::max(m.max_sustained_offset_m, std::abs(d.sustained_offset_m));
     if (m.can && r.inputs->supervisor.t_s >= 1.0) {  // after the link has come up
       const can::BusHealth h = run.can()->app().health();
       stale.resize(h.messages.size(), false);
@@ -160,7 +161,7 @@ void summarize(EnduranceResult& r) {
   std::uint64_t ticks = 0, engaged = 0;
   bool accel_seen = false;
   r.accel_min_mps2 = r.accel_max_mps2 = 0.0;
-  r.max_standing_engaged_s = r.max_tracking_offset_m = 0.0;
+  r.max_standing_engaged_s = r.max_tracking_offset_m = r.max_sustained_offset_m = 0.0;
   r.can.reset();
   for (const LapMetrics& m : r.laps) {
     r.run.laps.push_back(m.record);
@@ -176,6 +177,7 @@ void summarize(EnduranceResult& r) {
     }
     r.max_standing_engaged_s = std::max(r.max_standing_engaged_s, m.standing_engaged_s);
     r.max_tracking_offset_m = std::max(r.max_tracking_offset_m, m.max_tracking_offset_m);
+    r.max_sustained_offset_m = std::max(r.max_sustained_offset_m, m.max_sustained_offset_m);
     if (m.can) {
       if (!r.can) r.can = CanLinkFigures{};
       r.can->frames += m.can->frames;

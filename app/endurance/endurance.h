@@ -73,6 +73,7 @@ struct LapMetrics {
   int takeovers = 0;
   double standing_engaged_s = 0.0;  ///< longest time at rest while the system was engaged
   double max_tracking_offset_m = 0.0;  ///< largest |filtered offset from the lane centre| (supervisor's lane tracking)
+  double max_sustained_offset_m = 0.0;  ///< largest |offset averaged over distance| (the same check)
   // What the run's figures are made of:
   std::uint64_t ticks = 0, engaged_ticks = 0;   ///< control ticks; those the system controlled an axis
   double accel_min_mps2 = 0.0, accel_max_mps2 = 0.0;  ///< outside emergencies (when jerk.count() > 0)
@@ -99,6 +100,7 @@ struct EnduranceResult {
   double engaged_fraction = 0.0;  ///< share of the run's ticks the system controlled an axis
   double max_standing_engaged_s = 0.0;
   double max_tracking_offset_m = 0.0;
+  double max_sustained_offset_m = 0.0;
   std::optional<CanLinkFigures> can;  ///< over CAN only
   [[nodiscard]] int takeover_requests() const;
 };

@@ -40,6 +40,7 @@ std::string endurance_json(const EnduranceResult& r) {
   j["engaged_fraction"] = r.engaged_fraction;
   j["max_standing_engaged_s"] = r.max_standing_engaged_s;
   j["max_tracking_offset_m"] = r.max_tracking_offset_m;
+  j["max_sustained_offset_m"] = r.max_sustained_offset_m;
   j["takeover_requests"] = r.takeover_requests();
   if (r.can) {
     j["can"] = {{"frames", r.can->frames},
@@ -70,6 +71,7 @@ std::string endurance_json(const EnduranceResult& r) {
                         {"takeovers", m.takeovers},
                         {"standing_engaged_s", m.standing_engaged_s},
                         {"max_tracking_offset_m", m.max_tracking_offset_m},
+                        {"max_sustained_offset_m", m.max_sustained_offset_m},
                         {"speed_error_mps", finite_or_null(m.speed_error_mps)},
                         {"max_jerk_mps3", m.max_jerk_mps3},
                         {"ticks", m.ticks},
@@ -184,6 +186,7 @@ EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& 
     m.takeovers = static_cast<int>(doc.integer(p + "takeovers", 0, 1'000'000));
     m.standing_engaged_s = doc.number(p + "standing_engaged_s", 0.0, kBig);
     m.max_tracking_offset_m = doc.number(p + "max_tracking_offset_m", 0.0, kBig);
+    m.max_sustained_offset_m = doc.number(p + "max_sustained_offset_m", 0.0, kBig);
     const bool no_error = doc.has(p + "speed_error_mps") &&
                           doc.root().at(nlohmann::json::json_pointer(p + "speed_error_mps")).is_null();
     m.speed_error_mps = no_error ? kNaN

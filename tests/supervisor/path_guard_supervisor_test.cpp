@@ -268,10 +268,11 @@ TEST(SupPathGuardInSupervisor, WithoutAFallbackTheNetworkKeepsTheWheelAndTheGuar
 /// Engaged on a straight lane whose centre is `offset_m` to the car's right (the car sits
 /// offset_m left of it) for `ticks` ticks; returns the last decision. Half width 2.5 m: the
 /// runtime's corridor of a 4 m lane (lane / 2 + 0.5 m).
-SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks, double half_width_m = 2.5) {
+SupervisorDecision drive_offset(Supervisor& sup, int& k, double offset_m, int ticks, double half_width_m = 2.5,
+                                double speed_mps = 8.0) {
   SupervisorDecision d;
   for (int i = 0; i < ticks; ++i) {
-    SupervisorInput in = guarded_input(k++, 8.0, 0.0);
+    SupervisorInput in = guarded_input(k++, speed_mps, 0.0);
     in.corridor = straight_corridor(half_width_m, -3.0, 64, -offset_m, in.t_s);
     in.fallback_curvature_1pm = -0.004;
     d = sup.step(in);
@@ -308,12 +309,13 @@ TEST(SupLaneTracking, ADriftToTheLaneEdgeIsAFaultAtOnceWhateverTheFilter) {
   EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
 }
 
-TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
+TEST(SupLaneTracking, AnOffsetWithinTheToleranceForAFewSecondsOrAShortExcursionIsNot) {
   Supervisor sup;
   int k = engage_guarded(sup, 8.0);
-  SupervisorDecision d = drive_offset(sup, k, 0.35, 1000);  // 10 s at 0.35 m
+  SupervisorDecision d = drive_offset(sup, k, 0.35, 300);  // 3 s (24 m) at 0.35 m
   EXPECT_FALSE(d.faults.any());
-  EXPECT_NEAR(d.tracking_offset_m, 0.35, 1e-3);
+  EXPECT_NEAR(d.tracking_offset_m, 0.35 * (1.0 - std::exp(-3.0)), 0.01);
+  EXPECT_NEAR(d.sustained_offset_m, 0.35 * (1.0 - std::exp(-24.0 / 50.0)), 0.01);
   Supervisor sup2;
   k = engage_guarded(sup2, 8.0);
   d = drive_offset(sup2, k, 0.9, 40);  // a short excursion: 0.9 m for 0.4 s ...
@@ -321,6 +323,55 @@ TEST(SupLaneTracking, AnOffsetWithinTheToleranceOrAShortExcursionIsNot) {
   d = drive_offset(sup2, k, 0.0, 300);  // ... then centred again
   EXPECT_FALSE(d.faults.any());
   EXPECT_EQ(d.lateral_source, LateralSource::kNetwork);
+}
+
+TEST(SupLaneTracking, ASmallOffsetHeldOverDistanceIsAFault) {
+  // A slightly biased network, held by its own correction 0.3 m off the centre: under the
+  // time filter's 0.4 m for ever, but the average over distance (first order, 50 m) passes
+  // 0.2 m after 50 m * ln 3 = 55 m: 687 ticks of 0.08 m.
+  Supervisor sup;
+  int k = engage_guarded(sup, 8.0);
+  SupervisorDecision d = drive_offset(sup, k, 0.3, 680);
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_NEAR(d.tracking_offset_m, 0.3, 1e-3);
+  EXPECT_NEAR(d.sustained_offset_m, 0.3 * (1.0 - std::pow(50.0 / 50.08, 680)), 1e-4);
+  d = drive_offset(sup, k, 0.3, 15);
+  EXPECT_TRUE(d.faults.test(Fault::kLaneTrackingError));
+  EXPECT_TRUE(d.takeover_request);
+  EXPECT_EQ(d.lateral_source, LateralSource::kFallback);
+  // The same offset to the other side is the same fault.
+  Supervisor right;
+  k = engage_guarded(right, 8.0);
+  EXPECT_TRUE(drive_offset(right, k, -0.3, 700).faults.test(Fault::kLaneTrackingError));
+}
+
+TEST(SupLaneTracking, NeitherAnOffsetUnderTheBoundNorStandingStillNorCurvesToAlternateSidesAccumulate) {
+  // 0.15 m for 160 m: the average settles under 0.2 m.
+  Supervisor held;
+  int k = engage_guarded(held, 8.0);
+  SupervisorDecision d = drive_offset(held, k, 0.15, 2000);
+  EXPECT_FALSE(d.faults.any());
+  EXPECT_NEAR(d.sustained_offset_m, 0.15, 0.01);
+  // Standing 0.35 m off the centre for 20 s (a stop at a barrier): no distance, no average.
+  Supervisor standing;
+  k = engage_guarded(standing, 8.0);
+  d = drive_offset(standing, k, 0.35, 2000, 2.5, 0.0);
+  EXPECT_FALSE(d.faults.test(Fault::kLaneTrackingError));
+  EXPECT_EQ(d.sustained_offset_m, 0.0);
+  // The inside line of curves that alternate, 0.3 m to each side for 40 m (500 ticks): the
+  // first curve takes the average to 0.3 (1 - q) = 0.17 m, q = (50 / 50.08)^500 = e^-0.8, and
+  // from then on it swings within +-0.3 (1 - q) / (1 + q) = +-0.11 m.
+  Supervisor curves;
+  k = engage_guarded(curves, 8.0);
+  const double q = std::pow(50.0 / 50.08, 500);
+  double peak = 0.0;
+  for (int half = 0; half < 8; ++half) {
+    d = drive_offset(curves, k, half % 2 == 0 ? 0.3 : -0.3, 500);
+    ASSERT_FALSE(d.faults.any()) << "half period " << half;
+    peak = std::max(peak, std::abs(d.sustained_offset_m));
+  }
+  EXPECT_NEAR(peak, 0.3 * (1.0 - q), 1e-3);
+  EXPECT_NEAR(std::abs(d.sustained_offset_m), 0.3 * (1.0 - q) / (1.0 + q), 5e-3);
 }
 
 TEST(SupLaneTracking, TheFilterRestartsWhileTheOperatorSteers) {
@@ -333,6 +384,7 @@ TEST(SupLaneTracking, TheFilterRestartsWhileTheOperatorSteers) {
     const SupervisorDecision d = sup.step(in);
     ASSERT_FALSE(d.faults.test(Fault::kLaneTrackingError));
     ASSERT_EQ(d.tracking_offset_m, 0.0);
+    ASSERT_EQ(d.sustained_offset_m, 0.0);
   }
 }
 
