@@ -17,6 +17,9 @@ constexpr double kLeadWidth_m = 1.8;
 constexpr double kLeadAccel_mps2 = 1.5;
 constexpr double kArmWidth_m = 0.12;
 constexpr double kPivotClearance_m = 0.4;  ///< barrier post stands this far off the asphalt
+/// obstacle_ahead's rays sweep the car's width no farther apart than this: under the smallest
+/// object's width (a cone, 2 x kConeRadius_m), so nothing in the car's path slips between them.
+constexpr double kMaxRaySpacing_m = 0.25;
 
 b2Vec2 to_b2(const Eigen::Vector2d& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 Eigen::Vector2d to_eigen(const b2Vec2& v) { return {v.x, v.y}; }
@@ -403,6 +406,7 @@ std::optional<ObstacleHit> World::obstacle_ahead(double range_m) const {
   const PathProjection pr = track_.centreline().project(front, ego_s_m_ + params_.length_m / 2, 6.0);
   const double lat_in_lane = pr.lateral_m - track_.lane_offset_m(pr.s_m);
   const double half = params_.width_m / 2 - 0.1;
+  const int rays = 1 + static_cast<int>(std::ceil(2.0 * half / kMaxRaySpacing_m));
 
   double travelled = 0.0;
   Eigen::Vector2d prev_c = front;
@@ -414,7 +418,8 @@ std::optional<ObstacleHit> World::obstacle_ahead(double range_m) const {
     const Eigen::Vector2d n = Eigen::Vector2d(-seg.y(), seg.x()) / std::max(len, 1e-9);
     double best = 2.0;
     b2Body* hit = nullptr;
-    for (double off : {0.0, half, -half}) {
+    for (int i = 0; i < rays; ++i) {
+      const double off = -half + 2.0 * half * i / (rays - 1);
       ClosestHit cb(ego_, ignore);
       world_->RayCast(&cb, to_b2(prev_c + off * n), to_b2(next_c + off * n));
       if (cb.hit && cb.best < best) {

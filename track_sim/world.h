@@ -71,7 +71,8 @@ class World {
   [[nodiscard]] double lead_s_m() const { return lead_s_m_; }
 
   /// Nearest obstacle along the ego's path ahead (Box2D ray casts following the lane at the
-  /// ego's current lateral offset), within range_m. Open barrier arms are not obstacles.
+  /// ego's current lateral offset, spread across the car's width at most 0.25 m apart, so that
+  /// even a cone cannot pass between them), within range_m. Open barrier arms are not obstacles.
   [[nodiscard]] std::optional<ObstacleHit> obstacle_ahead(double range_m) const;
 
   /// Every solid object within range_m of `centre` as bounding circles (cones; jersey blocks,

@@ -57,5 +57,29 @@ TEST(Collision, ObstacleAheadSeesTheTriangleByRayCast) {
   EXPECT_FALSE(w.obstacle_ahead(60.0).has_value());
 }
 
+TEST(Collision, ObstacleAheadSeesATriangleAnywhereAcrossTheCarsWidth) {
+  // The 0.7 m triangle on the lane centre, the car beside it at every lateral offset where its
+  // body would hit it: the rays must not let it pass between them. Three rays 0.8 m apart (the
+  // sensor before) missed it with the car 0.4 m off (an emergency brake at 3.4 m on a
+  // hand-written track, where the triangle had been unseen for 2.5 s).
+  const Track track = Track::load(test::kDefaultTrack);
+  SimConfig cfg;
+  cfg.randomize_start = false;
+  SimSession s(track, cfg);
+  World& w = s.world();
+  const double tri_s = track.spec().triangles.front().s_m;
+  w.place_triangle(0);
+  for (double lat = -0.8; lat <= 0.8 + 1e-9; lat += 0.05) {
+    w.reset_ego(tri_s - 12.0, lat, 0.0);
+    const auto hit = w.obstacle_ahead(60.0);
+    ASSERT_TRUE(hit.has_value()) << "car " << lat << " m off the triangle";
+    EXPECT_EQ(hit->kind, ObjectKind::Triangle) << lat;
+    EXPECT_NEAR(hit->distance_m, 12.0 - 2.15 - 0.2, 0.5) << lat;
+  }
+  // Far enough beside it that the car's body clears it, it is not in the path.
+  w.reset_ego(tri_s - 12.0, 1.6, 0.0);
+  EXPECT_FALSE(w.obstacle_ahead(60.0).has_value());
+}
+
 }  // namespace
 }  // namespace sp::sim
