@@ -411,12 +411,24 @@ void TrackGenConfig::validate() const {
   if (!(straight_min_m > 0)) bad("straight_min_m", "must be > 0");
   if (!(lap_min_m > 0) || !(lap_max_m >= lap_min_m) || lap_max_m > kMaxLapLength_m) bad("lap_min_m", "need 0 < min <= max <= the loader's bound");
   if (!(lane_width_m >= kMinLaneWidth_m && lane_width_m <= kMaxLaneWidth_m)) bad("lane_width_m", "outside the loader's bounds");
-  if (!(clear_width_m >= lane_width_m) || !(clear_width_m <= 2 * radius_min_m)) bad("clear_width_m", "need lane width <= clear <= 2 * radius_min_m");
+  if (!(lane_width_max_m == 0.0 || (lane_width_max_m >= lane_width_m && lane_width_max_m <= kMaxLaneWidth_m)))
+    bad("lane_width_max_m", "need 0 or lane_width_m <= max <= the loader's bound");
+  const double widest = std::max(lane_width_m, lane_width_max_m);
+  if (!(radius_min_m >= widest / 2)) bad("radius_min_m", "need lane/2 <= min <= max");
+  if (!(clear_width_m >= widest) || !(clear_width_m <= 2 * radius_min_m)) bad("clear_width_m", "need lane width <= clear <= 2 * radius_min_m");
   if (max_attempts < 1) bad("max_attempts", "must be >= 1");
 }
 
-TrackSpec generate_track(std::uint64_t seed, const TrackGenConfig& cfg) {
-  cfg.validate();
+TrackSpec generate_track(std::uint64_t seed, const TrackGenConfig& config) {
+  config.validate();
+  TrackGenConfig cfg = config;
+  if (config.lane_width_max_m > config.lane_width_m) {
+    constexpr std::uint64_t kWidthStream = 0x1a4e'3d7bULL;  // not an attempt index: its own stream
+    Rng width(mix_seed(seed, kWidthStream));
+    // In 0.1 m steps, as the file writes them (k / 10, not k * 0.1, so it reads back exactly).
+    cfg.lane_width_m = std::min(std::round(width.uniform(config.lane_width_m, config.lane_width_max_m) * 10.0) / 10.0,
+                                config.lane_width_max_m);
+  }
   for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
     Rng rng(mix_seed(seed, static_cast<std::uint64_t>(attempt)));
     std::optional<TrackSpec> loop = draw_loop(rng, cfg);

@@ -15,7 +15,7 @@
 // speed zones. Everything is checked by validate_track_spec() through the Track it builds.
 //
 // Contract: generate_track(seed) is a pure function of the seed and config (our own Rng), so a
-// seed names a track on every platform. It returns a spec that Track accepts, or throws
+// seed (and the config's lane width range) names a track on every platform. It returns a spec that Track accepts, or throws
 // std::runtime_error after max_attempts draws (not seen for the default config).
 #pragma once
 
@@ -36,6 +36,10 @@ struct TrackGenConfig {
   double lap_min_m = 220.0;
   double lap_max_m = 650.0;
   double lane_width_m = 4.0;
+  /// > lane_width_m: each track's lane width is drawn in [lane_width_m, lane_width_max_m] (0.1 m
+  /// steps) from a stream of its own of the seed, so that the tracks of the default config (one
+  /// width) stay what they were. 0: every track is lane_width_m wide.
+  double lane_width_max_m = 0.0;
   double clear_width_m = 10.0;       ///< non-neighbouring parts of the road: centres this far apart
   int max_attempts = 500;
 

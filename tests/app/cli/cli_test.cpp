@@ -71,6 +71,26 @@ TEST(Cli, FileToolsRunInTheFrontEnd) {
   EXPECT_NE(bad.out.find("/nonexistent.dbc"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, TrackGenerateDrawsLaneWidthsFromARangeAndRefusesOneOutOfBounds) {
+  const std::string out = ::testing::TempDir() + "cli_test_widths";
+  const Output r = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 101 --count 3 --lane-width 3 5 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::set<std::string> widths;
+  for (const char* n : {"-000", "-001", "-002"}) {
+    const Output check = run(std::string(SPEEDPILOT_BIN) + " track check " + out + n + ".yaml");
+    ASSERT_EQ(check.status, 0) << check.out;
+    const auto at = check.out.find("lane width ");
+    ASSERT_NE(at, std::string::npos) << check.out;
+    widths.insert(check.out.substr(at, 16));
+    const Output header = run("head -1 " + out + n + ".yaml");
+    EXPECT_NE(header.out.find("--lane-width 3 5"), std::string::npos) << header.out;  // reproducible
+  }
+  EXPECT_EQ(widths.size(), 3u) << "seeds 101-103 draw 4.1, 4.7 and 4.5 m";
+  const Output bad = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 1 --lane-width 5 3 --out " + out + "_bad.yaml");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("lane_width_max_m"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, StackCommandsAreHandedOverWithTheirArgumentsAndExitStatus) {
   const Output help = run(std::string(SPEEDPILOT_BIN) + " endurance --help");
   EXPECT_EQ(help.status, 0) << help.out;
