@@ -72,5 +72,12 @@ TEST(ShippedModels, DriveTwoLapsOnAHeldOutGeneratedTrack) {
   expect_clean(drive_two_laps("assets/tracks/heldout/gen_9001.yaml"));
 }
 
+// A held-out track written by hand, not by the generator (assets/tracks/heldout/README.md):
+// long straights, 12 m half turns, a chicane shifting left, a triangle off the lane centre.
+TEST(ShippedModels, DriveTwoLapsOnAHandWrittenHeldOutTrack) {
+  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
+  expect_clean(drive_two_laps("assets/tracks/heldout/hand_long_straights.yaml"));
+}
+
 }  // namespace
 }  // namespace sp::rt
