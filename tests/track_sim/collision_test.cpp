@@ -1,5 +1,6 @@
 // A scripted swerve into the chicane's cones yields a collision event naming a cone, and the
-// lap in which it happened is failed even though the expert completes it afterwards.
+// lap in which it happened is failed even though the expert completes it afterwards. The range
+// sensor (World::obstacle_ahead) sees a warning triangle wherever it stands across the car's path.
 #include <gtest/gtest.h>
 
 #include "support/test_tracks.h"
@@ -39,46 +40,52 @@ TEST(Collision, DrivingStraightIntoTheConesFailsTheLap) {
   EXPECT_EQ(lap->events.front().detail.rfind("cone#", 0), 0u) << lap->events.front().detail;
 }
 
-TEST(Collision, ObstacleAheadSeesTheTriangleByRayCast) {
-  const Track track = Track::load(test::kDefaultTrack);
-  SimConfig cfg;
-  cfg.randomize_start = false;
-  SimSession s(track, cfg);
-  World& w = s.world();
-  const double tri_s = track.spec().triangles.front().s_m;
-  w.reset_ego(tri_s - 12.0, 0.0, 0.0);  // past the chicane, in the lane
-  w.place_triangle(0);
-  const auto hit = w.obstacle_ahead(60.0);
+/// The replica with its warning triangle placed, the car 12 m before it (past the chicane).
+class ObstacleAhead : public ::testing::Test {
+ protected:
+  static SimConfig fixed_start() {
+    SimConfig cfg;
+    cfg.randomize_start = false;
+    return cfg;
+  }
+  void SetUp() override { world().place_triangle(0); }
+  World& world() { return session_.world(); }
+  /// Puts the car `lateral_m` beside the triangle's lane position, 12 m before it.
+  void car_at(double lateral_m) { world().reset_ego(triangle_s_m_ - 12.0, lateral_m, 0.0); }
+  /// Front bumper 2.15 m ahead of the centre; the triangle's near edge ~0.2 m before its centre.
+  static constexpr double kExpected_m = 12.0 - 2.15 - 0.2;
+
+ private:
+  const Track track_ = Track::load(test::kDefaultTrack);
+  SimSession session_{track_, fixed_start()};
+  const double triangle_s_m_ = track_.spec().triangles.front().s_m;
+};
+
+TEST_F(ObstacleAhead, SeesTheTriangleByRayCastAndNotOnceItIsRemoved) {
+  car_at(0.0);
+  const auto hit = world().obstacle_ahead(60.0);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(hit->kind, ObjectKind::Triangle);
-  // Front bumper is 2.15 m ahead of the centre; the triangle's near edge ~0.2 m before its centre.
-  EXPECT_NEAR(hit->distance_m, 12.0 - 2.15 - 0.2, 0.5);
-  w.remove_triangle(0);
-  EXPECT_FALSE(w.obstacle_ahead(60.0).has_value());
+  EXPECT_NEAR(hit->distance_m, kExpected_m, 0.5);
+  world().remove_triangle(0);
+  EXPECT_FALSE(world().obstacle_ahead(60.0).has_value());
 }
 
-TEST(Collision, ObstacleAheadSeesATriangleAnywhereAcrossTheCarsWidth) {
+TEST_F(ObstacleAhead, SeesATriangleAnywhereAcrossTheCarsWidth) {
   // The 0.7 m triangle on the lane centre, the car beside it at every lateral offset where its
   // body would hit it: the rays must not let it pass between them. Three rays 0.8 m apart (the
   // sensor before) missed it with the car 0.4 m off (an emergency brake at 3.4 m on a
   // hand-written track, where the triangle had been unseen for 2.5 s).
-  const Track track = Track::load(test::kDefaultTrack);
-  SimConfig cfg;
-  cfg.randomize_start = false;
-  SimSession s(track, cfg);
-  World& w = s.world();
-  const double tri_s = track.spec().triangles.front().s_m;
-  w.place_triangle(0);
   for (double lat = -0.8; lat <= 0.8 + 1e-9; lat += 0.05) {
-    w.reset_ego(tri_s - 12.0, lat, 0.0);
-    const auto hit = w.obstacle_ahead(60.0);
+    car_at(lat);
+    const auto hit = world().obstacle_ahead(60.0);
     ASSERT_TRUE(hit.has_value()) << "car " << lat << " m off the triangle";
     EXPECT_EQ(hit->kind, ObjectKind::Triangle) << lat;
-    EXPECT_NEAR(hit->distance_m, 12.0 - 2.15 - 0.2, 0.5) << lat;
+    EXPECT_NEAR(hit->distance_m, kExpected_m, 0.5) << lat;
   }
   // Far enough beside it that the car's body clears it, it is not in the path.
-  w.reset_ego(tri_s - 12.0, 1.6, 0.0);
-  EXPECT_FALSE(w.obstacle_ahead(60.0).has_value());
+  car_at(1.6);
+  EXPECT_FALSE(world().obstacle_ahead(60.0).has_value());
 }
 
 }  // namespace
