@@ -426,8 +426,8 @@ TrackSpec generate_track(std::uint64_t seed, const TrackGenConfig& config) {
     constexpr std::uint64_t kWidthStream = 0x1a4e'3d7bULL;  // not an attempt index: its own stream
     Rng width(mix_seed(seed, kWidthStream));
     // In 0.1 m steps, as the file writes them (k / 10, not k * 0.1, so it reads back exactly).
-    cfg.lane_width_m = std::min(std::round(width.uniform(config.lane_width_m, config.lane_width_max_m) * 10.0) / 10.0,
-                                config.lane_width_max_m);
+    cfg.lane_width_m = std::clamp(std::round(width.uniform(config.lane_width_m, config.lane_width_max_m) * 10.0) / 10.0,
+                                  config.lane_width_m, config.lane_width_max_m);
   }
   for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
     Rng rng(mix_seed(seed, static_cast<std::uint64_t>(attempt)));
