@@ -17,10 +17,8 @@ SpeedController::SpeedController(SpeedControllerConfig config,
 
 void SpeedController::reset(double accel_mps2) {
   pid_ = PidState{};
-  has_prev_target_ = false;
-  target_rate_f_ = 0.0;
-  has_prev_cap_ = false;
-  cap_rate_f_ = 0.0;
+  target_rate_ = {};
+  cap_rate_ = {};
   last_cmd_mps2_ = std::isfinite(accel_mps2) ? accel_mps2 : 0.0;
 }
 
@@ -29,6 +27,12 @@ SpeedOutput SpeedController::held(SpeedFault fault) const {
   out.accel_mps2 = last_cmd_mps2_;
   out.fault = fault;
   return out;
+}
+
+void SpeedController::LowPassRate::update(double x, double dt_s, double tau_s, double lo, double hi) {
+  if (has_prev) rate_f += (dt_s / (tau_s + dt_s)) * (std::clamp((x - prev) / dt_s, lo, hi) - rate_f);
+  prev = x;
+  has_prev = true;
 }
 
 SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
@@ -60,25 +64,15 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
   if (lo_t > hi_t) lo_t = hi_t = (last_cmd_mps2_ < lo) ? hi_t : lo_t;
 
   // ---- target-rate feed-forward (low-passed, bounded) ----
-  if (has_prev_target_) {
-    const double rate = (in.target_speed_mps - prev_target_mps_) / dt_s;
-    target_rate_f_ += (dt_s / (c.feedforward_tau_s + dt_s)) * (rate - target_rate_f_);
-  }
-  prev_target_mps_ = in.target_speed_mps;
-  has_prev_target_ = true;
-  const double ff = std::clamp(c.feedforward_gain * target_rate_f_, c.min_accel_mps2, c.max_accel_mps2);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  target_rate_.update(in.target_speed_mps, dt_s, c.feedforward_tau_s, -kInf, kInf);
+  const double ff = std::clamp(c.feedforward_gain * target_rate_.rate_f, c.min_accel_mps2, c.max_accel_mps2);
 
   // ---- the cap's rate (approach bound): raw rate clamped to the envelope, then low-passed ----
   if (std::isfinite(in.cap_mps)) {
-    if (has_prev_cap_) {
-      const double rate = std::clamp((in.cap_mps - prev_cap_mps_) / dt_s, c.min_accel_mps2, c.max_accel_mps2);
-      cap_rate_f_ += (dt_s / (c.feedforward_tau_s + dt_s)) * (rate - cap_rate_f_);
-    }
-    prev_cap_mps_ = in.cap_mps;
-    has_prev_cap_ = true;
+    cap_rate_.update(in.cap_mps, dt_s, c.feedforward_tau_s, c.min_accel_mps2, c.max_accel_mps2);
   } else {
-    has_prev_cap_ = false;
-    cap_rate_f_ = 0.0;
+    cap_rate_ = {};
   }
 
   // ---- stop request at standstill: brake hold, no integral ----
@@ -95,7 +89,7 @@ SpeedOutput SpeedController::step(const SpeedInput& in, double dt_s) {
 
   // ---- jerk-limited approach to the cap from below (approach_jerk_mps3) ----
   if (c.approach_jerk_mps3 > 0 && std::isfinite(in.cap_mps) && v <= in.cap_mps) {
-    const double bound = cap_rate_f_ + std::sqrt(2.0 * c.approach_jerk_mps3 * (in.cap_mps - v));
+    const double bound = cap_rate_.rate_f + std::sqrt(2.0 * c.approach_jerk_mps3 * (in.cap_mps - v));
     if (bound < hi_t) {
       hi_t = std::max(bound, lo_t);  // eased off at the jerk limit at most
       out.approach_limited = true;

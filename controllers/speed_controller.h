@@ -83,12 +83,16 @@ class SpeedController {
   std::optional<FuzzyGainScheduler> scheduler_;
   PidState pid_{};
   double last_cmd_mps2_ = 0.0;
-  double prev_target_mps_ = 0.0;   ///< feed-forward: last tick's target
-  double target_rate_f_ = 0.0;     ///< feed-forward: low-passed d(target)/dt
-  bool has_prev_target_ = false;
-  double prev_cap_mps_ = 0.0;      ///< approach: last tick's cap
-  double cap_rate_f_ = 0.0;        ///< approach: low-passed d(cap)/dt
-  bool has_prev_cap_ = false;      ///< false after reset or while the cap is +inf
+  /// d(signal)/dt from tick to tick: the raw rate clamped to [lo, hi], then low-passed (first
+  /// order, tau). The first sample after a reset only sets the previous value (rate stays 0).
+  struct LowPassRate {
+    double prev = 0.0;
+    double rate_f = 0.0;
+    bool has_prev = false;
+    void update(double x, double dt_s, double tau_s, double lo, double hi);
+  };
+  LowPassRate target_rate_;  ///< feed-forward: d(target)/dt, unclamped
+  LowPassRate cap_rate_;     ///< approach: d(cap)/dt within the envelope; reset while the cap is +inf
 };
 
 }  // namespace sp::ctl
