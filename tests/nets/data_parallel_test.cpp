@@ -21,7 +21,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -33,12 +32,12 @@
 
 #include "nets/data_parallel.h"
 #include "nets/synthetic_dataset.h"
+#include "support/temp_dir.h"
 
 extern char** environ;
 
 namespace sp::nets {
 namespace {
-namespace fs = std::filesystem;
 
 int free_port() {
   const int s = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -104,14 +103,8 @@ std::vector<float> floats(const std::string& path) {
 
 class DataParallelTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sp_dp_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  sp::test::TempDir dir_{"sp_dp"};
 };
 
 TEST_F(DataParallelTest, TwoRanksOnHalfBatchesEndWithTheWeightsOfOneProcessOnTheWholeBatch) {

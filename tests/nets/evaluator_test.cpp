@@ -8,11 +8,10 @@
 #include <map>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "nets/model_io.h"
 #include "nets/synthetic_dataset.h"
 #include "nets/tiny_spec.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
@@ -22,9 +21,6 @@ namespace fs = std::filesystem;
 class Evaluator : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sp_evaluator_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
     torch::manual_seed(5);
     NetSpec spec = testing::tiny_spec(Arch::kVanilla);
     spec.input_w = 300;  // the default input: the synthetic frames are camera frames (320 x 240)
@@ -33,19 +29,18 @@ class Evaluator : public ::testing::Test {
     ModelCard card;
     card.output = "label_speed_mps";
     card.data_ids = {"synthetic"};
-    model_ = (dir_ / "m").string();
+    model_ = dir_.file("m");
     save_model(model_, net, card);
-    testing::write_synthetic_speed_dataset((dir_ / "a").string(), 2, 20, "set-a");
-    testing::write_synthetic_speed_dataset((dir_ / "b").string(), 3, 20, "set-b");
+    testing::write_synthetic_speed_dataset(dir_.file("a"), 2, 20, "set-a");
+    testing::write_synthetic_speed_dataset(dir_.file("b"), 3, 20, "set-b");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::vector<ModelEval> run(const EvalOptions& opt) {
     std::ostringstream progress;
-    return evaluate({model_}, {(dir_ / "a").string(), (dir_ / "b").string()}, opt, progress);
+    return evaluate({model_}, {dir_.file("a"), dir_.file("b")}, opt, progress);
   }
 
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_evaluator"};
   std::string model_;
 };
 
@@ -82,7 +77,7 @@ TEST_F(Evaluator, TheFramesCsvHoldsEveryScoredFrameAndReproducesTheMae) {
   EvalTrack curved;
   curved.curvature_1pm = [](double) { return 0.1; };
   opt.tracks = {curved};
-  opt.frames_csv = (dir_ / "frames.csv").string();
+  opt.frames_csv = dir_.file("frames.csv");
   const auto e = run(opt).at(0);
   std::ifstream f(opt.frames_csv);
   std::string line;
@@ -122,20 +117,20 @@ TEST_F(Evaluator, ATrackCountThatIsNeitherOneNorOnePerDatasetIsRefused) {
 
 TEST_F(Evaluator, TwoModelsOfOneArchAreToldApartInTable1) {
   std::ostringstream progress;
-  fs::copy_file(model_ + ".pt", (dir_ / "m2.pt").string());
-  fs::copy_file(model_ + ".json", (dir_ / "m2.json").string());
-  const auto evals = evaluate({model_, (dir_ / "m2").string()}, {(dir_ / "a").string()}, EvalOptions{}, progress);
-  const std::string md = write_table(evals, (dir_ / "table1").string());
+  fs::copy_file(model_ + ".pt", dir_.file("m2.pt"));
+  fs::copy_file(model_ + ".json", dir_.file("m2.json"));
+  const auto evals = evaluate({model_, dir_.file("m2")}, {dir_.file("a")}, EvalOptions{}, progress);
+  const std::string md = write_table(evals, dir_.file("table1"));
   EXPECT_NE(md.find("| vanilla m | all | 40 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| vanilla m2 | all | 40 |"), std::string::npos) << md;
-  EXPECT_TRUE(fs::exists(dir_ / "table1.png"));
+  EXPECT_TRUE(fs::exists(dir_.path() / "table1.png"));
   // Two files of one name in two folders: the folder tells them apart.
-  fs::create_directories(dir_ / "r1");
-  fs::copy_file(model_ + ".pt", (dir_ / "r1" / "m.pt").string());
-  fs::copy_file(model_ + ".json", (dir_ / "r1" / "m.json").string());
-  const auto rounds = evaluate({model_, (dir_ / "r1" / "m").string()}, {(dir_ / "a").string()}, EvalOptions{}, progress);
+  fs::create_directories(dir_.path() / "r1");
+  fs::copy_file(model_ + ".pt", (dir_.path() / "r1" / "m.pt").string());
+  fs::copy_file(model_ + ".json", (dir_.path() / "r1" / "m.json").string());
+  const auto rounds = evaluate({model_, (dir_.path() / "r1" / "m").string()}, {dir_.file("a")}, EvalOptions{}, progress);
   EXPECT_EQ(model_label(rounds, 1), "vanilla r1/m");
-  EXPECT_EQ(model_label(rounds, 0), "vanilla " + dir_.filename().string() + "/m");
+  EXPECT_EQ(model_label(rounds, 0), "vanilla " + dir_.path().filename().string() + "/m");
 }
 
 }  // namespace

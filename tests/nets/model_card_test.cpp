@@ -7,24 +7,17 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <fstream>
+
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
-namespace fs = std::filesystem;
 
 class ModelCardBounds : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sp_card_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string put(const std::string& text) {
-    const std::string p = (dir_ / "m.json").string();
+    const std::string p = dir_.file("m.json");
     std::ofstream(p, std::ios::binary) << text;
     return p;
   }
@@ -44,7 +37,7 @@ class ModelCardBounds : public ::testing::Test {
     ADD_FAILURE() << "not refused";
     return {};
   }
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_card"};
 };
 
 TEST_F(ModelCardBounds, EveryShippedCardLoadsAndItsParameterCountIsTheSpecs) {
@@ -133,8 +126,8 @@ TEST_F(ModelCardBounds, WeightsDigestRoundTripsAndIsValidated) {
   // FNV-1a 64 of "abc" with the reference offset basis 14695981039346656037 (the copy this
   // replaced dropped its last digit and gave e16801510db89efd).
   EXPECT_EQ(c.weights_digest, "fnv1a64:e71fa2190541574b");
-  write_card((dir_ / "w.json").string(), c);
-  EXPECT_EQ(read_card((dir_ / "w.json").string()).weights_digest, c.weights_digest);
+  write_card(dir_.file("w.json"), c);
+  EXPECT_EQ(read_card(dir_.file("w.json")).weights_digest, c.weights_digest);
   nlohmann::json j = to_json(c);
   j["weights_digest"] = "md5:1234";
   EXPECT_NE(refusal(put(j.dump())).find("weights_digest: 'md5:1234' is not fnv1a64"), std::string::npos);

@@ -5,9 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "nets/tiny_spec.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
@@ -16,13 +15,6 @@ namespace fs = std::filesystem;
 
 class ModelIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sp_model_io_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string save(const std::string& name, Arch arch) {
     torch::manual_seed(4);
     Net net(testing::tiny_spec(arch));
@@ -33,7 +25,7 @@ class ModelIo : public ::testing::Test {
     card.input.frame_h = 24;
     card.output = is_speed(arch) ? "label_speed_mps" : "curvature_1pm";
     card.data_ids = {"synthetic"};
-    const std::string model = (dir_ / name).string();
+    const std::string model = dir_.file(name);
     save_model(model, net, card);
     return model;
   }
@@ -49,7 +41,7 @@ class ModelIo : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_model_io"};
 };
 
 TEST_F(ModelIo, RoundTripGivesTheSameOutputsAndCard) {
@@ -68,7 +60,7 @@ TEST_F(ModelIo, RoundTripGivesTheSameOutputsAndCard) {
 }
 
 TEST_F(ModelIo, MissingFilesAreNamed) {
-  expect_error((dir_ / "nothing").string(), "nothing.json", "missing");
+  expect_error(dir_.file("nothing"), "nothing.json", "missing");
   const std::string model = save("speed", Arch::kLstm);
   fs::remove(model + ".pt");
   expect_error(model, "speed.pt", "missing");

@@ -7,10 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "nets/model_io.h"
 #include "nets/tiny_spec.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
@@ -18,12 +17,6 @@ namespace fs = std::filesystem;
 
 class ModelPair : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sp_model_pair_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string save(const std::string& name, Arch arch, int seed, const std::string& tag) {
     torch::manual_seed(seed);
     Net net(testing::tiny_spec(arch));
@@ -34,11 +27,11 @@ class ModelPair : public ::testing::Test {
     card.input.frame_h = 24;
     card.output = is_speed(arch) ? "label_speed_mps" : "curvature_1pm";
     card.data_ids = {tag};
-    const std::string model = (dir_ / name).string();
+    const std::string model = dir_.file(name);
     save_model(model, net, card);
     return model;
   }
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_model_pair"};
 };
 
 TEST_F(ModelPair, SaveRecordsTheWeightsDigestAndLeavesNoTempFiles) {

@@ -12,15 +12,15 @@
 #include "nets/dataset/dataset_writer.h"
 #include "nets/model_io.h"
 #include "nets/trainer.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
 namespace fs = std::filesystem;
 
 TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
-  const fs::path root = fs::temp_directory_path() / "sp_train_interrupt";
-  fs::remove_all(root);
-  const std::string data_dir = (root / "data").string();
+  const sp::test::TempDir root{"sp_train_interrupt"};
+  const std::string data_dir = root.file("data");
   {
     data::DatasetMeta meta;
     meta.id = "synthetic-lateral";
@@ -44,7 +44,7 @@ TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
   TrainConfig c;
   c.data_dirs = {data_dir};
   c.arch = "lateral";
-  c.out = (root / "lat").string();
+  c.out = root.file("lat");
   c.epochs = 4;
   c.frame_batch = 4;
   c.max_steps_per_epoch = 10;
@@ -61,7 +61,6 @@ TEST(TrainInterrupt, AStopMidEpochKeepsTheEpochsWorkAndReturns) {
   const LoadedModel best = load_model(c.out);  // the best of the two epochs, a consistent pair
   EXPECT_EQ(best.card.net.arch, Arch::kLateral);
   EXPECT_EQ(load_model(c.out + ".last").card.metrics.at("epoch").get<int>(), 2);
-  fs::remove_all(root);
 }
 
 }  // namespace

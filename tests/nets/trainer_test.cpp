@@ -26,6 +26,7 @@
 #include "nets/training_set.h"
 #include "nets/window_sampler.h"
 #include "nets/synthetic_dataset.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
@@ -34,20 +35,16 @@ namespace fs = std::filesystem;
 class TrainerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("sp_trainer_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    data_ = (root_ / "data").string();
+    data_ = root_.file("data");
     // Six drive sequences of 48 frames: a speed ramp, the frame grey level follows the label.
     testing::write_synthetic_speed_dataset(data_, 6, 48);
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   TrainConfig config(const std::string& arch, const std::string& out) const {
     TrainConfig c;
     c.data_dirs = {data_};
     c.arch = arch;
-    c.out = (root_ / out).string();
+    c.out = root_.file(out);
     c.epochs = 2;
     c.frame_batch = 8;
     c.max_steps_per_epoch = 12;
@@ -62,7 +59,7 @@ class TrainerTest : public ::testing::Test {
     return c;
   }
 
-  fs::path root_;
+  sp::test::TempDir root_{"sp_trainer"};
   std::string data_;
 };
 
@@ -72,13 +69,13 @@ TEST_F(TrainerTest, FramePhaseWritesTheModelAndIsDeterministic) {
   const TrainReport b = train(config("vanilla", "b"), sink);
   ASSERT_EQ(a.epochs.size(), 2u);
   for (const char* ext : {".pt", ".json", ".last.pt", ".log.csv", ".train.png"})
-    EXPECT_TRUE(fs::exists(root_ / (std::string("a") + ext))) << ext;
+    EXPECT_TRUE(fs::exists(root_.path() / (std::string("a") + ext))) << ext;
   for (std::size_t e = 0; e < a.epochs.size(); ++e) {
     EXPECT_EQ(a.epochs[e].phase, "frames");
     EXPECT_EQ(a.epochs[e].train_loss, b.epochs[e].train_loss) << "epoch " << e;
     EXPECT_EQ(a.epochs[e].val_mae, b.epochs[e].val_mae) << "epoch " << e;
   }
-  const LoadedModel m = load_model((root_ / "a").string());
+  const LoadedModel m = load_model(root_.file("a"));
   EXPECT_EQ(m.card.net.arch, Arch::kVanilla);
   EXPECT_EQ(m.card.training.at("phases"), "frames");
   EXPECT_TRUE(std::isfinite(m.card.metrics.at("val_speed_mae_kph").get<double>()));
@@ -88,7 +85,7 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   std::ostringstream sink;
   train(config("vanilla", "v"), sink);
   TrainConfig c = config("lstm_lp", "r");
-  c.init_from = (root_ / "v").string();
+  c.init_from = root_.file("v");
   const TrainReport r = train(c, sink);
   ASSERT_EQ(r.epochs.size(), 2u);
   EXPECT_EQ(r.epochs.front().phase, "head");
@@ -98,8 +95,8 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   EXPECT_LT(r.epochs.back().train_mse, 0.5 * r.epochs.front().train_mse) << "the head learns";
   EXPECT_LT(r.epochs.back().val_mae, r.epochs.front().val_mae) << "and generalizes to the held-out sequence";
 
-  LoadedModel v = load_model((root_ / "v").string());
-  LoadedModel l = load_model((root_ / "r").string());
+  LoadedModel v = load_model(root_.file("v"));
+  LoadedModel l = load_model(root_.file("r"));
   EXPECT_EQ(l.card.net.arch, Arch::kLstmLp);
   EXPECT_EQ(l.card.label_scale, v.card.label_scale);
   EXPECT_EQ(l.card.input.mean, v.card.input.mean);
@@ -116,12 +113,12 @@ TEST_F(TrainerTest, RecurrentNetTakesOverTheVanillaFramePartAndTrainsItsHead) {
   // From a model of the same arch the head phase goes on from its head: with a vanishing
   // learning rate every weight, LSTM included, stays the given model's.
   TrainConfig w = config("lstm_lp", "w");
-  w.init_from = (root_ / "r").string();
+  w.init_from = root_.file("r");
   w.head_steps = 2;
   w.head_rounds = 1;
   w.head_lr = 1e-12;
   train(w, sink);
-  auto wp = load_model((root_ / "w").string()).net.module()->named_parameters();
+  auto wp = load_model(root_.file("w")).net.module()->named_parameters();
   int lstm = 0;
   for (const auto& p : lp) {
     ASSERT_NE(wp.find(p.key()), nullptr) << p.key();
@@ -136,21 +133,21 @@ TEST_F(TrainerTest, AVanillaWarmStartTakesEveryWeightAndGoesOnFromThere) {
   std::ostringstream sink;
   const TrainReport cold = train(config("vanilla", "v"), sink);
   TrainConfig c = config("vanilla", "w");
-  c.init_from = (root_ / "v").string();
+  c.init_from = root_.file("v");
   c.epochs = 1;
   c.lr = 1e-9;  // a step that moves nothing: the first validation is the model's own
   const TrainReport warm = train(c, sink);
   ASSERT_EQ(warm.epochs.size(), 1u);
   EXPECT_NEAR(warm.epochs.front().val_mae, cold.epochs.back().val_mae, 1e-3)
       << "the warm start begins where the model it starts from ended";
-  const LoadedModel v = load_model((root_ / "v").string());
-  const LoadedModel w = load_model((root_ / "w").string());
+  const LoadedModel v = load_model(root_.file("v"));
+  const LoadedModel w = load_model(root_.file("w"));
   EXPECT_EQ(w.card.label_scale, v.card.label_scale);
   EXPECT_EQ(w.card.input.mean, v.card.input.mean);
   EXPECT_TRUE(w.card.training.contains("init_from_metrics"));
 
   TrainConfig lateral = config("lateral", "l");
-  lateral.init_from = (root_ / "v").string();
+  lateral.init_from = root_.file("v");
   try {
     train(lateral, sink);
     FAIL() << "a lateral warm start from a vanilla model must be refused";
@@ -172,7 +169,7 @@ TEST_F(TrainerTest, AResumedRunEndsWithTheWeightsOfTheUninterruptedOne) {
   };
   const TrainReport whole = train(cfg("whole"), sink);
   ASSERT_EQ(whole.epochs.size(), 6u);  // 2 frame epochs, 2 head rounds, 2 e2e rounds
-  LoadedModel want = load_model((root_ / "whole.last").string());
+  LoadedModel want = load_model(root_.file("whole.last"));
   struct Killed : std::runtime_error {
     Killed() : std::runtime_error("killed") {}
   };
@@ -195,7 +192,7 @@ TEST_F(TrainerTest, AResumedRunEndsWithTheWeightsOfTheUninterruptedOne) {
       EXPECT_EQ(r.epochs[e].val_mae, whole.epochs[e].val_mae) << phase << ": epoch " << e;
     }
     EXPECT_EQ(r.best_val_mae, whole.best_val_mae) << phase;
-    LoadedModel got = load_model((root_ / (out + ".last")).string());
+    LoadedModel got = load_model(root_.file(out + ".last"));
     const auto a = want.net.module()->named_parameters(), b = got.net.module()->named_parameters();
     ASSERT_EQ(a.size(), b.size());
     for (const auto& p : a) EXPECT_TRUE(torch::equal(p.value(), b[p.key()])) << phase << ": " << p.key();
@@ -213,13 +210,13 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   v.max_steps_per_epoch = 4;
   train(v, sink);
   TrainConfig h = config("lstm_lp", "h");
-  h.init_from = (root_ / "v").string();
+  h.init_from = root_.file("v");
   h.head_steps = 10;
   h.head_rounds = 1;
   train(h, sink);
 
   TrainConfig c = config("lstm_lp", "e");
-  c.e2e_from = (root_ / "h").string();
+  c.e2e_from = root_.file("h");
   c.e2e_steps = 24;
   c.e2e_rounds = 2;
   c.e2e_lr = 1e-3;
@@ -239,8 +236,8 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   EXPECT_GT(r.epochs.back().frames_per_s, 0.0);
 
   // The trunk was trained (unlike the head phase), and the saved model is the improved one.
-  LoadedModel start = load_model((root_ / "h").string());
-  LoadedModel end = load_model((root_ / "e").string());
+  LoadedModel start = load_model(root_.file("h"));
+  LoadedModel end = load_model(root_.file("e"));
   EXPECT_EQ(end.card.training.at("phases"), "e2e (e2e_from)");
   EXPECT_EQ(end.card.label_scale, start.card.label_scale);
   auto ep = end.net.module()->named_parameters();
@@ -257,7 +254,7 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
 // has at inference (state_from_start) can count, and the held-out sequence, streamed from its
 // first frame as at inference, shows it.
 TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceTheStartExplains) {
-  const std::string data = (root_ / "clock").string();
+  const std::string data = root_.file("clock");
   {
     data::DatasetMeta meta;
     meta.id = "clock";
@@ -291,7 +288,7 @@ TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceT
   auto head = [&](const std::string& out, bool from_start) {
     TrainConfig c = cfg(out);
     c.arch = "lstm";
-    c.init_from = (root_ / "v").string();
+    c.init_from = root_.file("v");
     c.head_steps = 1500;
     c.head_rounds = 3;
     c.head_lr = 1e-2;
@@ -303,7 +300,7 @@ TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceT
   const double burn_in = head("burn", false), from_start = head("start", true);
   // Measured here: burn-in 5.01 kph (train MSE 0.229), from the start 0.38 kph (0.027).
   EXPECT_LT(from_start, 0.5 * burn_in) << "burn-in " << burn_in << " kph, from the start " << from_start << " kph";
-  EXPECT_EQ(load_model((root_ / "start").string()).card.training.at("state_from_start"), true);
+  EXPECT_EQ(load_model(root_.file("start")).card.training.at("state_from_start"), true);
 
   // End to end from that head: windows whose burn-in starts from a zero state teach the LSTM
   // that a fresh state is any frame; from the state over the frames before the burn-in (cached
@@ -311,7 +308,7 @@ TEST_F(TrainerTest, AHeadTrainedFromTheInferenceStateLearnsWhatOnlyTheTimeSinceT
   auto e2e = [&](const std::string& out, bool exact) {
     TrainConfig c = cfg(out);
     c.arch = "lstm";
-    c.e2e_from = (root_ / "start").string();
+    c.e2e_from = root_.file("start");
     c.e2e_steps = 20;
     c.e2e_rounds = 1;
     c.e2e_lr = 1e-3;
@@ -333,7 +330,7 @@ TEST_F(TrainerTest, EndToEndOptionsAreRefusedWhereTheyCannotApply) {
   c.e2e_steps = 4;
   EXPECT_THROW(train(c, sink), std::invalid_argument);  // vanilla has no LSTM
   c = config("lstm", "x");
-  c.e2e_from = (root_ / "none").string();
+  c.e2e_from = root_.file("none");
   EXPECT_THROW(c.validate(), std::invalid_argument);  // --e2e-from without --e2e-steps
   c.e2e_steps = 4;
   c.e2e_window = 1;
@@ -376,7 +373,7 @@ TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
 }
 
 TEST_F(TrainerTest, TheValidationMaeTheTrainerSelectsOnIsEvalsMaeOnTheValidationData) {
-  const std::string val = (root_ / "val").string();
+  const std::string val = root_.file("val");
   testing::write_synthetic_speed_dataset(val, 2, 40, "val-set");
   TrainConfig c = config("vanilla", "m");
   c.val_data = {val};

@@ -7,35 +7,29 @@
 
 #include <opencv2/core.hpp>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "nets/dataset/dataset_writer.h"
 #include "nets/synthetic_dataset.h"
+#include "support/temp_dir.h"
 
 namespace sp::nets {
 namespace {
-namespace fs = std::filesystem;
 
 class TrainingSetPlan : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("sp_training_set_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    data_ = (root_ / "data").string();
+    data_ = root_.file("data");
     testing::write_synthetic_speed_dataset(data_, 6, 48);  // six drive sequences of 48 frames
   }
-  void TearDown() override { fs::remove_all(root_); }
 
-  fs::path root_;
+  sp::test::TempDir root_{"sp_training_set"};
   std::string data_;
 };
 
 TEST_F(TrainingSetPlan, OneDriverStylePerTrainingSetUnlessAMixIsAskedFor) {
-  const std::string mixed = (root_ / "mixed").string();
+  const std::string mixed = root_.file("mixed");
   {
     data::DatasetMeta meta;
     meta.id = "synthetic-styles";
@@ -77,7 +71,7 @@ TEST_F(TrainingSetPlan, OneDriverStylePerTrainingSetUnlessAMixIsAskedFor) {
 }
 
 TEST_F(TrainingSetPlan, ValidationDatasetsAreAllValidationRoundRobinAndNeverTheTrainingData) {
-  const std::string va = (root_ / "val_a").string(), vb = (root_ / "val_b").string();
+  const std::string va = root_.file("val_a"), vb = root_.file("val_b");
   testing::write_synthetic_speed_dataset(va, 3, 20, "val-a");
   testing::write_synthetic_speed_dataset(vb, 1, 30, "val-b");
   TrainingSetOptions so;

@@ -26,6 +26,7 @@
 #include "runtime/sim/oracle_policy.h"
 #include "runtime/sim/sim_run.h"
 #include "runtime/sim/track_map.h"
+#include "support/temp_dir.h"
 #include "vehicle_io/camera/video_file_source.h"
 #include "vehicle_io/can/candump_log.h"
 #include "vehicle_io/can/dbc_load.h"
@@ -178,31 +179,30 @@ TxCheck check_tx(const fs::path& tx) {
 class DriveRecorded : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("speedpilot_drive_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = std::make_unique<sp::test::TempDir>("speedpilot_drive");
     track_ = std::make_unique<sim::Track>(sim::Track::load("assets/tracks/test_track.yaml"));
-    record_car(*track_, dir_ / "car.log", dir_ / "camera.avi");
+    record_car(*track_, dir_->path() / "car.log", dir_->path() / "camera.avi");
   }
   static void TearDownTestSuite() {
-    fs::remove_all(dir_);
+    dir_.reset();
     track_.reset();
   }
-  static fs::path dir_;
+  static std::unique_ptr<sp::test::TempDir> dir_;
   static std::unique_ptr<sim::Track> track_;
 };
-fs::path DriveRecorded::dir_;
+std::unique_ptr<sp::test::TempDir> DriveRecorded::dir_;
 std::unique_ptr<sim::Track> DriveRecorded::track_;
 
 TEST_F(DriveRecorded, VideoAndCandumpInputGiveCorrectlyFramedCommands) {
-  const fs::path tx = dir_ / "tx.log";
+  const fs::path tx = dir_->path() / "tx.log";
   {
     SimClock clock;
-    std::ifstream log(dir_ / "car.log");
+    std::ifstream log(dir_->path() / "car.log");
     std::ofstream tx_out(tx);
     can::CandumpWriter writer(tx_out);
-    can::LogReplayBus bus(log, (dir_ / "car.log").string(), clock, &writer);
+    can::LogReplayBus bus(log, dir_->file("car.log"), clock, &writer);
     io::VideoFileConfig vc;
-    vc.path = (dir_ / "camera.avi").string();
+    vc.path = dir_->file("camera.avi");
     rt::FrameSourceCamera camera(std::make_unique<io::VideoFileSource>(vc), 0.05);
     rt::TrackMap map(*track_);
     // A fresh car session only to bind the oracle in a build without networks.
@@ -230,9 +230,9 @@ TEST_F(DriveRecorded, VideoAndCandumpInputGiveCorrectlyFramedCommands) {
   EXPECT_FALSE(c.last_steer->enable);
   EXPECT_EQ(c.last_heartbeat->state, can::AppState::kDisengaged);
   if (fs::exists("/usr/bin/log2asc")) {
-    const std::string cmd = "/usr/bin/log2asc -I " + tx.string() + " -O " + (dir_ / "tx.asc").string() + " can0";
+    const std::string cmd = "/usr/bin/log2asc -I " + tx.string() + " -O " + dir_->file("tx.asc") + " can0";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    std::ifstream asc(dir_ / "tx.asc");
+    std::ifstream asc(dir_->path() / "tx.asc");
     std::string line;
     std::size_t rows = 0;
     while (std::getline(asc, line)) rows += line.find(" Rx ") != std::string::npos || line.find(" Tx ") != std::string::npos;
@@ -243,14 +243,14 @@ TEST_F(DriveRecorded, VideoAndCandumpInputGiveCorrectlyFramedCommands) {
 }
 
 TEST_F(DriveRecorded, CtrlCEndsWithZeroCommandsAndADisengageMessage) {
-  const fs::path tx = dir_ / "tx_sigint.log";
-  const fs::path out = dir_ / "drive_stdout.txt";
+  const fs::path tx = dir_->path() / "tx_sigint.log";
+  const fs::path out = dir_->path() / "drive_stdout.txt";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     std::freopen(out.c_str(), "w", stdout);
-    ::execl(SPEEDPILOT_BIN, SPEEDPILOT_BIN, "drive", "--can-log", (dir_ / "car.log").c_str(), "--camera",
-            (dir_ / "camera.avi").c_str(), "--map", "assets/tracks/test_track.yaml", "--realtime", "--tx-log",
+    ::execl(SPEEDPILOT_BIN, SPEEDPILOT_BIN, "drive", "--can-log", (dir_->path() / "car.log").c_str(), "--camera",
+            (dir_->path() / "camera.avi").c_str(), "--map", "assets/tracks/test_track.yaml", "--realtime", "--tx-log",
             tx.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }

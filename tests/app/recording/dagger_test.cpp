@@ -3,16 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <vector>
 
 #include "app/recording/recorder.h"
 #include "nets/dataset/dataset.h"
 #include "runtime/sim/sim_run.h"
+#include "support/temp_dir.h"
 
 namespace sp::rec {
 namespace {
-namespace fs = std::filesystem;
 
 struct Visit {
   sim::GroundTruth truth;
@@ -21,8 +20,7 @@ struct Visit {
 
 TEST(Dagger, TheNetworksDriveAndEveryFrameCarriesTheExpertsCommandForTheStateItWasTakenIn) {
   if (!rt::net_policy_built()) GTEST_SKIP() << "built without nets/: no net policy";
-  const fs::path dir = fs::temp_directory_path() / "sp_dagger_test";
-  fs::remove_all(dir);
+  const sp::test::TempDir dir{"sp_dagger_test"};
   const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
   RecordOptions o;
   o.laps = 1;
@@ -31,7 +29,7 @@ TEST(Dagger, TheNetworksDriveAndEveryFrameCarriesTheExpertsCommandForTheStateItW
   o.lateral_aug = false;
   std::vector<Visit> visits;
   o.on_frame = [&](const sim::GroundTruth& g, const data::FrameLabel& l) { visits.push_back({g, l}); };
-  const RecordSummary s = record_dataset(track, dir.string(), o);
+  const RecordSummary s = record_dataset(track, dir.path().string(), o);
   ASSERT_EQ(s.laps, 1);
   EXPECT_EQ(s.laps_valid, 1);
   EXPECT_EQ(s.lateral_frames, 0u);
@@ -66,7 +64,7 @@ TEST(Dagger, TheNetworksDriveAndEveryFrameCarriesTheExpertsCommandForTheStateItW
   EXPECT_GT(relabelled_kph / double(compared), 0.05);
 
   // What was written is what was labelled, frame for frame, in sequences the trainer reads.
-  const data::Dataset ds = data::Dataset::open(dir.string());
+  const data::Dataset ds = data::Dataset::open(dir.path().string());
   EXPECT_EQ(ds.frame_count(), s.frames);
   std::size_t k = 0;
   for (std::size_t i = 0; i < ds.size(); ++i) {
@@ -80,7 +78,6 @@ TEST(Dagger, TheNetworksDriveAndEveryFrameCarriesTheExpertsCommandForTheStateItW
   }
   EXPECT_EQ(k, visits.size());
   EXPECT_EQ(ds.meta().id.rfind("sim-dagger-paper_test_track-seed3-laps1-", 0), 0u) << ds.meta().id;
-  fs::remove_all(dir);
 }
 
 TEST(Dagger, OptionsThatDoNotApplyOnPolicyAreRefusedWithTheReason) {

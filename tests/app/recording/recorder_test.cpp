@@ -6,22 +6,22 @@
 #include <fstream>
 
 #include "nets/dataset/dataset.h"
+#include "support/temp_dir.h"
 
 namespace sp::rec {
 namespace {
 namespace fs = std::filesystem;
 
 TEST(Recorder, OneLapGivesAConsistentDataset) {
-  const fs::path dir = fs::temp_directory_path() / "sp_record_test";
-  fs::remove_all(dir);
+  const sp::test::TempDir dir{"sp_record_test"};
   const sim::Track track = sim::Track::load("assets/tracks/test_track.yaml");
   RecordOptions o;
   o.laps = 1;
   o.seed = 3;  // lap 1 of seed 3 stops behind a lead vehicle
-  const RecordSummary s = record_dataset(track, dir.string(), o);
+  const RecordSummary s = record_dataset(track, dir.path().string(), o);
   EXPECT_EQ(s.laps, 1);
   EXPECT_EQ(s.laps_valid, 1);
-  const data::Dataset ds = data::Dataset::open(dir.string());
+  const data::Dataset ds = data::Dataset::open(dir.path().string());
   EXPECT_EQ(ds.frame_count(), s.frames);
   std::size_t drive = 0, lateral = 0;
   for (std::size_t i = 0; i < ds.size(); ++i) {
@@ -49,7 +49,6 @@ TEST(Recorder, OneLapGivesAConsistentDataset) {
   EXPECT_EQ(lateral, s.lateral_frames);
   EXPECT_GT(lateral, 20u);
   EXPECT_GT(drive, 500u);
-  fs::remove_all(dir);
 }
 
 TEST(Recorder, CorrectiveCurvatureTurnsBackToTheLane) {
@@ -64,31 +63,29 @@ TEST(Recorder, CorrectiveCurvatureTurnsBackToTheLane) {
 }
 
 TEST(RecordTracks, FilesFoldersAndListsExpandInOrder) {
-  const fs::path dir = fs::temp_directory_path() / "sp_record_tracks";
-  fs::remove_all(dir);
-  fs::create_directories(dir / "gen");
-  for (const char* n : {"b.yaml", "a.yml", "notes.md"}) std::ofstream(dir / "gen" / n) << "x";
-  std::ofstream(dir / "one.yaml") << "x";
-  std::ofstream(dir / "list.txt") << "# generated suite\none.yaml\n\n  gen/b.yaml  \n";
-  const auto files = track_files({(dir / "one.yaml").string(), (dir / "gen").string(), (dir / "list.txt").string()});
+  const sp::test::TempDir dir{"sp_record_tracks"};
+  fs::create_directories(dir.path() / "gen");
+  for (const char* n : {"b.yaml", "a.yml", "notes.md"}) std::ofstream(dir.path() / "gen" / n) << "x";
+  std::ofstream(dir.path() / "one.yaml") << "x";
+  std::ofstream(dir.path() / "list.txt") << "# generated suite\none.yaml\n\n  gen/b.yaml  \n";
+  const auto files = track_files({dir.file("one.yaml"), dir.file("gen"), dir.file("list.txt")});
   ASSERT_EQ(files.size(), 5u);
-  EXPECT_EQ(files[0], (dir / "one.yaml").string());
+  EXPECT_EQ(files[0], dir.file("one.yaml"));
   EXPECT_EQ(fs::path(files[1]).filename(), "a.yml") << "a folder's tracks in name order, other files skipped";
   EXPECT_EQ(fs::path(files[2]).filename(), "b.yaml");
-  EXPECT_EQ(files[3], (dir / "one.yaml").string()) << "list entries are relative to the list";
-  EXPECT_EQ(files[4], (dir / "gen/b.yaml").string());
-  EXPECT_THROW(track_files({(dir / "missing.yaml").string()}), std::invalid_argument);
-  std::ofstream(dir / "bad.txt") << "one.yaml\nnope.yaml\n";
+  EXPECT_EQ(files[3], dir.file("one.yaml")) << "list entries are relative to the list";
+  EXPECT_EQ(files[4], dir.file("gen/b.yaml"));
+  EXPECT_THROW(track_files({dir.file("missing.yaml")}), std::invalid_argument);
+  std::ofstream(dir.path() / "bad.txt") << "one.yaml\nnope.yaml\n";
   try {
-    track_files({(dir / "bad.txt").string()});
+    track_files({dir.file("bad.txt")});
     ADD_FAILURE() << "a list naming a missing track must be refused";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("bad.txt:2: track"), std::string::npos) << e.what();
   }
-  fs::create_directories(dir / "empty");
-  EXPECT_THROW(track_files({(dir / "empty").string()}), std::invalid_argument);
-  EXPECT_THROW(track_files({(dir / "gen").string()}, /*max_tracks=*/1), std::invalid_argument);
-  fs::remove_all(dir);
+  fs::create_directories(dir.path() / "empty");
+  EXPECT_THROW(track_files({dir.file("empty")}), std::invalid_argument);
+  EXPECT_THROW(track_files({dir.file("gen")}, /*max_tracks=*/1), std::invalid_argument);
 }
 
 TEST(RecordTracks, OneDatasetDirectoryAndSeedPerTrack) {

@@ -5,23 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 
 #include "nets/dataset/types.h"
+#include "support/temp_dir.h"
 
 namespace sp::rec {
 namespace {
-namespace fs = std::filesystem;
 
 class SpeedLogBounds : public ::testing::Test {
  protected:
-  void SetUp() override {
-    path_ = (fs::temp_directory_path() /
-             ("sp_speedlog_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".csv"))
-                .string();
-  }
-  void TearDown() override { fs::remove(path_); }
   std::string refusal(const std::string& text, double* seconds = nullptr) {
     std::ofstream(path_, std::ios::binary) << text;
     const auto t0 = std::chrono::steady_clock::now();
@@ -34,7 +27,8 @@ class SpeedLogBounds : public ::testing::Test {
     ADD_FAILURE() << "accepted";
     return {};
   }
-  std::string path_;
+  sp::test::TempDir dir_{"sp_speedlog"};
+  const std::string path_ = dir_.file("speed.csv");
 };
 
 TEST_F(SpeedLogBounds, AHugeLineIsRefusedAfterTheBoundNotReadWhole) {

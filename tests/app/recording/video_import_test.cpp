@@ -4,29 +4,22 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <filesystem>
 #include <fstream>
 
 #include "nets/dataset/dataset.h"
+#include "support/temp_dir.h"
 
 namespace sp::rec {
 namespace {
-namespace fs = std::filesystem;
 
 class VideoImportTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / "sp_import_test";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_import_test"};
 };
 
 TEST_F(VideoImportTest, ImportsVideoWithInterpolatedSpeedsAndCutsAtStops) {
   // 40 frames at 10 fps, 640x480 (resized on import), a bar moving across.
-  const std::string video = (dir_ / "drive.avi").string();
+  const std::string video = dir_.file("drive.avi");
   {
     cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, {640, 480});
     ASSERT_TRUE(w.isOpened());
@@ -37,17 +30,17 @@ TEST_F(VideoImportTest, ImportsVideoWithInterpolatedSpeedsAndCutsAtStops) {
     }
   }
   // Speed log at 4 Hz: accelerate to 4 m/s, stop at t = 1.5..2.5 s, drive again.
-  const std::string log = (dir_ / "speed.csv").string();
+  const std::string log = dir_.file("speed.csv");
   {
     std::ofstream out(log);
     out << "t_s,speed_mps\n";
     const double v[] = {0, 2, 4, 2, 0, 0, 0, 0, 0, 0, 2, 4, 4, 4, 4, 4, 4};
     for (int i = 0; i < 17; ++i) out << i * 0.25 << "," << v[i] << "\n";
   }
-  const ImportSummary s = import_video(video, log, (dir_ / "ds").string());
+  const ImportSummary s = import_video(video, log, dir_.file("ds"));
   EXPECT_EQ(s.frames, 40u);  // t = 0 .. 3.9 s, inside the log's 0 .. 4 s
   EXPECT_EQ(s.sequences, 2u);
-  const data::Dataset ds = data::Dataset::open((dir_ / "ds").string());
+  const data::Dataset ds = data::Dataset::open(dir_.file("ds"));
   EXPECT_EQ(ds.meta().source, "import");
   ASSERT_EQ(ds.size(), 2u);
   EXPECT_TRUE(ds.info(0).ends_with_stop);
@@ -60,7 +53,7 @@ TEST_F(VideoImportTest, ImportsVideoWithInterpolatedSpeedsAndCutsAtStops) {
 }
 
 TEST_F(VideoImportTest, BadSpeedLogNamesLine) {
-  const std::string log = (dir_ / "bad.csv").string();
+  const std::string log = dir_.file("bad.csv");
   std::ofstream(log) << "t_s,speed_mps\n0,1\n0.5,2\n0.4,3\n";
   try {
     (void)read_speed_log(log);

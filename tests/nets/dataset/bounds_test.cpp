@@ -12,6 +12,7 @@
 #include "nets/dataset/dataset_writer.h"
 #include "nets/dataset/labels_csv.h"
 #include "nets/dataset/metadata_json.h"
+#include "support/temp_dir.h"
 #include "synthetic.h"
 
 namespace sp::data {
@@ -20,15 +21,8 @@ namespace fs = std::filesystem;
 
 class DatasetBounds : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sp_bounds_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string put(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
+    const fs::path p = dir_.path() / name;
     fs::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << text;
     return p.string();
@@ -51,7 +45,7 @@ class DatasetBounds : public ::testing::Test {
            "\"camera\":{\"width\":320,\"height\":240,\"hfov_deg\":60,\"height_m\":1.3,\"rate_hz\":20},\n"
            "\"sequences\":" + sequences + "}\n";
   }
-  fs::path dir_;
+  sp::test::TempDir dir_{"sp_bounds"};
 };
 
 // Reproducer: JSON nested 100 000 deep crashed `dataset stats` (SIGSEGV in the recursive parse).
@@ -63,7 +57,7 @@ TEST_F(DatasetBounds, DatasetJsonNested100000DeepIsRefusedWithItsLine) {
   EXPECT_EQ(msg, path + ":2: JSON nested deeper than 64 levels (refused)");
   EXPECT_LT(secs, 0.5);
   // Through Dataset::open, as `dataset stats` calls it.
-  EXPECT_NE(refusal([&] { (void)Dataset::open(dir_.string()); }).find("nested deeper"), std::string::npos);
+  EXPECT_NE(refusal([&] { (void)Dataset::open(dir_.path().string()); }).find("nested deeper"), std::string::npos);
 }
 
 // Reproducer: sequence.json nested 100 000 deep (the "appearance" object is copied and dumped).
@@ -174,17 +168,17 @@ TEST_F(DatasetBounds, WriterRefusesANonEmptyFolderThatIsNotADatasetAndDeletesNot
   DatasetMeta m;
   m.id = "t";
   try {
-    DatasetWriter w(dir_.string(), m);
+    DatasetWriter w(dir_.path().string(), m);
     FAIL() << "a non-empty folder was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not empty and holds no dataset"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::exists(keep));
   EXPECT_TRUE(fs::exists(other));
-  EXPECT_FALSE(fs::exists(dir_ / "dataset.json"));
+  EXPECT_FALSE(fs::exists(dir_.path() / "dataset.json"));
   // A file where the folder should be is refused too; an empty folder is fine.
   EXPECT_THROW(DatasetWriter(other, m), std::runtime_error);
-  const fs::path empty = dir_ / "empty";
+  const fs::path empty = dir_.path() / "empty";
   fs::create_directories(empty);
   DatasetWriter ok(empty.string(), m);
   EXPECT_TRUE(fs::exists(empty / "dataset.json"));

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "nets/dataset/dataset_writer.h"
+#include "support/temp_dir.h"
 #include "synthetic.h"
 
 namespace sp::data {
@@ -14,19 +15,13 @@ namespace fs = std::filesystem;
 
 class DatasetTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = (fs::temp_directory_path() / ("sp_dataset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()))).string();
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   /// Two complete sequences (5 and 3 frames), optionally a third left open (a crash).
   void write(bool leave_partial) {
     DatasetMeta m;
     m.id = "test-id";
     m.track = "t";
     m.seed = 7;
-    DatasetWriter w(dir_, m);
+    DatasetWriter w(dir_.path().string(), m);
     const Sequence a = test::synthetic_sequence({1, 2, 3, 0.05, 0.0}, "drive", true, "barrier");
     SequenceInfo ia = a.info;
     ia.style = "calm";
@@ -44,12 +39,12 @@ class DatasetTest : public ::testing::Test {
       w.add_frame(b.frames[0], b.labels[0]);
     }
   }
-  std::string dir_;
+  sp::test::TempDir dir_{"sp_dataset"};
 };
 
 TEST_F(DatasetTest, RoundTripKeepsInfoLabelsAndPixels) {
   write(false);
-  const Dataset ds = Dataset::open(dir_);
+  const Dataset ds = Dataset::open(dir_.path().string());
   EXPECT_EQ(ds.id(), "test-id");
   ASSERT_EQ(ds.size(), 2u);
   EXPECT_EQ(ds.frame_count(), 8u);
@@ -70,8 +65,8 @@ TEST_F(DatasetTest, RoundTripKeepsInfoLabelsAndPixels) {
 
 TEST_F(DatasetTest, CrashMidRecordLeavesFinishedSequencesReadable) {
   write(true);  // the writer is destroyed with the third sequence open, as in a crash
-  ASSERT_TRUE(fs::exists(fs::path(dir_) / "seq_000002.partial"));
-  const Dataset ds = Dataset::open(dir_);
+  ASSERT_TRUE(fs::exists(dir_.path() / "seq_000002.partial"));
+  const Dataset ds = Dataset::open(dir_.path().string());
   EXPECT_EQ(ds.size(), 2u);
   ASSERT_EQ(ds.partial_sequences().size(), 1u);
   EXPECT_EQ(ds.partial_sequences()[0], "seq_000002.partial");
@@ -79,7 +74,7 @@ TEST_F(DatasetTest, CrashMidRecordLeavesFinishedSequencesReadable) {
 
 TEST_F(DatasetTest, CorruptLabelsRefusedWithLineNumber) {
   write(false);
-  const fs::path csv = fs::path(dir_) / "seq_000000" / "labels.csv";
+  const fs::path csv = dir_.path() / "seq_000000" / "labels.csv";
   std::vector<std::string> lines;
   {
     std::ifstream in(csv);
@@ -91,7 +86,7 @@ TEST_F(DatasetTest, CorruptLabelsRefusedWithLineNumber) {
     for (const auto& l : lines) out << l << "\n";
   }
   try {
-    (void)Dataset::open(dir_);
+    (void)Dataset::open(dir_.path().string());
     FAIL() << "corrupt labels.csv accepted";
   } catch (const DatasetError& e) {
     EXPECT_EQ(e.line(), 4);
@@ -102,9 +97,9 @@ TEST_F(DatasetTest, CorruptLabelsRefusedWithLineNumber) {
 
 TEST_F(DatasetTest, MissingFrameRefused) {
   write(false);
-  fs::remove(fs::path(dir_) / "seq_000001" / "frames" / "000002.jpg");
+  fs::remove(dir_.path() / "seq_000001" / "frames" / "000002.jpg");
   try {
-    (void)Dataset::open(dir_);
+    (void)Dataset::open(dir_.path().string());
     FAIL() << "missing frame accepted";
   } catch (const DatasetError& e) {
     EXPECT_NE(e.file().find("000002.jpg"), std::string::npos);
@@ -114,14 +109,14 @@ TEST_F(DatasetTest, MissingFrameRefused) {
 
 TEST_F(DatasetTest, TruncatedLabelsRefused) {
   write(false);
-  const fs::path csv = fs::path(dir_) / "seq_000001" / "labels.csv";
+  const fs::path csv = dir_.path() / "seq_000001" / "labels.csv";
   std::ofstream(csv, std::ios::trunc) << "frame,t_s\n";
-  EXPECT_THROW((void)Dataset::open(dir_), DatasetError);
+  EXPECT_THROW((void)Dataset::open(dir_.path().string()), DatasetError);
 }
 
 TEST_F(DatasetTest, WriterRefusesExistingDataset) {
   write(false);
-  EXPECT_THROW(DatasetWriter(dir_, DatasetMeta{}), std::runtime_error);
+  EXPECT_THROW(DatasetWriter(dir_.path().string(), DatasetMeta{}), std::runtime_error);
 }
 
 }  // namespace

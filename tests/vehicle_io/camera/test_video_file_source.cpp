@@ -7,8 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <unistd.h>
-
+#include "support/temp_dir.h"
 #include "vehicle_io/camera/video_file_source.h"
 
 namespace sp::io {
@@ -16,8 +15,8 @@ namespace {
 
 class CameraVideoFile : public ::testing::Test {
  protected:
-  std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("sp_camera_" + std::to_string(::getpid()) + ".avi");
+  sp::test::TempDir dir_{"sp_camera"};
+  std::filesystem::path path = dir_.path() / "video.avi";
   static constexpr int kFrames = 12;
   static constexpr double kFps = 20.0;
 
@@ -32,7 +31,6 @@ class CameraVideoFile : public ::testing::Test {
       w.write(img);
     }
   }
-  void TearDown() override { std::filesystem::remove(path); }
 };
 
 TEST_F(CameraVideoFile, DeliversEveryFrameWithDeterministicStamps) {

@@ -13,8 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
+#include "support/temp_dir.h"
 #include "vehicle_io/can/candump_log.h"
 
 // Heap accounting for the streaming test: bytes currently allocated through operator new.
@@ -128,11 +127,9 @@ TEST(CanCandumpLog, Log2ascReadsOurLog) {
   if (std::system("command -v log2asc >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "log2asc (can-utils) not installed";
   }
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sp_can_log2asc_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto log_path = dir / "frames.log";
-  const auto asc_path = dir / "frames.asc";
+  const sp::test::TempDir dir{"sp_can_log2asc"};
+  const auto log_path = dir.path() / "frames.log";
+  const auto asc_path = dir.path() / "frames.asc";
   {
     std::ofstream out(log_path);
     CandumpWriter w(out);
@@ -147,7 +144,6 @@ TEST(CanCandumpLog, Log2ascReadsOurLog) {
   EXPECT_NE(text.find("123             Rx   d 4 DE AD BE EF"), std::string::npos) << text;
   EXPECT_NE(text.find("12345678x       Rx   d 2 00 11"), std::string::npos) << text;
   EXPECT_NE(text.find(" A0              Rx   d 0"), std::string::npos) << text;
-  std::filesystem::remove_all(dir);
 }
 
 // ---- issue 15: every format can-utils writes -------------------------------------------
@@ -330,10 +326,8 @@ TEST(CanCandumpLog, Log2ascAndCanplayerReadEveryFrameKindWeWrite) {
   if (std::system("command -v log2asc >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "log2asc (can-utils) not installed";
   }
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sp_can_kinds_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto log_path = dir / "kinds.log";
+  const sp::test::TempDir dir{"sp_can_kinds"};
+  const auto log_path = dir.path() / "kinds.log";
   std::size_t written = 0;
   {
     std::ofstream out(log_path);
@@ -346,7 +340,7 @@ TEST(CanCandumpLog, Log2ascAndCanplayerReadEveryFrameKindWeWrite) {
       }
     }
   }
-  const auto asc_path = dir / "kinds.asc";
+  const auto asc_path = dir.path() / "kinds.asc";
   const std::string cmd = "log2asc -I " + log_path.string() + " -O " + asc_path.string() + " vcan0";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream asc(asc_path);
@@ -362,7 +356,6 @@ TEST(CanCandumpLog, Log2ascAndCanplayerReadEveryFrameKindWeWrite) {
     std::printf("canplayer check skipped: no vcan0 interface (modprobe vcan; ip link add vcan0 "
                 "type vcan) or no canplayer\n");
   }
-  std::filesystem::remove_all(dir);
   EXPECT_EQ(written, 12u);
 }
 
