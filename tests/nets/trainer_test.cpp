@@ -372,6 +372,31 @@ TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
   EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/false, /*flipped=*/true), -0.04F);
 }
 
+TEST_F(TrainerTest, TheFrameCacheKeepsFramesInSlabsWithinItsBudgetAndReturnsWhatTheDatasetHolds) {
+  TrainingSetOptions so;
+  so.val_fraction = 0.2;
+  TrainingSet set = build_training_set({data_}, so);
+  const std::vector<FrameRef>& frames = set.train.front().frames;
+  const data::Dataset& ds = set.datasets.at(frames.front().dataset);
+  const std::size_t frame_bytes = 320 * 240 * 3;
+  // Room for 2.5 frames: two are kept, the rest decoded every time; the slab never passes the budget.
+  FrameCache cache(set, frame_bytes * 5 / 2);
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t k = 0; k < 6; ++k) {
+      const cv::Mat got = cache.get(frames.at(k));
+      const cv::Mat want = ds.frame(frames.at(k).seq, frames.at(k).frame);
+      ASSERT_EQ(got.size(), want.size());
+      EXPECT_EQ(cv::norm(got, want, cv::NORM_INF), 0.0) << "pass " << pass << " frame " << k;
+    }
+  EXPECT_EQ(cache.bytes(), 2 * frame_bytes);
+  EXPECT_EQ(cache.reserved_bytes(), frame_bytes * 5 / 2);
+  // A large budget takes one slab of kSlabBytes for the first frames, not one allocation each.
+  FrameCache big(set, std::size_t{1} << 30);
+  for (std::size_t k = 0; k < 6; ++k) big.get(frames.at(k));
+  EXPECT_EQ(big.bytes(), 6 * frame_bytes);
+  EXPECT_EQ(big.reserved_bytes(), FrameCache::kSlabBytes);
+}
+
 TEST_F(TrainerTest, TheValidationMaeTheTrainerSelectsOnIsEvalsMaeOnTheValidationData) {
   const std::string val = root_.file("val");
   testing::write_synthetic_speed_dataset(val, 2, 40, "val-set");
