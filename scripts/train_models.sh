@@ -5,7 +5,7 @@
 # expert labels what they see (record --policy net), and round k+1 goes on from round k on the
 # expert and all on-policy data together (round 2 retrains SpeedNet only). This is the exact
 # pipeline docs/results.md reports ("How the models were made"); the shipped models are
-# MODELS/round2/speednet, MODELS/round1/lateralnet and round 0's speednet_vanilla and
+# MODELS/round2/speednet, MODELS/round2/lateralnet and round 0's speednet_vanilla and
 # speednet_lstm (assets/models).
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
@@ -28,13 +28,16 @@ mkdir -p "$DATA" "$MODELS"
 log() { printf '\n== %s: %s\n' "$(date -u +%H:%M:%S)" "$*" >&2; }
 
 # --- data ----------------------------------------------------------------------------------
-if [[ ! -d $DATA/tracks ]]; then
-  log "training tracks"
-  mkdir -p "$DATA/tracks.tmp"
-  "$SP" track generate --seed 1 --count 12 --out "$DATA/tracks.tmp/gen"
-  for f in "$DATA"/tracks.tmp/gen-*.yaml; do "$SP" track reverse "$f" --out "${f%.yaml}_rev.yaml"; done
-  mv "$DATA/tracks.tmp" "$DATA/tracks"
-fi
+gen_tracks() {  # DIR SEED COUNT ARGS...: procedural tracks, each also driven the other way round
+  local dir=$1 seed=$2 count=$3; shift 3
+  [[ -d $dir ]] && return 0
+  log "tracks $dir"
+  rm -rf "$dir.tmp" && mkdir -p "$dir.tmp"
+  "$SP" track generate --seed "$seed" --count "$count" "$@" --out "$dir.tmp/gen"
+  for f in "$dir".tmp/gen-*.yaml; do "$SP" track reverse "$f" --out "${f%.yaml}_rev.yaml"; done
+  mv "$dir.tmp" "$dir"
+}
+gen_tracks "$DATA/tracks" 1 12
 record() {  # OUT ARGS...: record into OUT unless it is there (written to OUT.tmp, then renamed)
   local out=$1; shift
   [[ -d $out ]] && return 0
@@ -111,8 +114,33 @@ R2=$MODELS/round2
 mkdir -p "$R2"
 dagger_data 2 "$R1/speednet" "$R1/lateralnet" 3000
 train "$R2/speednet" --arch lstm_lp --e2e-from "$R1/speednet" --e2e-steps 600
+
+# LateralNet round 2, for lanes of every width: from scratch (round 0's recipe) on the expert data,
+# 36 + 24 width-varied procedural tracks (each both ways round, 1 lap) and round 2's on-policy
+# data, validated on tracks no training uses (4 m and width-varied, train --val-data).
+gen_tracks "$DATA/tracks_w" 101 12 --lane-width 3 5
+gen_tracks "$DATA/tracks_w2" 201 18 --lane-width 2.8 5.6
+record "$DATA/train_w" --track "$DATA/tracks_w" --laps 1 --seed 1100
+record "$DATA/train_w2" --track "$DATA/tracks_w2" --laps 1 --seed 1200
+if [[ ! -d $DATA/valtracks ]]; then  # validation tracks: seeds 501-506, 4 m and 3-5 m lanes, driven one way
+  mkdir -p "$DATA/valtracks.tmp/w4" "$DATA/valtracks.tmp/w"
+  "$SP" track generate --seed 501 --count 6 --out "$DATA/valtracks.tmp/w4/val"
+  "$SP" track generate --seed 501 --count 6 --lane-width 3 5 --out "$DATA/valtracks.tmp/w/val"
+  mv "$DATA/valtracks.tmp" "$DATA/valtracks"
+fi
+record "$DATA/val/generated" --track "$DATA/valtracks/w4" --laps 1 --seed 505 --no-lateral-aug
+record "$DATA/val/replica" --track assets/tracks/test_track.yaml --laps 2 --seed 77 --no-lateral-aug
+record "$DATA/val_w" --track "$DATA/valtracks/w" --laps 1 --seed 505 --no-lateral-aug
+[[ -f $R2/lateralnet.json ]] || {
+log "train $R2/lateralnet"
+"$SP" train --data "$DATA"/train/generated/*/ "$DATA/train/replica" "$DATA/train_w" "$DATA/train_w2" \
+  "$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica" --val-data "$DATA/val" "$DATA/val_w" --val-frames 0 \
+  --threads "$THREADS" --cache-mb 8000 --arch lateral --epochs 3 --patience 2 --out "$R2/lateralnet"
+}
 [[ -f $R2/eval.json ]] || {
 log "eval round 2"
 "$SP" eval --model "$R1/speednet" "$R2/speednet" \
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R2/eval.json" --out "$R2/eval"
+"$SP" eval --model "$R1/lateralnet" "$R2/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" \
+  --threads "$THREADS" --json "$R2/eval_lateral.json"
 }

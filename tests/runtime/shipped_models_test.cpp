@@ -1,5 +1,6 @@
 // The CI drive with the shipped models: SpeedNet and LateralNet (assets/models) drive 2 laps
-// closed loop on the default track and on a held-out generated track, forward camera, under the supervisor, with the endurance
+// closed loop on the default track, on held-out generated and hand-written tracks and on lanes
+// 3 m and 5 m wide, forward camera, under the supervisor, with the endurance
 // safety driver: 0 failed laps, no collision, no off-track, no emergency brake, no takeover
 // request, and the system engaged for the whole run after the operator's engage at 1 s.
 // Skipped only when the build has no networks; the model files are part of the repository, so
@@ -77,6 +78,16 @@ TEST(ShippedModels, DriveTwoLapsOnAHeldOutGeneratedTrack) {
 TEST(ShippedModels, DriveTwoLapsOnAHandWrittenHeldOutTrack) {
   if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
   expect_clean(drive_two_laps("assets/tracks/heldout/hand_long_straights.yaml"));
+}
+
+// Lanes narrower and wider than the 4 m of the replica (assets/tracks/heldout/widths/README.md):
+// the LateralNet shipped until 24 Dec 2026 (round 1, 4 m lanes only) held the car 0.4-0.6 m off the
+// centre of a 5 m lane, and the supervisor asked for a takeover 16 times in 2 endurance laps of
+// the 5 m one (seed 4242).
+TEST(ShippedModels, DriveTwoLapsOnANarrowAndOnAWideLane) {
+  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
+  expect_clean(drive_two_laps("assets/tracks/heldout/widths/gen_9006_w3.0.yaml"));
+  expect_clean(drive_two_laps("assets/tracks/heldout/widths/hand_four_corners_w5.0.yaml"));
 }
 
 }  // namespace
