@@ -3,7 +3,8 @@
 # (vanilla, LSTM, LSTM + Lp with the end-to-end phase) and LateralNet, and scores them offline.
 # Then two on-policy rounds (DAgger): the round-k networks drive the training tracks while the
 # expert labels what they see (record --policy net), and round k+1 goes on from round k on the
-# expert and all on-policy data together (round 2 retrains SpeedNet only). This is the exact
+# expert and all on-policy data together (round 2: SpeedNet; LateralNet is trained again from
+# scratch with lanes of other widths, round 0's recipe, on round 2's data). This is the exact
 # pipeline docs/results.md reports ("How the models were made"); the shipped models are
 # MODELS/round2/speednet, MODELS/round2/lateralnet and round 0's speednet_vanilla and
 # speednet_lstm (assets/models).
@@ -16,7 +17,7 @@
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
 # files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (2; 0 or 1 stops after
-# that round) can be set; ~1.9 h on 2 cores.
+# that round) can be set; ~2.5 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
