@@ -57,14 +57,17 @@ TRAIN=("$DATA"/train/generated/*/ "$DATA/train/replica")
 HELDOUT=("$DATA/heldout/replica" "$DATA"/heldout/generated/*/)
 
 # --- training --------------------------------------------------------------------------------
-train() {  # OUT ARGS...
-  local out=$1; shift
+train_on() {  # DATA_ARRAY OUT ARGS...: train OUT on the datasets of the array named DATA_ARRAY
+  local -n data=$1
+  local out=$2; shift 2
   [[ -f $out.json ]] && return 0
   local resume=()
   [[ -f $out.last.state.json || -f $out.frames.last.state.json ]] && resume=(--resume)
   log "train $out ${resume[*]}"
-  "$SP" train --data "${TRAIN[@]}" --threads "$THREADS" --val-frames 3000 --cache-mb 12000 "${resume[@]}" "$@" \
-    --out "$out"
+  "$SP" train --data "${data[@]}" --threads "$THREADS" "${resume[@]}" "$@" --out "$out"
+}
+train() {  # OUT ARGS...: on TRAIN, validated on 3000 frames of its own drive sequences
+  train_on TRAIN "$1" --val-frames 3000 --cache-mb 12000 "${@:2}"
 }
 train "$MODELS/speednet_vanilla" --arch vanilla --epochs 6 --patience 3
 train "$MODELS/speednet_lstm" --arch lstm --init-from "$MODELS/speednet_vanilla"
@@ -132,12 +135,10 @@ fi
 record "$DATA/val/generated" --track "$DATA/valtracks/w4" --laps 1 --seed 505 --no-lateral-aug
 record "$DATA/val/replica" --track assets/tracks/test_track.yaml --laps 2 --seed 77 --no-lateral-aug
 record "$DATA/val_w" --track "$DATA/valtracks/w" --laps 1 --seed 505 --no-lateral-aug
-[[ -f $R2/lateralnet.json ]] || {
-log "train $R2/lateralnet"
-"$SP" train --data "$DATA"/train/generated/*/ "$DATA/train/replica" "$DATA/train_w" "$DATA/train_w2" \
-  "$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica" --val-data "$DATA/val" "$DATA/val_w" --val-frames 0 \
-  --threads "$THREADS" --cache-mb 8000 --arch lateral --epochs 3 --patience 2 --out "$R2/lateralnet"
-}
+LATERAL_TRAIN=("$DATA"/train/generated/*/ "$DATA/train/replica" "$DATA/train_w" "$DATA/train_w2"
+  "$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica")
+train_on LATERAL_TRAIN "$R2/lateralnet" --val-data "$DATA/val" "$DATA/val_w" --val-frames 0 --cache-mb 8000 \
+  --arch lateral --epochs 3 --patience 2
 [[ -f $R2/eval.json ]] || {
 log "eval round 2"
 "$SP" eval --model "$R1/speednet" "$R2/speednet" \
