@@ -9,7 +9,24 @@ namespace sp::sim {
 namespace {
 
 constexpr double kContactDebounce_s = 1.0;
+/// Clear asphalt a start pose keeps around the car's footprint.
+constexpr double kStartMargin_m = 0.25;
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+/// Whether the car, placed `lateral_m` off the lane centre at `s_m` and turned `yaw_rad` from the
+/// lane, has its footprint grown by `margin_m` on every side on the asphalt.
+bool footprint_on_road(const Track& track, const VehicleParams& car, double s_m, double lateral_m,
+                       double yaw_rad, double margin_m) {
+  const Eigen::Vector2d c = track.point_at(s_m, track.lane_offset_m(s_m) + lateral_m);
+  const double h = track.lane_heading_rad(s_m) + yaw_rad;
+  const Eigen::Vector2d ahead(std::cos(h), std::sin(h));
+  const Eigen::Vector2d left(-ahead.y(), ahead.x());
+  const double a = car.length_m / 2 + margin_m, b = car.width_m / 2 + margin_m;
+  for (const double sa : {-1.0, 1.0})
+    for (const double sb : {-1.0, 1.0})
+      if (!track.on_road(c + sa * a * ahead + sb * b * left, s_m)) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -27,6 +44,12 @@ SimSession::SimSession(const Track& track, const SimConfig& config)
     yaw0 = rng.uniform(-0.04, 0.04);
   }
   s0 = track_.centreline().wrap(s0);
+  // The offset is drawn for a 4 m lane; on a narrow lane, or where the line sits in a turn, it
+  // is shrunk until the car stands on the asphalt with a margin (a start is never off the road).
+  for (int k = 0; k < 8 && lat0 != 0.0 &&
+                  !footprint_on_road(track_, config_.vehicle, s0, lat0, yaw0, kStartMargin_m);
+       ++k)
+    lat0 = k == 7 ? 0.0 : lat0 / 2;
   world_.reset_ego(s0, track_.lane_offset_m(s0) + lat0, yaw0);
   laps_.start(0.0, s0, config_.first_lap);
   last_front_s_m_ = s0;

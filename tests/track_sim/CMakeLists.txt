@@ -5,7 +5,7 @@ sp_add_test(track_sim_tests
   LIBS sp::track_sim GTest::gmock)
 
 sp_add_test(track_generator_tests
-  SOURCES track_generator_test.cpp
+  SOURCES track_generator_test.cpp sim_start_test.cpp
   LIBS sp::track_sim GTest::gmock rapidcheck rapidcheck_gtest)
 
 sp_add_test(camera_tests SOURCES camera_renderer_test.cpp LIBS sp::track_sim)
