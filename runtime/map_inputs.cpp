@@ -61,8 +61,28 @@ sup::LaneCorridor lane_corridor(const MapView& map, const Localization& loc, dou
   c.half_width_m = map.lane_half_width_m(loc.s_m) + margin_m;
   const CarFrame frame(map, loc);
   c.count = sup::kMaxCorridorPoints;
-  for (int i = 0; i < c.count; ++i)
-    c.centreline[static_cast<std::size_t>(i)] = frame.of(map.lane_centre(loc.s_m - behind_m + i * step_m));
+  // The points step `step_m` along the driven lane, not along the map's s: where the lane is
+  // shifted (a chicane's taper, a lane offset in a turn) it is longer than the centreline, and
+  // equal steps in s would space the points up to 1.5x farther apart (past the guard's 1.05 m
+  // on a 4.5 m shift over an 8 m taper: the corridor was refused as malformed).
+  double s = loc.s_m - behind_m;
+  sup::Point2 prev = frame.of(map.lane_centre(s));
+  c.centreline[0] = prev;
+  for (int i = 1; i < c.count; ++i) {
+    double ds = step_m;
+    sup::Point2 p = frame.of(map.lane_centre(s + ds));
+    // Secant iteration on the chord length; the lane's stretch varies slowly over one step,
+    // so two or three rounds bring the chord within 1 % of the step.
+    for (int k = 0; k < 4; ++k) {
+      const double chord = std::hypot(p.x_m - prev.x_m, p.y_m - prev.y_m);
+      if (!(chord > 0.0) || std::abs(chord - step_m) <= 0.01 * step_m) break;
+      ds *= step_m / chord;
+      p = frame.of(map.lane_centre(s + ds));
+    }
+    s += ds;
+    c.centreline[static_cast<std::size_t>(i)] = p;
+    prev = p;
+  }
   return c;
 }
 

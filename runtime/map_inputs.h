@@ -27,8 +27,8 @@ struct MapInputsConfig {
   double follow_lookahead_s = 1.5;      ///< ... or this many seconds ahead, if farther
   double corridor_margin_m = 0.5;       ///< drivable half width = lane half width + this
   double corridor_behind_m = 2.0;       ///< the corridor starts this far behind the car
-  /// Arc-length step of the corridor's centreline: the points lie <= 1 m apart even where the
-  /// driven lane runs outside the centreline's curve (0.75 m: 47 m of corridor in 64 points).
+  /// Step of the corridor's points along the driven lane (measured on the lane, so a shifted
+  /// lane is not spaced wider; 0.75 m: 47 m of corridor in 64 points).
   double corridor_step_m = 0.75;
 
   /// "" when usable, else the first problem naming the field.

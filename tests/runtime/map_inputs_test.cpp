@@ -3,11 +3,13 @@
 // map or a valid localisation everything is "unknown".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "runtime/loop_config.h"
 #include "runtime/map_inputs.h"
+#include "supervisor/path_guard.h"
 
 namespace sp::rt {
 namespace {
@@ -57,6 +59,51 @@ TEST(MapInputs, WithoutAMapOrAValidLocalisationNothingIsKnown) {
     EXPECT_EQ(m.path_curvature_1pm, 0.0);
     EXPECT_TRUE(std::isnan(m.map_follow_curvature_1pm));
   }
+}
+
+/// A straight map whose lane shifts `shift_m` to the left over a quintic taper of `ramp_m`
+/// from s = 20 m (a chicane's road deviation, written as steep as a track file may).
+class ShiftedLaneMap final : public MapView {
+ public:
+  ShiftedLaneMap(double shift_m, double ramp_m) : shift_m_(shift_m), ramp_m_(ramp_m) {}
+  [[nodiscard]] double length_m() const override { return 300.0; }
+  [[nodiscard]] double speed_limit_mps(double) const override { return 8.0; }
+  [[nodiscard]] double lane_curvature_1pm(double) const override { return 0.0; }
+  [[nodiscard]] Pose2 lane_centre(double s) const override {
+    const double u = std::clamp((s - 20.0) / ramp_m_, 0.0, 1.0);
+    const double y = shift_m_ * u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    const double dy = shift_m_ * 30.0 * u * u * (1.0 - u) * (1.0 - u) / ramp_m_;
+    return {s, y, std::atan(dy)};
+  }
+  [[nodiscard]] double lane_half_width_m(double) const override { return 2.0; }
+
+ private:
+  double shift_m_, ramp_m_;
+};
+
+TEST(MapInputs, TheCorridorStepsAlongTheDrivenLaneSoASteepTaperStaysWellFormed) {
+  // 4.5 m over 8 m: the lane runs at up to 46 degrees to the map's s, 1.45x longer. Points
+  // at equal steps of s were 1.09 m apart there, past the guard's 1.05 m, and the corridor
+  // was refused as malformed (a takeover request every lap of such a track).
+  const ShiftedLaneMap map(4.5, 8.0);
+  const MapInputsConfig cfg;
+  for (double s = 0.0; s <= 40.0; s += 0.5) {
+    const sup::LaneCorridor c = lane_corridor(map, at(s, 0.0), cfg.corridor_margin_m, cfg.corridor_behind_m,
+                                              cfg.corridor_step_m);
+    for (int i = 1; i < c.count; ++i) {
+      const sup::Point2& p = c.centreline[static_cast<std::size_t>(i)];
+      const sup::Point2& q = c.centreline[static_cast<std::size_t>(i - 1)];
+      ASSERT_NEAR(std::hypot(p.x_m - q.x_m, p.y_m - q.y_m), cfg.corridor_step_m, 0.01 * cfg.corridor_step_m)
+          << "s " << s << " point " << i;
+    }
+    const sup::PathInputCheck check =
+        sup::check_path_inputs(c.stamp_s, sup::PerceivedObstacles{}, false, c, true, sup::PathGuardLimits{});
+    EXPECT_TRUE(check.corridor_usable) << "s " << s;
+  }
+  // On a straight lane the steps are exact and the corridor starts the configured way behind.
+  const sup::LaneCorridor straight = lane_corridor(TestMap{}, at(50.0, 0.0), 0.5, 2.0, 0.75);
+  EXPECT_NEAR(straight.centreline[0].x_m, -2.0, 1e-9);
+  EXPECT_NEAR(straight.centreline[63].x_m, -2.0 + 63 * 0.75, 1e-9);
 }
 
 // The swept-path guard models the fallback's recovery with the map follower's lookahead and the
