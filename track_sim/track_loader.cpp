@@ -506,6 +506,15 @@ void validate_track_spec(const TrackSpec& spec) {
     within(std::abs(c.shift_m), 0.0, kMaxChicaneShift_m, c.line, "chicane.shift_m (magnitude)");
     if (!(c.ramp_m > 0) || 2 * c.ramp_m > c.length_m)
       fail(c.line, "chicane.ramp_m", "must be > 0, and two ramps must fit in length_m");
+    // A taper turns the lane like an arc does, and is held to the arcs' rule.
+    if (const double r = chicane_taper_min_radius_m(c.shift_m, c.ramp_m); !(r >= half)) {
+      double need = c.ramp_m;
+      while (!(chicane_taper_min_radius_m(c.shift_m, need) >= half) && need < c.length_m) need += 0.5;
+      fail(c.line, "chicane.ramp_m",
+           "the taper turns the lane at a radius of " + num(r) + " m, below the lane half-width " +
+               num(half) + " m (the inner edge would cross itself); a " + num(std::abs(c.shift_m)) +
+               " m shift needs ramp_m >= " + num(need) + " m");
+    }
     if (!(c.cone_spacing_m >= kMinConeSpacing_m))
       fail(c.line, "chicane.cone_spacing_m",
            "must be >= " + num(kMinConeSpacing_m) + " m, got " + num(c.cone_spacing_m));

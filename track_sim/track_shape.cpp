@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -66,6 +67,22 @@ double chicane_offset_m(const std::vector<ChicaneSpec>& chicanes, double s_m) {
     off += c.shift_m * std::min(in, out);
   }
   return off;
+}
+
+double chicane_taper_min_radius_m(double shift_m, double ramp_m) {
+  if (shift_m == 0.0 || !(ramp_m > 0.0)) return std::numeric_limits<double>::infinity();
+  // y = shift * q(u), u = x / ramp, q = 10u^3 - 15u^4 + 6u^5: y' = shift/ramp * 30u^2(1-u)^2,
+  // y'' = shift/ramp^2 * 60u(1-u)(1-2u). The curvature peaks inside (0, 1/2) and mirrors in
+  // (1/2, 1); 512 samples of the half find it to well under 0.1 % (a smooth single peak).
+  double r_min = std::numeric_limits<double>::infinity();
+  const double d = std::abs(shift_m);
+  for (int i = 1; i < 512; ++i) {
+    const double u = 0.5 * i / 512.0;
+    const double y1 = d / ramp_m * 30.0 * u * u * (1 - u) * (1 - u);
+    const double y2 = d / (ramp_m * ramp_m) * 60.0 * u * (1 - u) * (1 - 2 * u);
+    r_min = std::min(r_min, std::pow(1.0 + y1 * y1, 1.5) / y2);
+  }
+  return r_min;
 }
 
 void check_closure(const TrackSpec& spec) {

@@ -34,6 +34,10 @@ ShapePose pose_along(const ShapePose& start, const Segment& seg, double along_m)
 /// Sideways shift of the driven lane at s (sum over the chicanes' C2 tapers), left positive.
 double chicane_offset_m(const std::vector<ChicaneSpec>& chicanes, double s_m);
 
+/// Tightest radius (m) of a lane that a chicane's taper shifts sideways by `shift_m` over
+/// `ramp_m` on a straight: min over the taper of (1 + y'^2)^1.5 / |y''| (+inf for no shift).
+double chicane_taper_min_radius_m(double shift_m, double ramp_m);
+
 /// Throws TrackFileError at the last segment's line when the segments do not close the loop.
 void check_closure(const TrackSpec& spec);
 

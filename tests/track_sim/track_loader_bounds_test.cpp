@@ -102,6 +102,28 @@ segments:
   EXPECT_THAT(r.error.what(), HasSubstr("below the lane half-width 2 m"));
 }
 
+TEST(TrackLoaderBounds, ChicaneTaperTighterThanTheLaneHalfWidthIsRefused) {
+  // A taper turns the lane like an arc: a 3 m shift over 2 m turns it at a 0.4 m radius, and the
+  // loader held it to no rule at all (ramp_m only had to be > 0).
+  const auto r = refused(oval_with("lane_width_m: 4.0\n",
+                                   "  - {type: chicane, s_m: 10, length_m: 30, shift_m: 3.0, ramp_m: 2}\n"));
+  EXPECT_EQ(r.error.line(), 9);
+  EXPECT_EQ(r.error.field(), "chicane.ramp_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("below the lane half-width 2 m"));
+  EXPECT_THAT(r.error.what(), HasSubstr("a 3 m shift needs ramp_m >= 5.5 m"));
+  // The shortest ramp it names is accepted, half a metre less is not; a shift to the right is
+  // held to the same rule.
+  EXPECT_NO_THROW(Track(parse_track_spec(
+      oval_with("", "  - {type: chicane, s_m: 10, length_m: 30, shift_m: -3.0, ramp_m: 5.5}\n"), "ok.yaml")));
+  EXPECT_THAT(refused(oval_with("", "  - {type: chicane, s_m: 10, length_m: 30, shift_m: -3.0, ramp_m: 5}\n"))
+                  .error.what(),
+              HasSubstr("below the lane half-width"));
+  // The radius is the lane's: a narrower lane allows a steeper taper.
+  EXPECT_NO_THROW(Track(parse_track_spec(
+      oval_with("lane_width_m: 2.5\n", "  - {type: chicane, s_m: 10, length_m: 30, shift_m: 3.0, ramp_m: 5}\n"),
+      "ok.yaml")));
+}
+
 TEST(TrackLoaderBounds, NonIntegerCheckpointsAreRefused) {
   for (const char* v : {"8.5", "8.0", "1e3", "eight", "0x10"}) {
     const auto r = refused(oval_with(std::string("checkpoints: ") + v + "\n"));
