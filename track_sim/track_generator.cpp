@@ -218,7 +218,8 @@ double clearance_m(const Track& t, const Eigen::Vector2d& p) {
 /// The features on a bare loop. `bare` is the loop's Track (chicanes included) for clearances.
 class FeaturePlacer {
  public:
-  FeaturePlacer(Rng& rng, TrackSpec& spec) : rng_(rng), spec_(spec), stretches_(stretches_of(spec)) {
+  FeaturePlacer(Rng& rng, TrackSpec& spec, const TrackGenConfig& cfg)
+      : rng_(rng), spec_(spec), cfg_(cfg), stretches_(stretches_of(spec)) {
     for (const Segment& s : spec.segments) lap_m_ += s.length_m;
     lane_.take(-1.0, kStartClear_m);
     lane_.take(lap_m_ - kStartClear_m, lap_m_ + 1.0);
@@ -242,9 +243,13 @@ class FeaturePlacer {
   void chicane() {
     ChicaneSpec c;
     c.length_m = round_to(rng_.uniform(36.0, 48.0), 0.5);
-    c.ramp_m = round_to(rng_.uniform(12.0, std::min(16.0, c.length_m / 2 - 3.0)), 0.5);
-    c.shift_m = round_to(rng_.uniform(2.5, 3.5), 0.1) * (rng_.bernoulli(0.5) ? 1.0 : -1.0);
+    c.ramp_m = round_to(rng_.uniform(cfg_.chicane_ramp_min_m, std::min(cfg_.chicane_ramp_max_m, c.length_m / 2 - 3.0)), 0.5);
+    c.shift_m = round_to(rng_.uniform(cfg_.chicane_shift_min_m, cfg_.chicane_shift_max_m), 0.1) *
+                (rng_.bernoulli(0.5) ? 1.0 : -1.0);
     c.cone_spacing_m = round_to(rng_.uniform(1.5, 2.5), 0.1);
+    // A taper too tight for the car or the loader is lengthened to the shortest that is not.
+    const double r_min = std::max(spec_.lane_width_m / 2, cfg_.chicane_radius_min_m);
+    while (!(chicane_taper_min_radius_m(c.shift_m, c.ramp_m) >= r_min) && c.ramp_m < c.length_m / 2) c.ramp_m += 0.5;
     auto s = lane_slot(c.length_m, 5.0, 6.0, 6.0, 0.0);
     for (int shorter = 0; !s && shorter < 3; ++shorter) {  // a shorter chicane on a shorter straight
       c.length_m = std::max(30.0, c.length_m - 6.0);
@@ -391,6 +396,7 @@ class FeaturePlacer {
 
   Rng& rng_;
   TrackSpec& spec_;
+  const TrackGenConfig& cfg_;
   std::vector<Stretch> stretches_;
   double lap_m_ = 0.0;
   Occupancy lane_;
@@ -416,6 +422,11 @@ void TrackGenConfig::validate() const {
   const double widest = std::max(lane_width_m, lane_width_max_m);
   if (!(radius_min_m >= widest / 2)) bad("radius_min_m", "need lane/2 <= min <= max");
   if (!(clear_width_m >= widest) || !(clear_width_m <= 2 * radius_min_m)) bad("clear_width_m", "need lane width <= clear <= 2 * radius_min_m");
+  if (!(chicane_shift_min_m > 0) || !(chicane_shift_max_m >= chicane_shift_min_m) || chicane_shift_max_m > kMaxChicaneShift_m)
+    bad("chicane_shift_min_m", "need 0 < min <= max <= the loader's bound");
+  if (!(chicane_ramp_min_m >= 1.0) || !(chicane_ramp_max_m >= chicane_ramp_min_m) || chicane_ramp_max_m > 20.0)
+    bad("chicane_ramp_min_m", "need 1 <= min <= max <= 20 m (a chicane is 30-48 m long)");
+  if (!(chicane_radius_min_m >= 0 && chicane_radius_min_m <= radius_min_m)) bad("chicane_radius_min_m", "need 0 <= it <= radius_min_m");
   if (max_attempts < 1) bad("max_attempts", "must be >= 1");
 }
 
@@ -442,7 +453,7 @@ TrackSpec generate_track(std::uint64_t seed, const TrackGenConfig& config) {
     for (const Segment& s : spec.segments) lap += s.length_m;
     spec.checkpoints = std::clamp(static_cast<int>(std::lround(lap / 30.0)), 8, 20);
     try {
-      FeaturePlacer place(rng, spec);
+      FeaturePlacer place(rng, spec, cfg);
       place.chicane();
       if (rng.bernoulli(0.4)) place.chicane();
       place.barrier();

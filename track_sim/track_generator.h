@@ -9,7 +9,7 @@
 // whose road comes near itself (check_no_overlap() with a widened lane, so that other parts of the
 // road stay clear_width_m away) is discarded and drawn again.
 //
-// Features: one or two chicanes (shifting to either side) on long straights, a barrier and a
+// Features: one or two chicanes (shifting to either side, by config.chicane_shift_*) on long straights, a barrier and a
 // triangle on straights with run-up, jersey barriers and grass / parking areas beside straights
 // and on the outside of turns (never on another part of the road), usually a lead vehicle, and
 // speed zones. Everything is checked by validate_track_spec() through the Track it builds.
@@ -40,6 +40,18 @@ struct TrackGenConfig {
   /// steps) from a stream of its own of the seed, so that the tracks of the default config (one
   /// width) stay what they were. 0: every track is lane_width_m wide.
   double lane_width_max_m = 0.0;
+  /// Chicanes: the lane's shift (either side) and each taper's length are drawn in these ranges
+  /// (0.1 m / 0.5 m steps). A taper that turns the lane tighter than chicane_radius_min_m or than
+  /// the loader allows (lane / 2) is lengthened to the shortest that does not; one that then does
+  /// not fit its chicane is drawn again. The defaults draw exactly what the generator always drew
+  /// (their tapers turn at 7.6 m or more).
+  double chicane_shift_min_m = 2.5;
+  double chicane_shift_max_m = 3.5;
+  double chicane_ramp_min_m = 12.0;
+  double chicane_ramp_max_m = 16.0;
+  /// The car turns no tighter than 3.8 m (VehicleParams: 2.6 m wheelbase, 0.6 rad); a 4.4 m shift
+  /// over 8.5 m (3.3 m) put the expert off the asphalt.
+  double chicane_radius_min_m = 5.0;
   double clear_width_m = 10.0;       ///< non-neighbouring parts of the road: centres this far apart
   int max_attempts = 500;
 
