@@ -424,8 +424,8 @@ void TrackGenConfig::validate() const {
   if (!(clear_width_m >= widest) || !(clear_width_m <= 2 * radius_min_m)) bad("clear_width_m", "need lane width <= clear <= 2 * radius_min_m");
   if (!(chicane_shift_min_m > 0) || !(chicane_shift_max_m >= chicane_shift_min_m) || chicane_shift_max_m > kMaxChicaneShift_m)
     bad("chicane_shift_min_m", "need 0 < min <= max <= the loader's bound");
-  if (!(chicane_ramp_min_m >= 1.0) || !(chicane_ramp_max_m >= chicane_ramp_min_m) || chicane_ramp_max_m > 20.0)
-    bad("chicane_ramp_min_m", "need 1 <= min <= max <= 20 m (a chicane is 30-48 m long)");
+  if (!(chicane_ramp_min_m >= 1.0) || !(chicane_ramp_max_m >= chicane_ramp_min_m) || chicane_ramp_max_m > 16.0)
+    bad("chicane_ramp_min_m", "need 1 <= min <= max <= 16 m (each ramp also stays within its chicane: <= length / 2 - 3 m)");
   if (!(chicane_radius_min_m >= 0 && chicane_radius_min_m <= radius_min_m)) bad("chicane_radius_min_m", "need 0 <= it <= radius_min_m");
   if (max_attempts < 1) bad("max_attempts", "must be >= 1");
 }
