@@ -13,6 +13,7 @@
 #include "track_sim/track_loader.h"
 #include "track_sim/track_reverse.h"
 #include "track_sim/track_writer.h"
+#include "track_sim/vehicle_params.h"
 
 namespace sp::app {
 namespace {
@@ -40,6 +41,20 @@ void print_check(const std::string& file) {
   double kmax = 0.0;
   for (double x = 0; x < t.length_m(); x += 0.25) kmax = std::max(kmax, std::abs(t.centreline().curvature_at(x)));
   std::printf("  %zu segments, tightest turn radius %.1f m\n", s.segments.size(), 1.0 / std::max(kmax, 1e-9));
+  // The driven lane, chicane tapers included, against what the simulated car can turn.
+  double lane_kmax = 0.0, lane_kmax_s = 0.0;
+  for (double x = 0; x < t.length_m(); x += 0.25)
+    if (const double k = std::abs(t.lane_curvature_1pm(x)); k > lane_kmax) {
+      lane_kmax = k;
+      lane_kmax_s = x;
+    }
+  const sim::VehicleParams car;
+  const double car_r_min = car.wheelbase_m / std::tan(car.max_steer_rad);
+  char note[128] = "";
+  if (lane_kmax * car_r_min > 1.0)
+    std::snprintf(note, sizeof note, ", tighter than the simulated car turns (%.1f m): no driver holds the lane there",
+                  car_r_min);
+  std::printf("  tightest lane radius %.1f m (at s = %.1f m)%s\n", 1.0 / std::max(lane_kmax, 1e-9), lane_kmax_s, note);
   std::printf("  features: %zu barrier, %zu chicane (%zu cones), %zu jersey runs (%zu blocks), %zu triangle, "
               "%zu lead vehicle, %zu areas, %zu speed zones\n",
               s.barriers.size(), s.chicanes.size(), t.cones().size(), s.jerseys.size(), t.jersey_blocks().size(),

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -89,6 +90,30 @@ TEST(Cli, TrackGenerateDrawsLaneWidthsFromARangeAndRefusesOneOutOfBounds) {
   const Output bad = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 1 --lane-width 5 3 --out " + out + "_bad.yaml");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("lane_width_max_m"), std::string::npos) << bad.out;
+}
+
+TEST(Cli, TrackGenerateRecordsTheChicaneOptionsAndTrackCheckNamesALaneTheCarCannotTurn) {
+  const std::string out = ::testing::TempDir() + "cli_test_chicanes.yaml";
+  const Output r = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 9101 --lane-width 3 5 --chicane-shift 2.5 4.8 "
+                       "--chicane-ramp 8 12 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(run("cmp " + out + " assets/tracks/heldout/chicanes/gen_9101.yaml").status, 0);  // the suite's file
+  const Output check = run(std::string(SPEEDPILOT_BIN) + " track check " + out);
+  ASSERT_EQ(check.status, 0) << check.out;
+  EXPECT_NE(check.out.find("tightest lane radius"), std::string::npos) << check.out;
+  EXPECT_EQ(check.out.find("no driver holds the lane"), std::string::npos) << check.out;
+  // A 4.5 m shift over 8 m turns a 4.5 m lane at ~3 m: legal (>= half the lane), but tighter than
+  // the car's 3.8 m, so the check says so.
+  const std::string steep = ::testing::TempDir() + "cli_test_steep.yaml";
+  std::ofstream(steep) << "name: steep\nlane_width_m: 4.5\nsegments:\n  - straight: {length_m: 80}\n"
+                          "  - arc: {radius_m: 14, angle_deg: 180}\n  - straight: {length_m: 80}\n"
+                          "  - arc: {radius_m: 14, angle_deg: 180}\nfeatures:\n"
+                          "  - {type: chicane, s_m: 20, length_m: 40, shift_m: -4.5, ramp_m: 8}\n";
+  const Output tight = run(std::string(SPEEDPILOT_BIN) + " track check " + steep);
+  ASSERT_EQ(tight.status, 0) << tight.out;
+  EXPECT_NE(tight.out.find("tighter than the simulated car turns (3.8 m): no driver holds the lane there"),
+            std::string::npos)
+      << tight.out;
 }
 
 TEST(Cli, StackCommandsAreHandedOverWithTheirArgumentsAndExitStatus) {
