@@ -88,7 +88,9 @@ RC_GTEST_PROP(TrackGenerator, AWidthRangeDrawsEachTracksWidthAndTheTrackStillLoa
   }
 }
 
-RC_GTEST_PROP(TrackGenerator, SteeperChicanesStayInTheirRangesAndTurnTheLaneNoTighterThanTheCarCan, ()) {
+/// The options of the steeper-chicanes suite: `--lane-width 3 5 --chicane-shift 2.5 4.8
+/// --chicane-ramp 8 12`.
+TrackGenConfig steeper_chicanes() {
   TrackGenConfig cfg;
   cfg.lane_width_m = 3.0;
   cfg.lane_width_max_m = 5.0;
@@ -96,6 +98,11 @@ RC_GTEST_PROP(TrackGenerator, SteeperChicanesStayInTheirRangesAndTurnTheLaneNoTi
   cfg.chicane_shift_max_m = 4.8;
   cfg.chicane_ramp_min_m = 8.0;
   cfg.chicane_ramp_max_m = 12.0;
+  return cfg;
+}
+
+RC_GTEST_PROP(TrackGenerator, SteeperChicanesStayInTheirRangesAndTurnTheLaneNoTighterThanTheCarCan, ()) {
+  const TrackGenConfig cfg = steeper_chicanes();
   const TrackSpec spec = generate_track(*rc::gen::inRange<std::uint64_t>(0, 1000000), cfg);
   const TrackSpec back = parse_track_spec(track_yaml(spec), "gen.yaml");
   const Track t(back);
@@ -135,13 +142,7 @@ TEST(TrackGenerator, SteeperChicaneOptionsDrawOutsideTheDefaultRanges) {
 
 TEST(TrackGenerator, TheChicaneOptionsStillWriteTheShippedSteeperChicanesSuite) {
   // A seed and the options name a track (assets/tracks/heldout/chicanes/README.md).
-  TrackGenConfig cfg;
-  cfg.lane_width_m = 3.0;
-  cfg.lane_width_max_m = 5.0;
-  cfg.chicane_shift_min_m = 2.5;
-  cfg.chicane_shift_max_m = 4.8;
-  cfg.chicane_ramp_min_m = 8.0;
-  cfg.chicane_ramp_max_m = 12.0;
+  const TrackGenConfig cfg = steeper_chicanes();
   for (int seed : {9101, 9104, 9108}) {
     const std::string path = "assets/tracks/heldout/chicanes/gen_" + std::to_string(seed) + ".yaml";
     std::ifstream in(path);
