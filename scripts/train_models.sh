@@ -4,10 +4,10 @@
 # Then two on-policy rounds (DAgger): the round-k networks drive the training tracks while the
 # expert labels what they see (record --policy net), and round k+1 goes on from round k on the
 # expert and all on-policy data together (round 2: SpeedNet; LateralNet is trained again from
-# scratch with lanes of other widths, round 0's recipe, on round 2's data). This is the exact
-# pipeline docs/results.md reports ("How the models were made"); the shipped models are
-# MODELS/round2/speednet, MODELS/round2/lateralnet and round 0's speednet_vanilla and
-# speednet_lstm (assets/models).
+# scratch with lanes of other widths, round 0's recipe, on round 2's data, then fine-tuned with
+# steeper chicanes: round 3). This is the exact pipeline docs/results.md reports ("How the models
+# were made"); the shipped models are MODELS/round2/speednet, MODELS/round2/lateralnet_r3 and
+# round 0's speednet_vanilla and speednet_lstm (assets/models).
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
 #
@@ -17,7 +17,7 @@
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
 # files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (2; 0 or 1 stops after
-# that round) can be set; ~2.5 h on 2 cores.
+# that round) can be set; ~3 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
@@ -145,4 +145,26 @@ log "eval round 2"
   --data "${HELDOUT[@]}" --track "${TRACKS[@]}" --threads "$THREADS" --json "$R2/eval.json" --out "$R2/eval"
 "$SP" eval --model "$R1/lateralnet" "$R2/lateralnet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" \
   --threads "$THREADS" --json "$R2/eval_lateral.json"
+}
+
+# LateralNet round 3, for steeper chicanes: round 2 fine-tuned one epoch (round 1's recipe) on
+# everything round 2 saw plus 16 procedural tracks with chicanes outside the default range (shifts
+# 2.5-4.8 m over tapers of 8-12 m, lengthened until the lane turns no tighter than 5 m), each both
+# ways round, 1 lap; validated on 4 m, width-varied and steeper-chicane tracks no training uses.
+gen_tracks "$DATA/tracks_c" 301 16 --lane-width 3 5 --chicane-shift 2.5 4.8 --chicane-ramp 8 12
+record "$DATA/train_c" --track "$DATA/tracks_c" --laps 1 --seed 1300
+if [[ ! -d $DATA/valtracks_c ]]; then  # seeds 511-516, driven one way
+  rm -rf "$DATA/valtracks_c.tmp" && mkdir -p "$DATA/valtracks_c.tmp"
+  "$SP" track generate --seed 511 --count 6 --lane-width 3 5 --chicane-shift 2.5 4.8 --chicane-ramp 8 12 \
+    --out "$DATA/valtracks_c.tmp/val"
+  mv "$DATA/valtracks_c.tmp" "$DATA/valtracks_c"
+fi
+record "$DATA/val_c" --track "$DATA/valtracks_c" --laps 1 --seed 515 --no-lateral-aug
+LATERAL_TRAIN+=("$DATA/train_c")
+train_on LATERAL_TRAIN "$R2/lateralnet_r3" --val-data "$DATA/val" "$DATA/val_w" "$DATA/val_c" --val-frames 0 \
+  --cache-mb 2000 --arch lateral --init-from "$R2/lateralnet" --epochs 1 --lr 3e-4
+[[ -f $R2/eval_lateral_r3.json ]] || {
+log "eval LateralNet round 3"
+"$SP" eval --model "$R2/lateralnet" "$R2/lateralnet_r3" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" \
+  --threads "$THREADS" --json "$R2/eval_lateral_r3.json"
 }

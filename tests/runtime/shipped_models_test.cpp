@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <cstdint>
 #include <string>
 
 #include "runtime/sim/sim_run.h"
@@ -22,9 +23,13 @@ struct Drive {
   int requests = 0;
 };
 
-Drive drive_two_laps(const std::string& track_file) {
+/// Two laps from lap `first_lap` of `seed` (that lap's scenario, appearance and start: the lap
+/// an endurance run with the seed drives as its own episode).
+Drive drive_two_laps(const std::string& track_file, std::uint64_t seed = 1, int first_lap = 1) {
   const sim::Track track = sim::Track::load(track_file);
   SimRunOptions opt;
+  opt.seed = seed;
+  opt.car.sim.first_lap = first_lap;
   opt.policy = "net";
   opt.car.op.expert_longitudinal = true;
   opt.car.op.engage_at_s = 1.0;
@@ -88,6 +93,15 @@ TEST(ShippedModels, DriveTwoLapsOnANarrowAndOnAWideLane) {
   if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
   expect_clean(drive_two_laps("assets/tracks/heldout/widths/gen_9006_w3.0.yaml"));
   expect_clean(drive_two_laps("assets/tracks/heldout/widths/hand_four_corners_w5.0.yaml"));
+}
+
+// Chicanes steeper than the generator's default (assets/tracks/heldout/chicanes/README.md): the
+// LateralNet shipped until 24 Dec 2026, late (round 2, tapers of 12-16 m only) lagged the lane in
+// the 3.5 m / 10 m taper that begins 1 m after a turn of hand_steep_chicanes and the supervisor
+// asked for a takeover on laps 2 and 3 of `endurance --laps 6 --seed 31337`.
+TEST(ShippedModels, DriveTwoLapsThroughSteepChicanes) {
+  if (!net_policy_built()) GTEST_SKIP() << "built without nets (SPEEDPILOT_BUILD_NETS=OFF)";
+  expect_clean(drive_two_laps("assets/tracks/heldout/hand/hand_steep_chicanes.yaml", 31337, 2));
 }
 
 }  // namespace
