@@ -249,7 +249,7 @@ class FeaturePlacer {
     c.cone_spacing_m = round_to(rng_.uniform(1.5, 2.5), 0.1);
     // A taper too tight for the car or the loader is lengthened to the shortest that is not.
     const double r_min = std::max(spec_.lane_width_m / 2, cfg_.chicane_radius_min_m);
-    while (!(chicane_taper_min_radius_m(c.shift_m, c.ramp_m) >= r_min) && c.ramp_m < c.length_m / 2) c.ramp_m += 0.5;
+    c.ramp_m = chicane_ramp_for_radius_m(c.shift_m, c.ramp_m, r_min, c.length_m / 2);
     auto s = lane_slot(c.length_m, 5.0, 6.0, 6.0, 0.0);
     for (int shorter = 0; !s && shorter < 3; ++shorter) {  // a shorter chicane on a shorter straight
       c.length_m = std::max(30.0, c.length_m - 6.0);

@@ -508,8 +508,7 @@ void validate_track_spec(const TrackSpec& spec) {
       fail(c.line, "chicane.ramp_m", "must be > 0, and two ramps must fit in length_m");
     // A taper turns the lane like an arc does, and is held to the arcs' rule.
     if (const double r = chicane_taper_min_radius_m(c.shift_m, c.ramp_m); !(r >= half)) {
-      double need = c.ramp_m;
-      while (!(chicane_taper_min_radius_m(c.shift_m, need) >= half) && need < c.length_m) need += 0.5;
+      const double need = chicane_ramp_for_radius_m(c.shift_m, c.ramp_m, half, c.length_m);
       fail(c.line, "chicane.ramp_m",
            "the taper turns the lane at a radius of " + num(r) + " m, below the lane half-width " +
                num(half) + " m (the inner edge would cross itself); a " + num(std::abs(c.shift_m)) +

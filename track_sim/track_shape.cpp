@@ -85,6 +85,11 @@ double chicane_taper_min_radius_m(double shift_m, double ramp_m) {
   return r_min;
 }
 
+double chicane_ramp_for_radius_m(double shift_m, double ramp_m, double radius_min_m, double up_to_m) {
+  while (!(chicane_taper_min_radius_m(shift_m, ramp_m) >= radius_min_m) && ramp_m < up_to_m) ramp_m += 0.5;
+  return std::min(ramp_m, up_to_m);
+}
+
 void check_closure(const TrackSpec& spec) {
   if (spec.segments.empty()) return;
   const ShapePose start{spec.start_x_m, spec.start_y_m, spec.start_heading_rad};

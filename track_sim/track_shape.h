@@ -37,6 +37,9 @@ double chicane_offset_m(const std::vector<ChicaneSpec>& chicanes, double s_m);
 /// Tightest radius (m) of a lane that a chicane's taper shifts sideways by `shift_m` over
 /// `ramp_m` on a straight: min over the taper of (1 + y'^2)^1.5 / |y''| (+inf for no shift).
 double chicane_taper_min_radius_m(double shift_m, double ramp_m);
+/// The shortest ramp from `ramp_m` on, in 0.5 m steps and at most `up_to_m`, whose taper turns the
+/// lane no tighter than `radius_min_m` (`up_to_m` when none within it does).
+double chicane_ramp_for_radius_m(double shift_m, double ramp_m, double radius_min_m, double up_to_m);
 
 /// Throws TrackFileError at the last segment's line when the segments do not close the loop.
 void check_closure(const TrackSpec& spec);
