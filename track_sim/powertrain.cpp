@@ -5,6 +5,8 @@
 
 namespace sp::sim {
 
+double VehicleParams::max_curvature_1pm() const { return std::tan(max_steer_rad) / wheelbase_m; }
+
 std::string VehicleParams::validate() const {
   if (!(mass_kg > 0)) return "mass_kg must be > 0";
   if (!(length_m > 0) || !(width_m > 0)) return "length_m and width_m must be > 0";

@@ -17,15 +17,10 @@ double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 /// lane, has its footprint grown by `margin_m` on every side on the asphalt.
 bool footprint_on_road(const Track& track, const VehicleParams& car, double s_m, double lateral_m,
                        double yaw_rad, double margin_m) {
-  const Eigen::Vector2d c = track.point_at(s_m, track.lane_offset_m(s_m) + lateral_m);
-  const double h = track.lane_heading_rad(s_m) + yaw_rad;
-  const Eigen::Vector2d ahead(std::cos(h), std::sin(h));
-  const Eigen::Vector2d left(-ahead.y(), ahead.x());
-  const double a = car.length_m / 2 + margin_m, b = car.width_m / 2 + margin_m;
-  for (const double sa : {-1.0, 1.0})
-    for (const double sb : {-1.0, 1.0})
-      if (!track.on_road(c + sa * a * ahead + sb * b * left, s_m)) return false;
-  return true;
+  const auto corners = box_corners(track.point_at(s_m, track.lane_offset_m(s_m) + lateral_m),
+                                   track.lane_heading_rad(s_m) + yaw_rad, car.length_m + 2 * margin_m,
+                                   car.width_m + 2 * margin_m);
+  return std::all_of(corners.begin(), corners.end(), [&](const Eigen::Vector2d& p) { return track.on_road(p, s_m); });
 }
 
 }  // namespace

@@ -20,6 +20,10 @@ struct VehicleParams {
   double steer_rate_rps = 0.7;        ///< road-wheel angle rate limit
   double tyre_lateral_grip = 0.95;    ///< fraction of lateral slip velocity removed per step
 
+  /// The tightest curvature the steering reaches (1/m): tan(max_steer_rad) / wheelbase_m
+  /// (0.263: a 3.8 m turning radius with the defaults).
+  [[nodiscard]] double max_curvature_1pm() const;
+
   /// Empty string when the parameters are usable, else the first problem found.
   [[nodiscard]] std::string validate() const;
 };

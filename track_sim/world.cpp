@@ -198,7 +198,7 @@ void World::step_ego(const ActuatorCommand& cmd, double dt_s) {
   if (v_fwd < 0) v_new = std::min(0.0, v_fwd + params_.max_brake_mps2 * dt_s);
 
   // Steering: curvature follows the request under the steering-rate and angle limits.
-  const double kappa_max = std::tan(params_.max_steer_rad) / params_.wheelbase_m;
+  const double kappa_max = params_.max_curvature_1pm();
   const double kappa_rate = params_.steer_rate_rps / params_.wheelbase_m;
   if (std::isfinite(cmd.curvature_1pm)) {
     const double want = std::clamp(cmd.curvature_1pm, -kappa_max, kappa_max);
@@ -245,12 +245,15 @@ VehicleState World::ego() const {
   return s;
 }
 
+std::array<Eigen::Vector2d, 4> box_corners(const Eigen::Vector2d& centre, double heading_rad, double length_m,
+                                           double width_m) {
+  const Eigen::Vector2d f = Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad)) * (length_m / 2);
+  const Eigen::Vector2d l = Eigen::Vector2d(-std::sin(heading_rad), std::cos(heading_rad)) * (width_m / 2);
+  return {centre + f + l, centre + f - l, centre - f - l, centre - f + l};
+}
+
 std::array<Eigen::Vector2d, 4> World::ego_corners() const {
-  const Eigen::Vector2d c = to_eigen(ego_->GetPosition());
-  const double h = ego_->GetAngle();
-  const Eigen::Vector2d f = Eigen::Vector2d(std::cos(h), std::sin(h)) * (params_.length_m / 2);
-  const Eigen::Vector2d l = Eigen::Vector2d(-std::sin(h), std::cos(h)) * (params_.width_m / 2);
-  return {c + f + l, c + f - l, c - f - l, c - f + l};
+  return box_corners(to_eigen(ego_->GetPosition()), ego_->GetAngle(), params_.length_m, params_.width_m);
 }
 
 void World::set_barrier_target(std::size_t index, double target_open) {

@@ -7,6 +7,7 @@
 
 #include <box2d/box2d.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -31,6 +32,11 @@ struct ObstacleHit {
   ObjectKind kind = ObjectKind::Cone;
   std::string object;
 };
+
+/// The four corners of a `length_m` x `width_m` rectangle centred at `centre`, turned `heading_rad`
+/// (front left, front right, rear right, rear left).
+[[nodiscard]] std::array<Eigen::Vector2d, 4> box_corners(const Eigen::Vector2d& centre, double heading_rad,
+                                                         double length_m, double width_m);
 
 class World {
  public:

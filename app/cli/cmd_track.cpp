@@ -48,8 +48,7 @@ void print_check(const std::string& file) {
       lane_kmax = k;
       lane_kmax_s = x;
     }
-  const sim::VehicleParams car;
-  const double car_r_min = car.wheelbase_m / std::tan(car.max_steer_rad);
+  const double car_r_min = 1.0 / sim::VehicleParams{}.max_curvature_1pm();
   char note[128] = "";
   if (lane_kmax * car_r_min > 1.0)
     std::snprintf(note, sizeof note, ", tighter than the simulated car turns (%.1f m): no driver holds the lane there",
