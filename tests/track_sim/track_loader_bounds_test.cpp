@@ -1,14 +1,15 @@
 // The loader's refusals of what no real track can be, and its upper bounds: each reproducer of
-// issues 12 and 15 is refused fast (well under a second) with FILE:LINE: FIELD: reason.
+// issues 12 and 15 is refused with FILE:LINE: FIELD: reason by the check that comes before any
+// geometry is built (how fast is measured by bench/track_sim/track_loader_bench, not here).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/loader_reproducers.h"
 #include "support/test_tracks.h"
 #include "track_sim/track.h"
 #include "track_sim/track_loader.h"
@@ -18,31 +19,21 @@ namespace {
 
 using ::testing::HasSubstr;
 
+using test::oval_with;
+
 struct Refusal {
   TrackFileError error{"", 0, "", ""};
-  double seconds = 0.0;
 };
 
-// Parses `yaml` and builds the geometry; returns the error it must raise and how long it took.
+// Parses `yaml` and builds the geometry; returns the error it must raise.
 Refusal refused(const std::string& yaml) {
-  const auto t0 = std::chrono::steady_clock::now();
   try {
     Track t(parse_track_spec(yaml, "bad.yaml"));
   } catch (const TrackFileError& e) {
-    return {e, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+    return {e};
   }
   ADD_FAILURE() << "track was accepted:\n" << yaml.substr(0, 2000);
   return {};
-}
-
-std::string oval_with(const std::string& top, const std::string& features = "") {
-  return "name: t\n" + top + R"(segments:
-  - straight: {length_m: 60.0}
-  - arc: {radius_m: 8.0, angle_deg: 180}
-  - straight: {length_m: 60.0}
-  - arc: {radius_m: 8.0, angle_deg: 180}
-features:
-)" + (features.empty() ? std::string("  []\n") : features);
 }
 
 // --- what no real track can be ---------------------------------------------------------------
@@ -160,37 +151,28 @@ TEST(TrackLoaderBounds, DuplicateKeysAreRefusedAtTheSecondOne) {
 
 // --- upper bounds, before any geometry ------------------------------------------------------
 
-TEST(TrackLoaderBounds, HundredThousandSegmentsAreRefusedInMilliseconds) {
+TEST(TrackLoaderBounds, HundredThousandSegmentsAreRefusedByTheFileSizeBeforeParsing) {
   // Issue 12's reproducer: 32 s and 4.6 GB before the refusal for not closing.
-  std::string yaml = "name: t\nsegments:\n";
-  for (int i = 0; i < 100000; ++i) yaml += "  - straight: {length_m: 1}\n";
+  const std::string yaml = test::hundred_thousand_segments();
   ASSERT_GT(yaml.size(), kMaxFileBytes);
-  auto r = refused(yaml);
-  EXPECT_THAT(r.error.what(), HasSubstr("at most 262144"));
-  EXPECT_LT(r.seconds, 0.5);
-  // Compact, under the size bound: refused by the segment count before any item is read (the
-  // time is yaml-cpp's parse of 200 kB, about 0.1 s on an idle core).
-  yaml = "name: t\nsegments: [";
-  for (int i = 0; i < 8000; ++i) yaml += "{straight: {length_m: 1}},";
-  yaml += "]\n";
-  ASSERT_LT(yaml.size(), kMaxFileBytes);
-  r = refused(yaml);
-  EXPECT_EQ(r.error.field(), "segments");
-  EXPECT_THAT(r.error.what(), HasSubstr("8000 items, at most 1000"));
-  EXPECT_LT(r.seconds, 2.0);
+  EXPECT_THAT(refused(yaml).error.what(), HasSubstr("at most 262144"));
 }
 
-TEST(TrackLoaderBounds, HundredThousandChicanesAreRefusedInMilliseconds) {
-  std::string feats;
-  for (int i = 0; i < 100000; ++i) feats += "  - {type: chicane, s_m: 1}\n";
-  auto r = refused(oval_with("", feats));
-  EXPECT_LT(r.seconds, 0.5);
-  std::string compact = "[";
-  for (int i = 0; i < 8000; ++i) compact += "{type: chicane, s_m: 1},";
-  r = refused(oval_with("", "  " + compact + "]\n"));
+TEST(TrackLoaderBounds, EightThousandCompactSegmentsAreRefusedByCountBeforeAnyItemIsRead) {
+  const std::string yaml = test::compact_segments(8000);
+  ASSERT_LT(yaml.size(), kMaxFileBytes);
+  const auto r = refused(yaml);
+  EXPECT_EQ(r.error.field(), "segments");
+  EXPECT_THAT(r.error.what(), HasSubstr("8000 items, at most 1000"));
+}
+
+TEST(TrackLoaderBounds, HundredThousandChicanesAreRefusedBeforeParsing) {
+  const std::string yaml = test::hundred_thousand_chicanes();
+  ASSERT_GT(yaml.size(), kMaxFileBytes);
+  EXPECT_THAT(refused(yaml).error.what(), HasSubstr("at most 262144"));
+  const auto r = refused(test::compact_chicanes(8000));
   EXPECT_EQ(r.error.field(), "features");
   EXPECT_THAT(r.error.what(), HasSubstr("at most 1000"));
-  EXPECT_LT(r.seconds, 2.0);
 }
 
 TEST(TrackLoaderBounds, TooManyChicanesAreRefusedByCount) {
@@ -213,52 +195,35 @@ segments:
   EXPECT_THAT(r.error.what(), HasSubstr("at most 10000 m"));
 }
 
-TEST(TrackLoaderBounds, FiftyMillionMetreStraightIsRefusedInMilliseconds) {
-  const auto r = refused(R"(name: t
-segments:
-  - straight: {length_m: 5e7}
-  - arc: {radius_m: 8, angle_deg: 180}
-  - straight: {length_m: 5e7}
-  - arc: {radius_m: 8, angle_deg: 180}
-)");
+TEST(TrackLoaderBounds, FiftyMillionMetreStraightIsRefusedByItsRange) {
+  const auto r = refused(test::fifty_million_metre_straight());
   EXPECT_EQ(r.error.line(), 3);
   EXPECT_EQ(r.error.field(), "segments[0].straight.length_m");
   EXPECT_THAT(r.error.what(), HasSubstr("must be in [0, 5000]"));
-  EXPECT_LT(r.seconds, 0.1);
 }
 
 TEST(TrackLoaderBounds, TinyConeSpacingIsRefusedInsteadOfLoopingForever) {
-  const auto r = refused(oval_with("", "  - {type: chicane, s_m: 10, length_m: 30, shift_m: -3, cone_spacing_m: 1e-20}\n"));
+  const auto r = refused(test::tiny_cone_spacing());
   EXPECT_EQ(r.error.line(), 8);
   EXPECT_EQ(r.error.field(), "chicane.cone_spacing_m");
   EXPECT_THAT(r.error.what(), HasSubstr("must be >= 0.5 m"));
-  EXPECT_LT(r.seconds, 0.1);
 }
 
-TEST(TrackLoaderBounds, GigametreJerseysAndGrassAreRefusedInMilliseconds) {
-  auto r = refused(oval_with("", "  - {type: jersey_barriers, s_m: 10, length_m: 1e9}\n"));
+TEST(TrackLoaderBounds, GigametreJerseysAndGrassAreRefusedAsLongerThanTheLap) {
+  auto r = refused(test::gigametre_jerseys());
   EXPECT_EQ(r.error.field(), "jersey_barriers.length_m");
   EXPECT_THAT(r.error.what(), HasSubstr("longer than the lap"));
-  EXPECT_LT(r.seconds, 0.1);
-  r = refused(oval_with("", "  - {type: grass, s_m: 10, length_m: 1e9}\n"));
+  r = refused(test::gigametre_grass());
   EXPECT_EQ(r.error.field(), "area.length_m");
-  EXPECT_LT(r.seconds, 0.1);
   r = refused(oval_with("", "  - {type: parking, s_m: 10, depth_m: 1e9}\n"));
   EXPECT_EQ(r.error.field(), "area.depth_m");
 }
 
 TEST(TrackLoaderBounds, OpenLoopIsRefusedBeforeAnyGeometry) {
   // 9 km that do not close: refused by the analytic end pose, not by sampling 9 km at 5 cm.
-  const auto r = refused(R"(name: t
-segments:
-  - straight: {length_m: 4500}
-  - arc: {radius_m: 8, angle_deg: 180}
-  - straight: {length_m: 4400}
-  - arc: {radius_m: 8, angle_deg: 180}
-)");
+  const auto r = refused(test::open_nine_km_loop());
   EXPECT_EQ(r.error.line(), 6);
   EXPECT_THAT(r.error.what(), HasSubstr("do not close the loop: the end is 100.0000"));
-  EXPECT_LT(r.seconds, 0.05);
 }
 
 TEST(TrackLoaderBounds, OverlappingChicanesAreRefused) {
@@ -269,18 +234,16 @@ TEST(TrackLoaderBounds, OverlappingChicanesAreRefused) {
 }
 
 TEST(TrackLoaderBounds, HugeFileAndDevZeroAreRefusedWithoutReadingThem) {
-  const auto t0 = std::chrono::steady_clock::now();
   try {
     load_track_spec("/dev/zero");
     ADD_FAILURE() << "/dev/zero was accepted";
   } catch (const TrackFileError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/dev/zero:0: <file>: larger than 262144 bytes"));
   }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
 }
 
 TEST(TrackLoaderBounds, LongTokensAreCutInMessages) {
-  const auto r = refused(oval_with("lane_width_m: " + std::string(100000, 'x') + "\n"));
+  const auto r = refused(test::long_token());
   EXPECT_LT(std::string(r.error.what()).size(), 200u);
   EXPECT_THAT(r.error.what(), HasSubstr("xxx...'"));
 }
