@@ -1,6 +1,6 @@
 // The loader's refusals of what no real track can be, and its upper bounds: each reproducer of
 // issues 12 and 15 is refused with FILE:LINE: FIELD: reason by the check that comes before any
-// geometry is built (how fast is measured by bench/track_sim/track_loader_bench, not here).
+// geometry is built (how fast is measured by bench/app/input_refusal_bench, not here).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "support/loader_reproducers.h"
+#include "support/hostile_inputs.h"
 #include "support/test_tracks.h"
 #include "track_sim/track.h"
 #include "track_sim/track_loader.h"

@@ -1,8 +1,8 @@
-// The dataset loaders under hostile files (issue 15): every reproducer refused fast with
-// FILE:LINE: field: reason, never a crash, a hang or an allocation of the whole input.
+// The dataset loaders under hostile files (issue 15): every reproducer refused with
+// FILE:LINE: field: reason, never a crash, a hang or an allocation of the whole input (how fast:
+// bench/app/input_refusal_bench).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +12,7 @@
 #include "nets/dataset/dataset_writer.h"
 #include "nets/dataset/labels_csv.h"
 #include "nets/dataset/metadata_json.h"
+#include "support/hostile_inputs.h"
 #include "support/temp_dir.h"
 #include "synthetic.h"
 
@@ -27,14 +28,12 @@ class DatasetBounds : public ::testing::Test {
     std::ofstream(p, std::ios::binary) << text;
     return p.string();
   }
-  /// The message of the DatasetError thrown by f, and how long the refusal took.
+  /// The message of the DatasetError thrown by f.
   template <typename F>
-  std::string refusal(F&& f, double* seconds = nullptr) {
-    const auto t0 = std::chrono::steady_clock::now();
+  std::string refusal(F&& f) {
     try {
       f();
     } catch (const DatasetError& e) {
-      if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return e.what();
     }
     ADD_FAILURE() << "not refused";
@@ -50,12 +49,9 @@ class DatasetBounds : public ::testing::Test {
 
 // Reproducer: JSON nested 100 000 deep crashed `dataset stats` (SIGSEGV in the recursive parse).
 TEST_F(DatasetBounds, DatasetJsonNested100000DeepIsRefusedWithItsLine) {
-  const std::string deep = "{\n\"format\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
-  const std::string path = put("dataset.json", deep);
-  double secs = 0;
-  const std::string msg = refusal([&] { (void)parse_dataset_json(path); }, &secs);
+  const std::string path = put("dataset.json", sp::test::deeply_nested_json("{\n\"format\":", 100000, "}"));
+  const std::string msg = refusal([&] { (void)parse_dataset_json(path); });
   EXPECT_EQ(msg, path + ":2: JSON nested deeper than 64 levels (refused)");
-  EXPECT_LT(secs, 0.5);
   // Through Dataset::open, as `dataset stats` calls it.
   EXPECT_NE(refusal([&] { (void)Dataset::open(dir_.path().string()); }).find("nested deeper"), std::string::npos);
 }
@@ -113,11 +109,8 @@ TEST_F(DatasetBounds, OversizedJsonIsRefusedBeforeItIsRead) {
 
 TEST_F(DatasetBounds, LabelsCsvLineLengthIsBoundedWithoutReadingTheLine) {
   // 50 MB on one line: refused after kMaxCsvLineChars bytes, with its line number.
-  const std::string path = put("labels.csv", labels_csv_header() + "\n" + std::string(50u << 20, '1') + "\n");
-  double secs = 0;
-  EXPECT_EQ(refusal([&] { (void)read_labels_csv(path); }, &secs),
-            path + ":2: line longer than 4096 characters (refused)");
-  EXPECT_LT(secs, 0.5);
+  const std::string path = put("labels.csv", sp::test::csv_with_huge_line(labels_csv_header(), 50u << 20));
+  EXPECT_EQ(refusal([&] { (void)read_labels_csv(path); }), path + ":2: line longer than 4096 characters (refused)");
 }
 
 TEST_F(DatasetBounds, LabelsCsvTextCellsAndSpeedsAreBounded) {

@@ -1,8 +1,9 @@
-// The track files that once cost the loader seconds and gigabytes before it refused them (issues
-// 12 and 15), written once: the unit tests check what each is refused with, and
-// bench/track_sim/track_loader_bench times each refusal.
+// The input files that once cost a loader seconds and gigabytes, or crashed it, before it refused
+// them (issues 12 and 15), written once: the unit tests check what each is refused with, and
+// bench/app/input_refusal_bench times each refusal.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,20 @@ inline std::string gigametre_grass() { return oval_with("", "  - {type: grass, s
 
 /// A lane width of 100 000 characters.
 inline std::string long_token() { return oval_with("lane_width_m: " + std::string(100000, 'x') + "\n"); }
+
+// --- other inputs ----------------------------------------------------------------------------
+
+/// `prefix`, then `depth` '[' and as many ']', then `suffix`: JSON nested `depth` deep (100 000
+/// crashed `eval` and `dataset stats` with SIGSEGV in the recursive parse).
+inline std::string deeply_nested_json(const std::string& prefix, std::size_t depth, const std::string& suffix) {
+  return prefix + std::string(depth, '[') + std::string(depth, ']') + suffix;
+}
+
+/// `header`, a newline, then one line of `bytes` copies of `digit` (a CSV read line by line must
+/// refuse it after its line bound, not read it whole).
+inline std::string csv_with_huge_line(const std::string& header, std::size_t bytes, char digit = '1') {
+  return header + "\n" + std::string(bytes, digit) + "\n";
+}
 
 struct LoaderReproducer {
   std::string name;
