@@ -502,7 +502,11 @@ void validate_track_spec(const TrackSpec& spec) {
     const ChicaneSpec& c = spec.chicanes[i];
     on_lap(c.s_m, "chicane.s_m", c.line);
     feature_length(c.length_m, c.line, "chicane.length_m");
-    if (c.s_m + c.length_m > length) on_lap(c.s_m + c.length_m, "chicane.length_m", c.line);
+    if (c.s_m + c.length_m > length)
+      fail(c.line, "chicane.length_m",
+           "the chicane would cross the start line: it ends at s " + num(c.s_m + c.length_m) +
+               " m, the lap is " + num(length) + " m (at most " + num(length - c.s_m) +
+               " m from s_m " + num(c.s_m) + ")");
     within(std::abs(c.shift_m), 0.0, kMaxChicaneShift_m, c.line, "chicane.shift_m (magnitude)");
     if (!(c.ramp_m > 0) || 2 * c.ramp_m > c.length_m)
       fail(c.line, "chicane.ramp_m", "must be > 0, and two ramps must fit in length_m");

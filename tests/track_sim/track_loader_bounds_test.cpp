@@ -115,6 +115,15 @@ TEST(TrackLoaderBounds, ChicaneTaperTighterThanTheLaneHalfWidthIsRefused) {
       "ok.yaml")));
 }
 
+TEST(TrackLoaderBounds, AChicaneAcrossTheStartLineIsRefusedAsSuch) {
+  // The oval is 170.265 m: a chicane from s 160 m for 30 m would wrap past the start.
+  const auto r = refused(oval_with("", "  - {type: chicane, s_m: 160, length_m: 30, shift_m: 2.5}\n"));
+  EXPECT_EQ(r.error.line(), 8);
+  EXPECT_EQ(r.error.field(), "chicane.length_m");
+  EXPECT_THAT(r.error.what(), HasSubstr("would cross the start line: it ends at s 190 m, the lap is 170.265 m"));
+  EXPECT_THAT(r.error.what(), HasSubstr("at most 10.2655 m from s_m 160"));
+}
+
 TEST(TrackLoaderBounds, NonIntegerCheckpointsAreRefused) {
   for (const char* v : {"8.5", "8.0", "1e3", "eight", "0x10"}) {
     const auto r = refused(oval_with(std::string("checkpoints: ") + v + "\n"));
