@@ -11,33 +11,11 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
+#include "nets/dataset/dataset.h"
 #include "nets/model_card.h"
 #include "nets/trainer.h"
 
 namespace sp::app {
-namespace {
-
-// A --data folder that holds no dataset.json but datasets one level down (what `record` writes
-// for several tracks) stands for those datasets, in name order.
-std::vector<std::string> expand_dataset_dirs(const std::vector<std::string>& dirs) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> out;
-  for (const auto& d : dirs) {
-    if (fs::exists(fs::path(d) / "dataset.json") || !fs::is_directory(d)) {
-      out.push_back(d);
-      continue;
-    }
-    std::vector<std::string> inner;
-    for (const auto& e : fs::directory_iterator(d))
-      if (e.is_directory() && fs::exists(e.path() / "dataset.json")) inner.push_back(e.path().string());
-    std::sort(inner.begin(), inner.end());
-    if (inner.empty()) out.push_back(d);  // the dataset loader names what is missing
-    out.insert(out.end(), inner.begin(), inner.end());
-  }
-  return out;
-}
-
-}  // namespace
 
 void register_train(CLI::App& app) {
   auto cfg = std::make_shared<nets::TrainConfig>();
@@ -47,7 +25,7 @@ void register_train(CLI::App& app) {
        no_crop = std::make_shared<bool>(false), no_filter = std::make_shared<bool>(false),
        no_flip = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("train", "Train SpeedNet or LateralNet on recorded datasets");
-  cmd->add_option("--data", cfg->data_dirs, "Dataset directories")->required()->expected(1, -1);
+  cmd->add_option("--data", cfg->data_dirs, "Dataset directories; a folder without dataset.json stands for every dataset below it (4 levels)")->required()->expected(1, -1);
   cmd->add_option("--arch", cfg->arch, "vanilla | lstm | lstm_lp | lateral")
       ->check(CLI::IsMember({"vanilla", "lstm", "lstm_lp", "lateral"}))->capture_default_str();
   cmd->add_option("--out", cfg->out, "Model path stem: writes OUT.pt and OUT.json (refused if they exist)")->required();
@@ -138,8 +116,8 @@ void register_train(CLI::App& app) {
     cfg->sub_crop = !(*no_augment || *no_crop);
     cfg->filtering = !(*no_augment || *no_filter);
     cfg->flip = !(*no_augment || *no_flip);
-    cfg->data_dirs = expand_dataset_dirs(cfg->data_dirs);
-    cfg->val_data = expand_dataset_dirs(cfg->val_data);
+    cfg->data_dirs = data::find_datasets(cfg->data_dirs);
+    cfg->val_data = data::find_datasets(cfg->val_data);
     // A slip of --out must not replace a model (a long training, or a shipped one).
     cfg->out = nets::model_stem(cfg->out);
     if (cfg->resume && !std::filesystem::exists(cfg->out + ".last.state.json") &&

@@ -78,4 +78,51 @@ cv::Mat Dataset::frame(std::size_t seq, std::size_t k) const {
   return img;
 }
 
+namespace {
+
+bool is_dataset(const fs::path& dir) {
+  std::error_code ec;
+  return fs::exists(dir / "dataset.json", ec);
+}
+
+// Every dataset at most `depth` levels below `dir` (not `dir` itself), in path order.
+void datasets_below(const fs::path& dir, int depth, std::vector<std::string>& out) {
+  if (depth <= 0) return;
+  std::error_code ec;
+  std::vector<fs::path> subdirs;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_directory(ec) && it->path().extension() != ".partial") subdirs.push_back(it->path());
+  std::sort(subdirs.begin(), subdirs.end());
+  for (const fs::path& d : subdirs) {
+    if (is_dataset(d))
+      out.push_back(d.string());
+    else
+      datasets_below(d, depth - 1, out);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> find_datasets(const std::vector<std::string>& dirs) {
+  std::vector<std::string> out;
+  for (const std::string& d : dirs) {
+    std::vector<std::string> found;
+    std::error_code ec;
+    if (is_dataset(d) || !fs::is_directory(d, ec)) {
+      found.push_back(d);
+    } else {
+      datasets_below(d, kMaxDatasetSearchDepth, found);
+      if (found.empty()) found.push_back(d);  // open() names what is missing
+    }
+    for (std::string& f : found) {
+      const std::string key = fs::path(f).lexically_normal().string();
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const std::string& o) {
+        return fs::path(o).lexically_normal().string() == key;
+      });
+      if (!seen) out.push_back(std::move(f));
+    }
+  }
+  return out;
+}
+
 }  // namespace sp::data

@@ -121,3 +121,57 @@ TEST_F(DatasetTest, WriterRefusesExistingDataset) {
 
 }  // namespace
 }  // namespace sp::data
+
+namespace sp::data {
+namespace {
+
+// What `train --data` takes: `record` over several tracks writes OUT/NNN_<track>/, and DAgger's
+// rounds hold such a record and a single dataset side by side (dagger2/generated/*/, dagger2/replica).
+// Before, only one level was searched, and `train --data dagger2` silently took the replica alone.
+TEST(FindDatasets, AFolderStandsForEveryDatasetBelowItInPathOrder) {
+  sp::test::TempDir dir("sp_find_datasets");
+  const fs::path root = dir.path();
+  auto make = [&](const std::string& rel) {
+    fs::create_directories(root / rel);
+    std::ofstream(root / rel / "dataset.json") << "{}";
+  };
+  make("dagger2/replica");
+  make("dagger2/generated/001_gen_2");
+  make("dagger2/generated/000_gen_1");
+  make("single");
+  fs::create_directories(root / "dagger2/generated/002_gen_3.partial");  // a crashed record: not a dataset
+  fs::create_directories(root / "empty/nothing");
+  make("single/seq_000000/not_a_dataset");  // below a dataset: never searched
+  const std::string r = root.string();
+
+  EXPECT_EQ(find_datasets({r + "/dagger2"}),
+            (std::vector<std::string>{r + "/dagger2/generated/000_gen_1", r + "/dagger2/generated/001_gen_2",
+                                      r + "/dagger2/replica"}));
+  // A dataset is itself; each is taken once, in the order the folders were given.
+  EXPECT_EQ(find_datasets({r + "/single", r + "/dagger2/replica", r + "/dagger2"}),
+            (std::vector<std::string>{r + "/single", r + "/dagger2/replica", r + "/dagger2/generated/000_gen_1",
+                                      r + "/dagger2/generated/001_gen_2"}));
+  // Nothing below, or not a directory: kept as given, for Dataset::open to name what is missing.
+  EXPECT_EQ(find_datasets({r + "/empty", r + "/missing"}), (std::vector<std::string>{r + "/empty", r + "/missing"}));
+  EXPECT_THROW(Dataset::open(r + "/empty"), DatasetError);
+}
+
+TEST(FindDatasets, TheSearchStopsAtItsDepthBound) {
+  sp::test::TempDir dir("sp_find_datasets_depth");
+  // A dataset `levels` folders below `root`.
+  auto nest = [&](const std::string& root, int levels) {
+    fs::path p = dir.path() / root;
+    for (int i = 0; i < levels; ++i) p /= "d" + std::to_string(i);
+    fs::create_directories(p);
+    std::ofstream(p / "dataset.json") << "{}";
+    return p.string();
+  };
+  const std::string at_bound = nest("near", kMaxDatasetSearchDepth);
+  nest("far", kMaxDatasetSearchDepth + 1);
+  EXPECT_EQ(find_datasets({(dir.path() / "near").string()}), std::vector<std::string>{at_bound});
+  const std::string far = (dir.path() / "far").string();
+  EXPECT_EQ(find_datasets({far}), std::vector<std::string>{far});
+}
+
+}  // namespace
+}  // namespace sp::data
