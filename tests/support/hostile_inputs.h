@@ -7,18 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "support/test_tracks.h"
+
 namespace sp::test {
 
-/// A 4 m-lane oval (two 60 m straights, two 8 m turns) with `top` inserted after its name and
-/// `features` (YAML list items, each "  - {...}\n") as its feature list.
+/// The oval of oval_yaml() as `t`, with `top` (YAML lines) after its name: line 2 is the first of
+/// `top`, and the first feature is on line 8 + the lines of `top`.
 inline std::string oval_with(const std::string& top, const std::string& features = "") {
-  return "name: t\n" + top + R"(segments:
-  - straight: {length_m: 60.0}
-  - arc: {radius_m: 8.0, angle_deg: 180}
-  - straight: {length_m: 60.0}
-  - arc: {radius_m: 8.0, angle_deg: 180}
-features:
-)" + (features.empty() ? std::string("  []\n") : features);
+  return oval_yaml_named("t", top, features);
 }
 
 /// Issue 12's reproducer: 100 000 one-metre straights in block style (2.8 MB; before the bounds,
