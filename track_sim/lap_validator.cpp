@@ -49,6 +49,11 @@ int LapRecord::count(LapEvent::Kind k) const {
       std::count_if(events.begin(), events.end(), [k](const LapEvent& e) { return e.kind == k; }));
 }
 
+double lap_time_limit_s(double lap_length_m, double max_lap_time_s, double min_mean_speed_mps) {
+  if (!(min_mean_speed_mps > 0)) return max_lap_time_s;
+  return std::max(max_lap_time_s, lap_length_m / min_mean_speed_mps);
+}
+
 LapValidator::LapValidator(const Track& track, double max_lap_time_s)
     : track_(track), max_lap_time_s_(max_lap_time_s), checkpoints_(track.checkpoint_s()) {}
 

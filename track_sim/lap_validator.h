@@ -49,8 +49,13 @@ struct LapRecord {
   [[nodiscard]] int count(LapEvent::Kind k) const;
 };
 
+/// How long a lap of `lap_length_m` may take before it fails: max(max_lap_time_s, lap_length_m /
+/// min_mean_speed_mps) (min_mean_speed_mps <= 0: max_lap_time_s).
+double lap_time_limit_s(double lap_length_m, double max_lap_time_s, double min_mean_speed_mps);
+
 class LapValidator {
  public:
+  /// A lap longer than `max_lap_time_s` times out (the sim passes lap_time_limit_s()).
   LapValidator(const Track& track, double max_lap_time_s);
 
   /// Starts counting at lap `first_lap` (1-based); `s_m` is where the ego is now (normally just

@@ -30,7 +30,7 @@ SimSession::SimSession(const Track& track, const SimConfig& config)
       config_(config),
       world_(track, config.vehicle),
       scenario_(track, config.seed),
-      laps_(track, config.max_lap_time_s) {
+      laps_(track, lap_time_limit_s(track.length_m(), config.max_lap_time_s, config.min_mean_lap_speed_mps)) {
   double s0 = -1.5, lat0 = 0.0, yaw0 = 0.0;
   if (config_.randomize_start) {
     Rng rng(mix_seed(config_.seed, 0xC0FFEEull + static_cast<std::uint64_t>(config_.first_lap - 1)));

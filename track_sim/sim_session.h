@@ -22,7 +22,11 @@ namespace sp::sim {
 struct SimConfig {
   std::uint64_t seed = 1;
   double physics_dt_s = 0.01;      ///< 100 Hz
-  double max_lap_time_s = 240.0;   ///< a lap longer than this fails (stuck car)
+  /// A lap fails (a stuck or lost car) once it takes longer than max(max_lap_time_s, lap length /
+  /// min_mean_lap_speed_mps): 240 s on laps up to 600 m, longer on longer laps (a 1.06 km lap
+  /// with a barrier and a stopping lead car takes the expert 237 s).
+  double max_lap_time_s = 240.0;
+  double min_mean_lap_speed_mps = 2.5;
   bool randomize_start = true;     ///< start offset: a little before the line, off centre
   /// The lap the run begins with: its scenario, its camera appearance and its start offset
   /// (drawn from mix_seed(seed, 0xC0FFEE + first_lap - 1)) are those of lap `first_lap` of the

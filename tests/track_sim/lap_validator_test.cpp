@@ -92,3 +92,46 @@ TEST_F(LapValidatorTest, AStuckCarTimesOut) {
 
 }  // namespace
 }  // namespace sp::sim
+
+#include "track_sim/expert_driver.h"
+#include "track_sim/sim_session.h"
+
+namespace sp::sim {
+namespace {
+
+TEST(LapTimeLimit, GrowsWithTheLapPastTheFloor) {
+  EXPECT_DOUBLE_EQ(lap_time_limit_s(500.0, 240.0, 2.5), 240.0);
+  EXPECT_DOUBLE_EQ(lap_time_limit_s(1057.1, 240.0, 2.5), 1057.1 / 2.5);
+  EXPECT_DOUBLE_EQ(lap_time_limit_s(1057.1, 240.0, 0.0), 240.0);  // off: the floor alone
+}
+
+// hand_long_lap (1.06 km, a barrier, a stopping lead car) takes the expert 237 s, and every lap
+// 1.4 % slower than it failed as "lap longer than 240 s". A 1.06 km lap at 12 kph takes the
+// expert over 300 s; it must complete.
+TEST(LapTimeLimit, ALongSlowLapIsDrivenNotFailedAsStuck) {
+  const Track track(parse_track_spec(R"(name: long_slow
+lane_width_m: 4.0
+speed_limit_kph: 12
+segments:
+  - straight: {length_m: 500.0}
+  - arc: {radius_m: 10.0, angle_deg: 180}
+  - straight: {length_m: 500.0}
+  - arc: {radius_m: 10.0, angle_deg: 180}
+)",
+                                     "long_slow.yaml"));
+  SimConfig cfg;
+  cfg.seed = 3;
+  SimSession session(track, cfg);
+  ExpertDriver expert(track, driver_style("normal"));
+  std::optional<LapRecord> lap;
+  for (int k = 0; k < 60000 && !lap; ++k) lap = session.step(expert.drive(session.ground_truth(), cfg.physics_dt_s)).lap_finished;
+  ASSERT_TRUE(lap.has_value());
+  EXPECT_TRUE(lap->completed);
+  EXPECT_TRUE(lap->valid());
+  EXPECT_EQ(lap->count(LapEvent::Kind::Timeout), 0);
+  EXPECT_GT(lap->time_s(), cfg.max_lap_time_s);  // longer than the floor, inside the limit
+  EXPECT_LT(lap->time_s(), lap_time_limit_s(track.length_m(), cfg.max_lap_time_s, cfg.min_mean_lap_speed_mps));
+}
+
+}  // namespace
+}  // namespace sp::sim
