@@ -5,8 +5,9 @@
 # expert labels what they see (record --policy net), and round k+1 goes on from round k on the
 # expert and all on-policy data together (round 2: SpeedNet; LateralNet is trained again from
 # scratch with lanes of other widths, round 0's recipe, on round 2's data, then fine-tuned with
-# steeper chicanes: round 3). This is the exact pipeline docs/results.md reports ("How the models
-# were made"); the shipped models are MODELS/round2/speednet, MODELS/round2/lateralnet_r3 and
+# steeper chicanes: round 3; SpeedNet round 3 goes on from round 2 with a third on-policy round and
+# the width-varied data). This is the exact pipeline docs/results.md reports ("How the models
+# were made"); the shipped models are MODELS/round3/speednet, MODELS/round2/lateralnet_r3 and
 # round 0's speednet_vanilla and speednet_lstm (assets/models).
 #
 #   scripts/train_models.sh DATA MODELS        # e.g. scripts/train_models.sh /work/data /work/models
@@ -17,7 +18,7 @@
 # tracks of the held-out suite (2 laps each), style normal, no lateral augmentation.
 # A step whose output exists is skipped, so a stopped run goes on where it was (delete a model's
 # files to train it again). BUILD_DIR (build), THREADS (2) and ROUNDS (2; 0 or 1 stops after
-# that round) can be set; ~3 h on 2 cores.
+# that round) can be set; ~3.5 h on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:?usage: scripts/train_models.sh DATA MODELS}
@@ -167,4 +168,22 @@ train_on LATERAL_TRAIN "$R2/lateralnet_r3" --val-data "$DATA/val" "$DATA/val_w" 
 log "eval LateralNet round 3"
 "$SP" eval --model "$R2/lateralnet" "$R2/lateralnet_r3" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" \
   --threads "$THREADS" --json "$R2/eval_lateral_r3.json"
+}
+
+# SpeedNet round 3, for lanes of every width: DAgger round 3's data (round 2's SpeedNet and
+# round 1's LateralNet drive the training tracks), then round 2 goes on 600 end-to-end steps on
+# the expert data, rounds 2 and 3 of on-policy data and both width-varied sets, validated on the 4 m
+# and width-varied validation sets (round 1's on-policy data is not in it: it was not on the
+# machine that trained the shipped model).
+SPEED_R3=("$DATA"/train/generated/*/ "$DATA/train/replica" "$DATA"/dagger2/generated/*/ "$DATA/dagger2/replica")
+dagger_data 3 "$R2/speednet" "$R1/lateralnet" 4000
+SPEED_R3+=("$DATA"/dagger3/generated/*/ "$DATA/dagger3/replica" "$DATA/train_w" "$DATA/train_w2")
+R3=$MODELS/round3
+mkdir -p "$R3"
+train_on SPEED_R3 "$R3/speednet" --val-data "$DATA/val" "$DATA/val_w" --val-frames 0 --cache-mb 6000 \
+  --arch lstm_lp --e2e-from "$R2/speednet" --e2e-steps 600
+[[ -f $R3/eval.json ]] || {
+log "eval SpeedNet round 3"
+"$SP" eval --model "$R2/speednet" "$R3/speednet" --data "${HELDOUT[@]}" --track "${TRACKS[@]}" \
+  --threads "$THREADS" --json "$R3/eval.json" --out "$R3/eval"
 }
