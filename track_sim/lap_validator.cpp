@@ -1,6 +1,7 @@
 #include "track_sim/lap_validator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -120,7 +121,7 @@ std::optional<LapRecord> LapValidator::update(const Sample& x) {
   }
   if (lap_distance >= 0 && x.t_s - current_.start_t_s > max_lap_time_s_) {
     add_event(x.t_s, LapEvent::Kind::Timeout, "lap longer than " +
-                                                  std::to_string(static_cast<int>(max_lap_time_s_)) + " s");
+                                                  std::to_string(std::lround(max_lap_time_s_)) + " s");
     current_.end_t_s = x.t_s;
     LapRecord done = current_;
     ++laps_done_;

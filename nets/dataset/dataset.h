@@ -41,13 +41,15 @@ class Dataset {
   std::vector<std::string> partial_;
 };
 
+/// How many folder levels find_datasets() searches below a folder that is not a dataset.
+inline constexpr int kMaxDatasetSearchDepth = 4;
+
 /// The dataset directories that `dirs` stand for, as `train --data` takes them: a directory
 /// holding a dataset.json is one dataset; any other directory stands for every dataset below it,
 /// down to kMaxDatasetSearchDepth levels (what `record` writes for several tracks, and folders of
 /// such records, e.g. DAgger's `generated/` and `replica/`), in path order, each once. A directory
 /// with none below it, or a path that is not a directory, is kept as given, so that open() names
 /// what is missing.
-inline constexpr int kMaxDatasetSearchDepth = 4;
 std::vector<std::string> find_datasets(const std::vector<std::string>& dirs);
 
 }  // namespace sp::data
