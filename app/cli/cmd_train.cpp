@@ -1,7 +1,6 @@
 // `speedpilot train`: train SpeedNet (vanilla / lstm / lstm_lp) or LateralNet on recorded
 // datasets and write MODEL.pt + MODEL.json (+ MODEL.log.csv, MODEL.train.png, MODEL.last.*).
 // Phases, options and the loss: docs/nets.md.
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

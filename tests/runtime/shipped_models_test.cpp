@@ -7,9 +7,9 @@
 // their absence is a failure.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <cstdint>
 #include <string>
 
 #include "runtime/sim/sim_run.h"
