@@ -81,8 +81,16 @@ void print_result(const EnduranceResult& r) {
               r.run.laps_completed(), r.run.laps_failed(), r.run.count(K::Collision), r.run.count(K::OffTrack),
               r.run.count(K::BarrierViolation), r.run.count(K::Intervention), r.run.count(K::EmergencyBrake),
               r.takeover_requests(), r.run.count(K::Takeover));
-  std::printf("engaged %.1f%% of the run; longest stand at rest while engaged %.1f s\n", 100.0 * r.engaged_fraction,
-              r.max_standing_engaged_s);
+  std::printf("engaged %.1f%% of the run; longest stand at rest while engaged %.1f s; unexplained stops %d\n",
+              100.0 * r.engaged_fraction, r.max_standing_engaged_s, r.unexplained_stops());
+  for (const LapMetrics& m : r.laps)
+    for (const UnexplainedStop& u : m.unexplained_stops)
+      if (std::isfinite(u.expert_stop_age_s))
+        std::printf("  unexplained stop: lap %d, t %.2f s, s %.1f m; the expert last would have stopped %.1f s before\n",
+                    m.record.index, u.t_s, u.s_m, u.expert_stop_age_s);
+      else
+        std::printf("  unexplained stop: lap %d, t %.2f s, s %.1f m; the expert would not have stopped in this lap\n",
+                    m.record.index, u.t_s, u.s_m);
   if (r.can) {
     std::printf("CAN: %llu frames, counter errors %llu, checksum errors %llu, timeouts %llu\n",
                 static_cast<unsigned long long>(r.can->frames), static_cast<unsigned long long>(r.can->counter_errors),
@@ -97,18 +105,18 @@ void print_result(const EnduranceResult& r) {
 /// A suite's totals (several tracks): what the suite JSON's top level holds.
 void print_suite(const std::vector<EnduranceResult>& tracks) {
   if (tracks.size() < 2) return;
-  std::printf("\n track                      laps  failed  collisions  off-track  ebrakes  tor  takeovers  engaged\n");
+  std::printf("\n track                      laps  failed  collisions  off-track  ebrakes  tor  takeovers  unexpl  engaged\n");
   for (const EnduranceResult& r : tracks) {
     const SuiteTotals t = suite_totals({r});
-    std::printf(" %-24s  %5d  %6d  %10d  %9d  %7d  %3d  %9d  %6.1f%%\n", r.track.c_str(), t.laps, t.laps_failed,
-                t.collisions, t.off_track, t.emergency_brakes, t.takeover_requests, t.takeovers,
+    std::printf(" %-24s  %5d  %6d  %10d  %9d  %7d  %3d  %9d  %6d  %6.1f%%\n", r.track.c_str(), t.laps, t.laps_failed,
+                t.collisions, t.off_track, t.emergency_brakes, t.takeover_requests, t.takeovers, t.unexplained_stops,
                 100.0 * r.engaged_fraction);
   }
   const SuiteTotals all = suite_totals(tracks);
   std::printf("suite: %d tracks, %d laps, %d failed (%.2f per 100 laps), collisions %d, emergency brakes %d, "
-              "takeover requests %d, engaged %.1f%%\n",
+              "takeover requests %d, unexplained stops %d, engaged %.1f%%\n",
               all.tracks, all.laps, all.laps_failed, all.failed_per_100(), all.collisions, all.emergency_brakes,
-              all.takeover_requests, 100.0 * all.engaged_fraction);
+              all.takeover_requests, all.unexplained_stops, 100.0 * all.engaged_fraction);
 }
 
 void write_json(const std::vector<EnduranceResult>& tracks, const std::string& path) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "nets/dataset/stop_segmenter.h"
 #include "track_sim/expert_driver.h"
 
 namespace sp::app {
@@ -38,6 +39,22 @@ std::pair<double, std::vector<double>> expert_lap(const sim::Track& track, sim::
   }
 }
 
+/// How long after the expert last would stop the car may still come to rest for the same reason:
+/// the stack's own lag from a hazard clearing (a barrier opening) to driving on. The oracle's
+/// longest over the held-out suite, 10 laps at seed 4242 (113 stops), is 0.91 s.
+constexpr double kStopLag_s = 2.0;
+
+/// Whether the expert, in the state it was last fed, would be at rest here or stopping for a
+/// hazard: it wants (almost) no speed, or a closed barrier, a triangle or a lead car binds its
+/// speed with the stop point close ahead (a stop a few metres short of the expert's is the
+/// same stop, not a phantom one).
+bool expert_would_stop(const sim::ExpertDriver& expert) {
+  constexpr double kStanding_mps = 1.0;
+  constexpr double kStopPointWithin_m = 10.0;
+  return expert.target_speed_mps() < kStanding_mps ||
+         (!expert.stop_cause().empty() && expert.stop_distance_m() < kStopPointWithin_m);
+}
+
 /// Lap `lap` of the run as an episode: a fresh run from the standing start of that lap.
 LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, int lap, std::string& policy) {
   rt::SimRunOptions ro = options.run;
@@ -51,10 +68,20 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
   std::vector<bool> stale;  // per watched message, over CAN
   if (run.can() != nullptr) m.can = CanLinkFigures{};
   double standing_s = 0.0;
+  // The expert shadows the lap: fed the ground truth before every tick, its commands not
+  // executed; a stop it has no cause for is the system's own.
+  sim::ExpertDriver shadow(track, sim::driver_style(ro.style), sc.vehicle);
+  data::StopSegmenter stops;
+  double expert_stopping_t = -std::numeric_limits<double>::infinity();  // when it last would stop here
   run.loop().set_observer([&](const rt::TickRecord& r) {
     const auto& d = r.outputs->decision;
     const VehicleState& v = r.inputs->supervisor.vehicle;
     comfort.add(v.accel_mps2, d.longitudinal_active && !d.forced_accel_mps2);
+    const double t = r.inputs->supervisor.t_s;
+    if (expert_would_stop(shadow)) expert_stopping_t = t;
+    if (stops.update(v.speed_mps) == data::StopSegmenter::Event::CameToRest && d.longitudinal_active &&
+        !d.forced_accel_mps2 && t - expert_stopping_t > kStopLag_s)
+      m.unexplained_stops.push_back({t, run.session().world().ego_s_m(), t - expert_stopping_t});
     prof.add(run.session().world().ego_s_m(), v.speed_mps);
     ++m.ticks;
     if (d.active) ++m.engaged_ticks;
@@ -73,6 +100,7 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
     if (options.observer) options.observer(r);
   });
   for (;;) {
+    shadow.drive(run.session().ground_truth(), sc.physics_dt_s);
     run.tick();
     if (const auto& done = run.car().last_step().lap_finished) {
       m.record = *done;
@@ -236,9 +264,15 @@ int EnduranceResult::takeover_requests() const {
   return n;
 }
 
+int EnduranceResult::unexplained_stops() const {
+  int n = 0;
+  for (const LapMetrics& m : laps) n += static_cast<int>(m.unexplained_stops.size());
+  return n;
+}
+
 std::string endurance_table(const EnduranceResult& r) {
   std::string out =
-      " lap   time_s  expert_s  valid  interv  ebrake  tor  takeov  stand_s  offset_m  speed_err_kph  max_jerk  events\n";
+      " lap   time_s  expert_s  valid  interv  ebrake  tor  takeov  unexpl  stand_s  offset_m  speed_err_kph  max_jerk  events\n";
   char buf[256];
   for (const LapMetrics& m : r.laps) {
     std::string ev;
@@ -246,9 +280,10 @@ std::string endurance_table(const EnduranceResult& r) {
       if (!ev.empty()) ev += ',';
       ev += sim::to_string(e.kind);
     }
-    std::snprintf(buf, sizeof buf, "%4d  %7.2f  %8.2f  %5s  %6d  %6d  %3d  %6d  %7.1f  %8.2f  %13.2f  %8.2f  %s\n",
+    std::snprintf(buf, sizeof buf, "%4d  %7.2f  %8.2f  %5s  %6d  %6d  %3d  %6d  %6zu  %7.1f  %8.2f  %13.2f  %8.2f  %s\n",
                   m.record.index, m.record.time_s(), m.expert_time_s, m.record.valid() ? "yes" : "NO",
-                  m.interventions, m.emergency_brakes, m.takeover_requests, m.takeovers, m.standing_engaged_s, m.max_tracking_offset_m,
+                  m.interventions, m.emergency_brakes, m.takeover_requests, m.takeovers, m.unexplained_stops.size(),
+                  m.standing_engaged_s, m.max_tracking_offset_m,
                   m.speed_error_mps * 3.6, m.max_jerk_mps3, ev.empty() ? "-" : ev.c_str());
     out += buf;
   }
@@ -270,6 +305,7 @@ SuiteTotals suite_totals(const std::vector<EnduranceResult>& tracks) {
     t.emergency_brakes += r.run.count(K::EmergencyBrake);
     t.takeover_requests += r.takeover_requests();
     t.takeovers += r.run.count(K::Takeover);
+    t.unexplained_stops += r.unexplained_stops();
     for (const LapMetrics& m : r.laps) ticks += m.ticks, engaged += m.engaged_ticks;
   }
   t.engaged_fraction = ticks > 0 ? static_cast<double>(engaged) / static_cast<double>(ticks) : 0.0;

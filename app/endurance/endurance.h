@@ -11,7 +11,9 @@
 // Per lap: time (and the expert's), events, interventions, emergency brakes, takeover requests
 // and takeovers, the longest stand at rest while engaged, mean |speed error| against the
 // expert's speed at the same arc length (1 m bins visited by both), max |filtered jerk|
-// (comfort.h), and what the run's figures are made of (ticks, engaged ticks, acceleration range,
+// (comfort.h), the unexplained stops (where the system brought the car to rest and the expert,
+// shadowing the lap on the same ground truth, had nothing to stop for: a network's phantom stop),
+// and what the run's figures are made of (ticks, engaged ticks, acceleration range,
 // the jerk histogram, the CAN link's counts). Over the run (summarize()): accel range outside
 // emergencies, filtered-jerk p99, lap-time ratio, engaged share, CAN totals. A suite is the
 // same run on several tracks (one result per track, suite_json()); shards of a suite merge
@@ -26,6 +28,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +65,14 @@ struct CanLinkFigures {
   std::uint64_t timeouts = 0;        ///< times a watched message went stale after the start
 };
 
+/// A stop of the system's the expert would not have made (LapMetrics::unexplained_stops).
+struct UnexplainedStop {
+  double t_s = 0.0;  ///< when the car came to rest (sim time)
+  double s_m = 0.0;  ///< where: the ego's arc length
+  /// How long before it the expert last would have stopped (inf: not since the lap began).
+  double expert_stop_age_s = std::numeric_limits<double>::infinity();
+};
+
 struct LapMetrics {
   sim::LapRecord record;
   double expert_time_s = 0.0;
@@ -74,6 +85,13 @@ struct LapMetrics {
   double standing_engaged_s = 0.0;  ///< longest time at rest while the system was engaged
   double max_tracking_offset_m = 0.0;  ///< largest |filtered offset from the lane centre| (supervisor's lane tracking)
   double max_sustained_offset_m = 0.0;  ///< largest |offset averaged over distance| (the same check)
+  /// Where the car came to rest (data::StopSegmenter) while the system controlled speed, not in a
+  /// supervisor's forced stop, and the expert shadowing the lap (sim::ExpertDriver fed the same
+  /// ground truth every step, its commands not executed) had not wanted to stop for more than
+  /// 2 s: it wanted 1 m/s or more, and no closed barrier, triangle or lead car had its stop point
+  /// within 10 m ahead. The 2 s are the stack's lag from a hazard clearing to driving on (the
+  /// oracle's longest on the held-out suite: 0.91 s); the oracle's laps have none.
+  std::vector<UnexplainedStop> unexplained_stops;
   // What the run's figures are made of:
   std::uint64_t ticks = 0, engaged_ticks = 0;   ///< control ticks; those the system controlled an axis
   double accel_min_mps2 = 0.0, accel_max_mps2 = 0.0;  ///< outside emergencies (when jerk.count() > 0)
@@ -103,6 +121,7 @@ struct EnduranceResult {
   double max_sustained_offset_m = 0.0;
   std::optional<CanLinkFigures> can;  ///< over CAN only
   [[nodiscard]] int takeover_requests() const;
+  [[nodiscard]] int unexplained_stops() const;
 };
 
 EnduranceResult run_endurance(const sim::Track& track, const EnduranceOptions& options);
@@ -119,7 +138,7 @@ std::string endurance_json(const EnduranceResult& result);
 struct SuiteTotals {
   int tracks = 0, laps = 0, laps_failed = 0;
   int collisions = 0, off_track = 0, barrier_violations = 0, timeouts = 0;
-  int emergency_brakes = 0, takeover_requests = 0, takeovers = 0;
+  int emergency_brakes = 0, takeover_requests = 0, takeovers = 0, unexplained_stops = 0;
   double engaged_fraction = 0.0;  ///< engaged ticks / ticks, over all laps
   [[nodiscard]] double failed_per_100() const { return laps > 0 ? 100.0 * laps_failed / laps : 0.0; }
 };
@@ -128,7 +147,7 @@ SuiteTotals suite_totals(const std::vector<EnduranceResult>& tracks);
 /// A suite (several tracks): {"suite": [one endurance_json per track, in run order], and the
 /// totals over every lap: tracks, laps, laps_failed, failed_laps_per_100, collisions, off_track,
 /// barrier_violations, timeouts, emergency_brakes, takeover_requests, takeovers,
-/// engaged_fraction}; one track: endurance_json().
+/// unexplained_stops, engaged_fraction}; one track: endurance_json().
 std::string suite_json(const std::vector<EnduranceResult>& tracks);
 /// The track summaries of an endurance_json() or suite_json() file.
 std::vector<EnduranceResult> read_endurance_json(const std::string& path);

@@ -42,6 +42,7 @@ std::string endurance_json(const EnduranceResult& r) {
   j["max_tracking_offset_m"] = r.max_tracking_offset_m;
   j["max_sustained_offset_m"] = r.max_sustained_offset_m;
   j["takeover_requests"] = r.takeover_requests();
+  j["unexplained_stops"] = r.unexplained_stops();
   if (r.can) {
     j["can"] = {{"frames", r.can->frames},
                 {"counter_errors", r.can->counter_errors},
@@ -55,6 +56,9 @@ std::string endurance_json(const EnduranceResult& r) {
       events.push_back({{"t_s", e.t_s}, {"kind", sim::to_string(e.kind)}, {"detail", e.detail}});
     nlohmann::json jerk = nlohmann::json::array();
     for (const auto& [bin, n] : m.jerk.bins()) jerk.push_back({bin, n});
+    nlohmann::json unexplained = nlohmann::json::array();
+    for (const UnexplainedStop& u : m.unexplained_stops)
+      unexplained.push_back({{"t_s", u.t_s}, {"s_m", u.s_m}, {"expert_stop_age_s", finite_or_null(u.expert_stop_age_s)}});
     nlohmann::json l = {{"lap", m.record.index},
                         {"time_s", m.record.time_s()},
                         {"start_t_s", m.record.start_t_s},
@@ -69,6 +73,7 @@ std::string endurance_json(const EnduranceResult& r) {
                         {"emergency_brakes", m.emergency_brakes},
                         {"takeover_requests", m.takeover_requests},
                         {"takeovers", m.takeovers},
+                        {"unexplained_stops", unexplained},
                         {"standing_engaged_s", m.standing_engaged_s},
                         {"max_tracking_offset_m", m.max_tracking_offset_m},
                         {"max_sustained_offset_m", m.max_sustained_offset_m},
@@ -131,6 +136,7 @@ std::string suite_json(const std::vector<EnduranceResult>& tracks) {
   j["emergency_brakes"] = t.emergency_brakes;
   j["takeover_requests"] = t.takeover_requests;
   j["takeovers"] = t.takeovers;
+  j["unexplained_stops"] = t.unexplained_stops;
   j["engaged_fraction"] = t.engaged_fraction;
   return j.dump(2);
 }
@@ -184,6 +190,15 @@ EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& 
     m.emergency_brakes = static_cast<int>(doc.integer(p + "emergency_brakes", 0, 1'000'000));
     m.takeover_requests = static_cast<int>(doc.integer(p + "takeover_requests", 0, 1'000'000));
     m.takeovers = static_cast<int>(doc.integer(p + "takeovers", 0, 1'000'000));
+    const std::size_t nu = doc.array(p + "unexplained_stops", 1'000'000);
+    for (std::size_t k = 0; k < nu; ++k) {
+      const std::string q = p + "unexplained_stops/" + std::to_string(k) + "/";
+      UnexplainedStop u{doc.number(q + "t_s", 0.0, kBig), doc.number(q + "s_m", -kBig, kBig)};
+      const bool never = doc.has(q + "expert_stop_age_s") &&
+                         doc.root().at(nlohmann::json::json_pointer(q + "expert_stop_age_s")).is_null();
+      if (!never) u.expert_stop_age_s = doc.number(q + "expert_stop_age_s", 0.0, kBig);
+      m.unexplained_stops.push_back(u);
+    }
     m.standing_engaged_s = doc.number(p + "standing_engaged_s", 0.0, kBig);
     m.max_tracking_offset_m = doc.number(p + "max_tracking_offset_m", 0.0, kBig);
     m.max_sustained_offset_m = doc.number(p + "max_sustained_offset_m", 0.0, kBig);

@@ -73,6 +73,7 @@ SimRun::SimRun(const sim::Track& track, const SimRunOptions& options) : options_
   lc.first_policy_dt_s = cc.sim.physics_dt_s * cc.camera_period_steps;
   Policies policies = make_policies(car_->session(), options_);
   if (options_.wrap_lateral) policies.lateral = options_.wrap_lateral(std::move(policies.lateral), car_->session());
+  if (options_.wrap_speed) policies.speed = options_.wrap_speed(std::move(policies.speed), car_->session());
   loop_ = std::make_unique<ControlLoop>(lc, *port, std::move(policies), &map_);
 }
 

@@ -44,6 +44,8 @@ struct SimRunOptions {
   /// Wraps the lateral policy (fault injection: a wrong steering network), or null.
   std::function<std::unique_ptr<LateralPolicy>(std::unique_ptr<LateralPolicy>, const sim::SimSession&)>
       wrap_lateral;
+  /// Wraps the speed policy (a wrong speed network: tests of what the run reports), or null.
+  std::function<std::unique_ptr<SpeedPolicy>(std::unique_ptr<SpeedPolicy>, const sim::SimSession&)> wrap_speed;
 };
 
 class SimRun {

@@ -1,16 +1,19 @@
 // Endurance laps are episodes: the run sharded 1/2 + 2/2 (and 1/3 + 2/3 + 3/3) and merged is the
 // unsharded run, byte for byte in its JSON; the JSON round-trips; a merge of shards that do not
 // make one run, a malformed summary and a bad --shard are refused naming why; the jerk
-// percentile of merged histograms is that of all samples; a run log of several episodes replays.
+// percentile of merged histograms is that of all samples; a stop the expert would not make is
+// counted and the expert's own are not; a run log of several episodes replays.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "app/endurance/endurance.h"
 #include "app/runlog/replay.h"
+#include "runtime/policy.h"
 #include "nets/dataset/types.h"
 
 #include <nlohmann/json.hpp>
@@ -176,6 +179,57 @@ TEST(JerkHistogram, MergedHistogramsGiveThePercentileOfAllSamples) {
   // rank floor(0.99 * 999) = 989: 0.0137 * 989 = 13.5493 -> bin 1354, upper edge 13.55
   EXPECT_NEAR(all.percentile_mps3(99.0), 13.55, 1e-9);
   EXPECT_EQ(JerkHistogram().percentile_mps3(99.0), 0.0);
+}
+
+/// The wrapped policy's target speed, except 0 from `from_s` to `to_s` of each lap: a speed
+/// network that stops the car where there is nothing to stop for.
+class StopsInTheOpen : public rt::SpeedPolicy {
+ public:
+  StopsInTheOpen(std::unique_ptr<rt::SpeedPolicy> inner, double from_s, double to_s)
+      : inner_(std::move(inner)), from_s_(from_s), to_s_(to_s) {}
+  double target_speed_mps(const cv::Mat& frame, const rt::PolicyContext& ctx) override {
+    const double v = inner_->target_speed_mps(frame, ctx);
+    return ctx.t_s >= from_s_ && ctx.t_s < to_s_ ? 0.0 : v;
+  }
+  void reset() override { inner_->reset(); }
+  [[nodiscard]] const char* name() const override { return "stops in the open"; }
+
+ private:
+  std::unique_ptr<rt::SpeedPolicy> inner_;
+  double from_s_, to_s_;
+};
+
+// A stop the expert would not make (a network's phantom stop) is counted, with where and when,
+// and survives the JSON; the stops the oracle makes (closed barrier, triangle, stopped lead car,
+// each a little behind the expert's own timing) are not.
+TEST(Endurance, AStopTheExpertWouldNotMakeIsCountedWhereItHappens) {
+  const EnduranceResult oracle = run_endurance(replica(), oracle_run(3, 3));
+  int stops = 0;
+  for (const LapMetrics& m : oracle.laps) stops += m.record.stops;
+  EXPECT_GT(stops, 0) << "the seed should make the expert stop";
+  EXPECT_EQ(oracle.unexplained_stops(), 0);
+
+  // Lap 1 of seed 3 at t = 6-12 s: on the first straight, nothing ahead to stop for.
+  EnduranceOptions opt = oracle_run(3, 3);
+  opt.run.wrap_speed = [](std::unique_ptr<rt::SpeedPolicy> p, const sim::SimSession&) {
+    return std::make_unique<StopsInTheOpen>(std::move(p), 6.0, 12.0);
+  };
+  const EnduranceResult phantom = run_endurance(replica(), opt);
+  EXPECT_EQ(phantom.run.laps_failed(), 0);
+  for (const LapMetrics& m : phantom.laps) {
+    ASSERT_EQ(m.unexplained_stops.size(), 1u) << "lap " << m.record.index;
+    EXPECT_GT(m.unexplained_stops[0].t_s, 6.0);
+    EXPECT_LT(m.unexplained_stops[0].t_s, 12.0);
+    EXPECT_GT(m.unexplained_stops[0].s_m, 0.0);
+    EXPECT_GT(m.unexplained_stops[0].expert_stop_age_s, 2.0);  // the expert was not stopping there
+  }
+  EXPECT_EQ(phantom.unexplained_stops(), 3);
+  EXPECT_EQ(suite_totals({oracle, phantom}).unexplained_stops, 3);
+  const EnduranceResult back = through_file(phantom, "phantom.json");
+  EXPECT_EQ(endurance_json(back), endurance_json(phantom));
+  EXPECT_EQ(back.laps[2].unexplained_stops[0].s_m, phantom.laps[2].unexplained_stops[0].s_m);
+  EXPECT_EQ(back.laps[2].unexplained_stops[0].expert_stop_age_s, phantom.laps[2].unexplained_stops[0].expert_stop_age_s);
+  EXPECT_NE(endurance_table(phantom).find("unexpl"), std::string::npos);
 }
 
 // `endurance --log` writes one episode per lap; replay starts a fresh core at each one.
