@@ -3,6 +3,8 @@
 foreach(unit control_core map_inputs can_vehicle demo_tree)
   sp_add_test(runtime_${unit}_test SOURCES ${unit}_test.cpp LIBS sp::runtime)
 endforeach()
-foreach(unit closed_loop operator can_lap faulty_bus shipped_models)
+foreach(unit closed_loop operator can_lap faulty_bus)
   sp_add_test(runtime_${unit}_test SOURCES ${unit}_test.cpp LIBS sp::runtime_sim)
 endforeach()
+# The shipped models' CI drive goes through the endurance runner, so it checks what endurance reports.
+sp_add_test(runtime_shipped_models_test SOURCES shipped_models_test.cpp LIBS sp::endurance)
