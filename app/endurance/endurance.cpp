@@ -39,11 +39,6 @@ std::pair<double, std::vector<double>> expert_lap(const sim::Track& track, sim::
   }
 }
 
-/// How long after the expert last would stop the car may still come to rest for the same reason:
-/// the stack's own lag from a hazard clearing (a barrier opening) to driving on. The oracle's
-/// longest over the held-out suite, 10 laps at seed 4242 (113 stops), is 0.91 s.
-constexpr double kStopLag_s = 2.0;
-
 /// Whether the expert, in the state it was last fed, would be at rest here or stopping for a
 /// hazard: it wants (almost) no speed, or a closed barrier, a triangle or a lead car binds its
 /// speed with the stop point close ahead (a stop a few metres short of the expert's is the
@@ -80,7 +75,7 @@ LapMetrics drive_lap(const sim::Track& track, const EnduranceOptions& options, i
     const double t = r.inputs->supervisor.t_s;
     if (expert_would_stop(shadow)) expert_stopping_t = t;
     if (stops.update(v.speed_mps) == data::StopSegmenter::Event::CameToRest && d.longitudinal_active &&
-        !d.forced_accel_mps2 && t - expert_stopping_t > kStopLag_s)
+        !d.forced_accel_mps2 && t - expert_stopping_t > kUnexplainedStopLag_s)
       m.unexplained_stops.push_back({t, run.session().world().ego_s_m(), t - expert_stopping_t});
     prof.add(run.session().world().ego_s_m(), v.speed_mps);
     ++m.ticks;

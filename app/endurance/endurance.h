@@ -65,6 +65,11 @@ struct CanLinkFigures {
   std::uint64_t timeouts = 0;        ///< times a watched message went stale after the start
 };
 
+/// How long after the expert last would have stopped the car may still come to rest for the same
+/// reason: the stack's own lag from a hazard clearing (a barrier opening) to driving on. The
+/// oracle's longest over the held-out suite, 10 laps at seed 4242 (113 stops), is 0.91 s.
+inline constexpr double kUnexplainedStopLag_s = 2.0;
+
 /// A stop of the system's the expert would not have made (LapMetrics::unexplained_stops).
 struct UnexplainedStop {
   double t_s = 0.0;  ///< when the car came to rest (sim time)
@@ -88,9 +93,8 @@ struct LapMetrics {
   /// Where the car came to rest (data::StopSegmenter) while the system controlled speed, not in a
   /// supervisor's forced stop, and the expert shadowing the lap (sim::ExpertDriver fed the same
   /// ground truth every step, its commands not executed) had not wanted to stop for more than
-  /// 2 s: it wanted 1 m/s or more, and no closed barrier, triangle or lead car had its stop point
-  /// within 10 m ahead. The 2 s are the stack's lag from a hazard clearing to driving on (the
-  /// oracle's longest on the held-out suite: 0.91 s); the oracle's laps have none.
+  /// kUnexplainedStopLag_s: it wanted 1 m/s or more, and no closed barrier, triangle or lead car
+  /// had its stop point within 10 m ahead. The oracle's laps have none.
   std::vector<UnexplainedStop> unexplained_stops;
   // What the run's figures are made of:
   std::uint64_t ticks = 0, engaged_ticks = 0;   ///< control ticks; those the system controlled an axis

@@ -15,8 +15,15 @@ namespace sp::app {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+/// finite_or_null()'s inverse: the number at `ptr` in [lo, hi], or `when_null` where it is null.
+double number_or(const data::JsonDoc& doc, const std::string& ptr, double lo, double hi, double when_null) {
+  if (doc.has(ptr) && doc.root().at(nlohmann::json::json_pointer(ptr)).is_null()) return when_null;
+  return doc.number(ptr, lo, hi);
+}
 
 EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& at);
 
@@ -193,19 +200,13 @@ EnduranceResult endurance_from_doc(const data::JsonDoc& doc, const std::string& 
     const std::size_t nu = doc.array(p + "unexplained_stops", 1'000'000);
     for (std::size_t k = 0; k < nu; ++k) {
       const std::string q = p + "unexplained_stops/" + std::to_string(k) + "/";
-      UnexplainedStop u{doc.number(q + "t_s", 0.0, kBig), doc.number(q + "s_m", -kBig, kBig)};
-      const bool never = doc.has(q + "expert_stop_age_s") &&
-                         doc.root().at(nlohmann::json::json_pointer(q + "expert_stop_age_s")).is_null();
-      if (!never) u.expert_stop_age_s = doc.number(q + "expert_stop_age_s", 0.0, kBig);
-      m.unexplained_stops.push_back(u);
+      m.unexplained_stops.push_back({doc.number(q + "t_s", 0.0, kBig), doc.number(q + "s_m", -kBig, kBig),
+                                     number_or(doc, q + "expert_stop_age_s", 0.0, kBig, kInf)});
     }
     m.standing_engaged_s = doc.number(p + "standing_engaged_s", 0.0, kBig);
     m.max_tracking_offset_m = doc.number(p + "max_tracking_offset_m", 0.0, kBig);
     m.max_sustained_offset_m = doc.number(p + "max_sustained_offset_m", 0.0, kBig);
-    const bool no_error = doc.has(p + "speed_error_mps") &&
-                          doc.root().at(nlohmann::json::json_pointer(p + "speed_error_mps")).is_null();
-    m.speed_error_mps = no_error ? kNaN
-                            : doc.number(p + "speed_error_mps", 0.0, kBig);
+    m.speed_error_mps = number_or(doc, p + "speed_error_mps", 0.0, kBig, kNaN);
     m.max_jerk_mps3 = doc.number(p + "max_jerk_mps3", 0.0, kBig);
     m.ticks = doc.uinteger(p + "ticks");
     m.engaged_ticks = doc.uinteger(p + "engaged_ticks");

@@ -221,7 +221,7 @@ TEST(Endurance, AStopTheExpertWouldNotMakeIsCountedWhereItHappens) {
     EXPECT_GT(m.unexplained_stops[0].t_s, 6.0);
     EXPECT_LT(m.unexplained_stops[0].t_s, 12.0);
     EXPECT_GT(m.unexplained_stops[0].s_m, 0.0);
-    EXPECT_GT(m.unexplained_stops[0].expert_stop_age_s, 2.0);  // the expert was not stopping there
+    EXPECT_GT(m.unexplained_stops[0].expert_stop_age_s, kUnexplainedStopLag_s);  // the expert was not stopping there
   }
   EXPECT_EQ(phantom.unexplained_stops(), 3);
   EXPECT_EQ(suite_totals({oracle, phantom}).unexplained_stops, 3);
