@@ -20,6 +20,7 @@ constexpr double kStartClear_m = 15.0;       ///< no lane feature this close to 
 constexpr double kBarrierFrom_m = 110.0;     ///< barriers and triangles: past the lead's stretch
 constexpr double kJerseyClearance_m = 0.5;   ///< from any other part of the road
 constexpr double kAreaClearance_m = 0.3;
+constexpr int kMaxJerseysPerTrack = 12;      ///< TrackGenConfig::jerseys_max's bound
 
 double round_to(double v, double step) { return std::round(v / step) * step; }
 
@@ -427,6 +428,8 @@ void TrackGenConfig::validate() const {
   if (!(chicane_ramp_min_m >= 1.0) || !(chicane_ramp_max_m >= chicane_ramp_min_m) || chicane_ramp_max_m > 16.0)
     bad("chicane_ramp_min_m", "need 1 <= min <= max <= 16 m (each ramp also stays within its chicane: <= length / 2 - 3 m)");
   if (!(chicane_radius_min_m >= 0 && chicane_radius_min_m <= radius_min_m)) bad("chicane_radius_min_m", "need 0 <= it <= radius_min_m");
+  if (jerseys_min < 0 || jerseys_max < jerseys_min || jerseys_max > kMaxJerseysPerTrack)
+    bad("jerseys_min", "need 0 <= min <= max <= " + std::to_string(kMaxJerseysPerTrack));
   if (max_attempts < 1) bad("max_attempts", "must be >= 1");
 }
 
@@ -461,7 +464,7 @@ TrackSpec generate_track(std::uint64_t seed, const TrackGenConfig& config) {
       place.triangle();
       if (rng.bernoulli(0.85)) place.lead_vehicle();
       const Track bare(spec);  // chicanes in: the clearances see the widened asphalt
-      const int jerseys = rng.uniform_int(1, 2);
+      const int jerseys = rng.uniform_int(cfg.jerseys_min, cfg.jerseys_max);
       for (int i = 0; i < jerseys; ++i) place.jersey(bare);
       const int grass = rng.uniform_int(1, 3);
       for (int i = 0; i < grass; ++i) place.area(AreaSpec::Kind::Grass, bare);

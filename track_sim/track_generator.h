@@ -10,7 +10,7 @@
 // road stay clear_width_m away) is discarded and drawn again.
 //
 // Features: one or two chicanes (shifting to either side, by config.chicane_shift_*) on long straights, a barrier and a
-// triangle on straights with run-up, jersey barriers and grass / parking areas beside straights
+// triangle on straights with run-up, jersey barriers (config.jerseys_*) and grass / parking areas beside straights
 // and on the outside of turns (never on another part of the road), usually a lead vehicle, and
 // speed zones. Everything is checked by validate_track_spec() through the Track it builds.
 //
@@ -52,6 +52,11 @@ struct TrackGenConfig {
   /// The car turns no tighter than 3.8 m (VehicleParams: 2.6 m wheelbase, 0.6 rad); a 4.4 m shift
   /// over 8.5 m (3.3 m) put the expert off the asphalt.
   double chicane_radius_min_m = 5.0;
+  /// Runs of jersey barriers per track, drawn in [jerseys_min, jerseys_max] (each placed beside a
+  /// straight or on the outside of a turn where one fits; a crowded track may hold fewer). The
+  /// defaults draw exactly what the generator always drew.
+  int jerseys_min = 1;
+  int jerseys_max = 2;
   double clear_width_m = 10.0;       ///< non-neighbouring parts of the road: centres this far apart
   int max_attempts = 500;
 

@@ -77,6 +77,7 @@ void register_track(CLI::App& app) {
     std::vector<double> lane_width;     ///< {W} or {MIN, MAX}; empty: the default
     std::vector<double> chicane_shift;  ///< {MIN, MAX}; empty: the default
     std::vector<double> chicane_ramp;   ///< {MIN, MAX}; empty: the default
+    std::vector<int> jerseys;           ///< {MIN, MAX}; empty: the default
     std::string out;
   };
   auto gen = std::make_shared<GenArgs>();
@@ -96,6 +97,11 @@ void register_track(CLI::App& app) {
       ->add_option("--chicane-ramp", gen->chicane_ramp,
                    "MIN MAX: each chicane taper's length drawn in this range, m (default 12 16; "
                    "lengthened where the lane would turn tighter than its half width)")
+      ->expected(2);
+  generate
+      ->add_option("--jerseys", gen->jerseys,
+                   "MIN MAX: runs of jersey barriers per track drawn in this range (default 1 2; "
+                   "fewer where a track has no room)")
       ->expected(2);
   generate->add_option("--out", gen->out, "Output YAML file (the stem when --count > 1)")->required();
   generate->callback([gen] {
@@ -122,9 +128,14 @@ void register_track(CLI::App& app) {
       cfg.chicane_ramp_min_m = gen->chicane_ramp.front();
       cfg.chicane_ramp_max_m = gen->chicane_ramp.back();
     }
+    if (!gen->jerseys.empty()) {
+      cfg.jerseys_min = gen->jerseys.front();
+      cfg.jerseys_max = gen->jerseys.back();
+    }
     record("--lane-width", gen->lane_width);
     record("--chicane-shift", gen->chicane_shift);
     record("--chicane-ramp", gen->chicane_ramp);
+    record("--jerseys", std::vector<double>(gen->jerseys.begin(), gen->jerseys.end()));
     cfg.validate();  // out of the loader's bounds: "speedpilot: error: TrackGenConfig..."
     for (int i = 0; i < gen->count; ++i) {
       const unsigned long long seed = gen->seed + static_cast<unsigned long long>(i);

@@ -140,6 +140,45 @@ TEST(TrackGenerator, SteeperChicaneOptionsDrawOutsideTheDefaultRanges) {
                std::invalid_argument);
 }
 
+RC_GTEST_PROP(TrackGenerator, AJerseyRangeDrawsThatManyRunsEachOffTheAsphalt, ()) {
+  // --jerseys 3 5: each run is placed where one fits (a crowded track may hold fewer than drawn),
+  // never more than the range, and every block stands off the road as in the default config.
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
+  TrackGenConfig cfg;
+  cfg.jerseys_min = 3;
+  cfg.jerseys_max = 5;
+  const TrackSpec spec = generate_track(seed, cfg);
+  RC_ASSERT(spec.jerseys.size() <= 5u);
+  const Track t(parse_track_spec(track_yaml(spec), "gen.yaml"));
+  for (const JerseyBlock& b : t.jersey_blocks()) {
+    const PathProjection p = t.centreline().project(b.centre);
+    const RoadBounds rb = t.road_bounds(p.s_m);
+    RC_ASSERT(p.lateral_m > rb.left_m || p.lateral_m < rb.right_m);
+  }
+}
+
+TEST(TrackGenerator, TheJerseyOptionDrawsMoreRunsAndBadRangesAreRefused) {
+  TrackGenConfig more;
+  more.jerseys_min = 3;
+  more.jerseys_max = 5;
+  std::size_t by_default = 0, with_more = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    by_default += generate_track(seed).jerseys.size();
+    with_more += generate_track(seed, more).jerseys.size();
+  }
+  EXPECT_LE(by_default, 40u);  // the default draws 1 or 2 per track
+  EXPECT_GE(with_more, 60u);   // at least 3 per track on average: the range is drawn, not ignored
+  TrackGenConfig none;
+  none.jerseys_min = none.jerseys_max = 0;
+  EXPECT_TRUE(generate_track(7, none).jerseys.empty());
+  for (const auto& [lo, hi] : {std::pair{-1, 2}, std::pair{3, 2}, std::pair{1, 13}}) {
+    TrackGenConfig bad;
+    bad.jerseys_min = lo;
+    bad.jerseys_max = hi;
+    EXPECT_THROW(bad.validate(), std::invalid_argument) << lo << " " << hi;
+  }
+}
+
 TEST(TrackGenerator, TheChicaneOptionsStillWriteTheShippedSteeperChicanesSuite) {
   // A seed and the options name a track (assets/tracks/heldout/chicanes/README.md).
   const TrackGenConfig cfg = steeper_chicanes();
