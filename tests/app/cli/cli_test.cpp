@@ -92,6 +92,17 @@ TEST(Cli, TrackGenerateDrawsLaneWidthsFromARangeAndRefusesOneOutOfBounds) {
   EXPECT_NE(bad.out.find("lane_width_max_m"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, TrackGenerateRecordsTheJerseyOptionAndRefusesABackwardRange) {
+  const std::string out = ::testing::TempDir() + "cli_test_jerseys.yaml";
+  const Output r = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 9201 --lane-width 3 5 --jerseys 3 5 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(run("cmp " + out + " assets/tracks/heldout/jerseys/gen_9201.yaml").status, 0);  // the suite's file
+  const Output bad = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 1 --jerseys 3 2 --out " + out + "_bad.yaml");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("jerseys_min: need 0 <= min <= max <= 12"), std::string::npos) << bad.out;
+  EXPECT_NE(run("test -e " + out + "_bad.yaml").status, 0) << "nothing is written for a refused config";
+}
+
 TEST(Cli, TrackGenerateRecordsTheChicaneOptionsAndTrackCheckNamesALaneTheCarCannotTurn) {
   const std::string out = ::testing::TempDir() + "cli_test_chicanes.yaml";
   const Output r = run(std::string(SPEEDPILOT_BIN) + " track generate --seed 9101 --lane-width 3 5 --chicane-shift 2.5 4.8 "
