@@ -19,8 +19,8 @@ namespace sp::nets {
 namespace {
 
 struct Acc {
-  MaeAccumulator mae, accel, f2f;
-  ErrorStats stats() const { return {mae.count(), mae.mean(), accel.mean(), f2f.mean()}; }
+  MaeAccumulator mae, accel, f2f, ego;
+  ErrorStats stats() const { return {mae.count(), mae.mean(), accel.mean(), f2f.mean(), ego.count() ? ego.mean() : -1.0}; }
 };
 
 // Standing start: a sequence whose first frame is at rest; its frames from the first one moving
@@ -98,7 +98,8 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
         const auto& labels = ds.labels(s);
         progress << "\reval " << to_string(m.card.net.arch) << " " << ds.id() << " " << ds.info(s).name << " ("
                  << labels.size() << " frames)   " << std::flush;
-        auto pred = predict_frames(m.net, m.card, [&](std::size_t k) { return ds.frame(s, k); }, labels.size());
+        std::vector<double> ego;  // the ego-speed head's output, when the net has one
+        auto pred = predict_frames(m.net, m.card, [&](std::size_t k) { return ds.frame(s, k); }, labels.size(), 32, &ego);
         std::vector<double> label;
         for (const auto& l : labels) label.push_back(speed ? l.label_speed_mps : l.curvature_1pm);
         if (opt.on_sequence) opt.on_sequence(mi, ds.id(), ds.info(s).name, label, pred);
@@ -113,6 +114,7 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
             for (Acc* a : {&acc[ds.id()][sit], &acc["*"][sit]}) {
               a->mae.add(pred[k] * unit, label[k] * unit);
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
+              if (!ego.empty()) a->ego.add(ego[k] * kMpsToKph, labels[k].speed_mps * kMpsToKph);
             }
           if (rows.is_open()) write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k], label[k] * unit, pred[k] * unit, sits);
         }

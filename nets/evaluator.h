@@ -4,7 +4,9 @@
 //
 // Metrics (speed nets): speed MAE in kph; acceleration MAE in m/s^2 from the 1 s central
 // difference (metrics.h) applied identically to label and prediction, with the frame-to-frame
-// (camera rate) figure beside it. LateralNet: curvature MAE (1/m).
+// (camera rate) figure beside it. LateralNet: curvature MAE (1/m). A SpeedNet with an ego-speed
+// head (net_spec.h) also has that head's MAE against the measured speed now, in kph: how well it
+// tells its own speed from the video.
 // Situations of a frame (a frame can be in several; "all" holds every frame):
 //   approach_barrier  stop_cause == barrier, 0 <= stop_dist_m <= 40, speed >= 0.1 m/s
 //   stopped           speed_mps < 0.1
@@ -31,6 +33,7 @@ struct ErrorStats {
   double mae = 0.0;             ///< speed kph, or curvature 1/m
   double accel_mae_mps2 = 0.0;  ///< 1 s central difference (speed nets)
   double accel_f2f_mae_mps2 = 0.0;
+  double ego_mae_kph = -1.0;    ///< a SpeedNet's ego-speed head against the speed now; < 0: no such head
 };
 
 struct ModelEval {

@@ -44,6 +44,7 @@ Sample FrameCache::sample(const FrameRef& ref, const InputSpec& input, double la
   Sample s;
   s.x = to_input(flip ? data::flip_frame(img) : img, input, crop_x);
   s.label = learned_label(ref, speed, flip) / static_cast<float>(label_scale);
+  s.ego = ref.ego / static_cast<float>(label_scale);
   return s;
 }
 

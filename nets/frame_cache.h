@@ -32,6 +32,7 @@ namespace sp::nets {
 struct Sample {
   torch::Tensor x;  ///< [3, crop_h, crop_w]
   float label = 0.0F;  ///< normalized (label / label_scale)
+  float ego = 0.0F;    ///< the ego speed now, normalized the same way (ego / label_scale)
 };
 
 class FrameCache {

@@ -27,8 +27,18 @@ torch::Tensor weight_l2(torch::nn::Module& module) {
   return sum;
 }
 
+torch::Tensor ego_speed_error(const EgoTarget& ego, const torch::Tensor& mask) {
+  if (!ego.pred.defined()) return torch::zeros({});
+  TORCH_CHECK(ego.label.defined() && ego.pred.sizes() == ego.label.sizes(), "ego loss: pred ", ego.pred.sizes(), " vs label ",
+              ego.label.defined() ? ego.label.sizes() : c10::IntArrayRef{});
+  auto known = torch::isfinite(ego.label).to(ego.pred.scalar_type());
+  if (mask.defined()) known = known * mask;
+  const auto label = torch::nan_to_num(ego.label, 0.0);
+  return ((ego.pred - label).pow(2) * known).sum() / known.sum().clamp_min(1.0);
+}
+
 LossTerms speed_loss(const torch::Tensor& pred, const torch::Tensor& label, torch::nn::Module& module,
-                     const LossWeights& w, const torch::Tensor& mask) {
+                     const LossWeights& w, const torch::Tensor& mask, const EgoTarget& ego) {
   TORCH_CHECK(pred.sizes() == label.sizes(), "loss: pred ", pred.sizes(), " vs label ", label.sizes());
   LossTerms t;
   if (mask.defined()) {
@@ -39,7 +49,8 @@ LossTerms speed_loss(const torch::Tensor& pred, const torch::Tensor& label, torc
   }
   t.lp = pred.dim() == 2 ? temporal_difference_penalty(pred, label, mask) : torch::zeros({});
   t.l2 = w.lambda_reg > 0.0 ? weight_l2(module) : torch::zeros({});
-  t.total = t.mse + w.lambda_p * t.lp + w.lambda_reg * t.l2;
+  t.ego = ego_speed_error(ego, mask);
+  t.total = t.mse + w.lambda_p * t.lp + w.lambda_reg * t.l2 + w.lambda_ego * t.ego;
   return t;
 }
 

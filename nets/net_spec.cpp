@@ -61,6 +61,7 @@ void NetSpec::validate() const {
   if (is_speed(arch) && (fc.size() != 2 || temporal < 1))
     fail("SpeedNet needs exactly 2 hidden FC layers and temporal >= 1 (3 FC + 1 LSTM in all)");
   if (arch == Arch::kLateral && temporal != 0) fail("LateralNet has no temporal layer (temporal must be 0)");
+  if (ego_head && !is_recurrent(arch)) fail("ego_head: only SpeedNet with LSTM (lstm, lstm_lp) has an ego-speed head");
   const std::int64_t n = parameter_count();
   if (n > NetLimits::kMaxParameters)
     fail(std::to_string(n) + " parameters, more than the " + std::to_string(NetLimits::kMaxParameters) + " allowed");
@@ -91,6 +92,7 @@ std::int64_t NetSpec::parameter_count() const {
   } else if (is_speed(arch)) {
     width = linear(width, temporal);
   }
+  if (ego_head) linear(width, 1);
   linear(width, 1);
   return n;
 }

@@ -18,6 +18,7 @@ namespace {
 
 struct MicroBatch {
   torch::Tensor x, y;  ///< window frames [B,W,3,H,W], normalized labels [B,W]
+  torch::Tensor ego;   ///< normalized ego speeds [B,W] (NaN: unknown)
   LstmState state;     ///< after each window's burn-in, [1,B,hidden]
   std::size_t burn_frames = 0;
 };
@@ -34,6 +35,7 @@ MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const 
   MicroBatch mb;
   mb.x = torch::empty({B, W, 3, card.input.crop_h, card.input.crop_w});
   mb.y = torch::empty({B, W});
+  mb.ego = torch::empty({B, W});
   std::vector<BurnInWindow> windows;
   std::vector<int> crops;
   std::vector<bool> flips;
@@ -47,6 +49,7 @@ MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const 
                                         crop_x, flip, true);
       mb.x[b][k].copy_(s.x);
       mb.y[b][k] = s.label;
+      mb.ego[b][k] = s.ego;
     }
     windows.push_back({shard[w.seq], w.start, w.burn}), crops.push_back(crop_x), flips.push_back(flip);
     mb.burn_frames += w.burn;
@@ -90,9 +93,10 @@ LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vect
 }
 
 LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y, const LstmState& state,
-                       const LossWeights& weights, int accum) {
-  auto pred = net.forward(x, state.detach()).first;
-  LossTerms loss = speed_loss(pred, y, *net.module(), weights);
+                       const LossWeights& weights, int accum, const torch::Tensor& ego) {
+  SpeedOut out = net.speed()->forward_out(x, state.detach());
+  const EgoTarget target = out.ego.defined() ? EgoTarget{out.ego, ego} : EgoTarget{};
+  LossTerms loss = speed_loss(out.speed, y, *net.module(), weights, {}, target);
   (loss.total / static_cast<double>(accum)).backward();
   return loss;
 }
@@ -144,7 +148,9 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     start = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
     run.report.e2e_start_val_mae = start.mae;
     run.progress << "end to end: start from validation MAE " << start.mae << " kph, accel MAE " << start.accel_mae
-                 << " m/s^2\n";
+                 << " m/s^2";
+    if (start.ego_mae >= 0.0) run.progress << ", ego-speed head MAE " << start.ego_mae << " kph";
+    run.progress << "\n";
     if (run.report.epochs.empty() && dp.root()) {  // --e2e-from: cfg.out starts as the given model, on this run's card
       run.report.best_val_mae = start.mae, run.report.best_epoch = 0;
       card.metrics = {{"epoch", 0}, {"val_speed_mae_kph", start.mae}, {"val_accel_mae_mps2", start.accel_mae}};
@@ -186,7 +192,7 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
                                          window_index + static_cast<std::uint64_t>(dp.rank() * cfg.e2e_batch), prefix_feats);
         window_index += static_cast<std::uint64_t>(cfg.e2e_batch * dp.world());
         burn_frames += mb.burn_frames;
-        const LossTerms loss = e2e_backward(net, mb.x, mb.y, mb.state, weights, cfg.e2e_accum);
+        const LossTerms loss = e2e_backward(net, mb.x, mb.y, mb.state, weights, cfg.e2e_accum, mb.ego);
         total += loss.total.item<double>() / cfg.e2e_accum;
         mse += loss.mse.item<double>() / cfg.e2e_accum;
         lp += loss.lp.item<double>() / cfg.e2e_accum;
@@ -213,9 +219,11 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     const Validation v = dp.root() ? validate_stream(net, card, run.set, run.cache, cfg.val_max_frames, run.dt_s) : Validation{};
     log.val_mae = v.mae, log.val_accel_mae = v.accel_mae;
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    char extra[160];
-    std::snprintf(extra, sizeof extra, "loss %.5f  val MAE %.4f kph  accel MAE %.4f m/s^2  %.1f frames/s (+%zu burn-in)",
-                  log.train_loss, log.val_mae, log.val_accel_mae, log.frames_per_s, burn_frames);
+    char ego_text[48] = "";
+    if (v.ego_mae >= 0.0) std::snprintf(ego_text, sizeof ego_text, "  ego MAE %.3f kph", v.ego_mae);
+    char extra[208];
+    std::snprintf(extra, sizeof extra, "loss %.5f  val MAE %.4f kph  accel MAE %.4f m/s^2%s  %.1f frames/s (+%zu burn-in)",
+                  log.train_loss, log.val_mae, log.val_accel_mae, ego_text, log.frames_per_s, burn_frames);
     bar.finish(extra);
     run.report.epochs.push_back(log);
     if (run.report.interrupted) break;  // after saving nothing new: the best so far stays
@@ -223,6 +231,8 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights) 
     card.metrics = {{"epoch", log.epoch}, {"e2e_round", round}, {"val_speed_mae_kph", log.val_mae},
                     {"val_accel_mae_mps2", log.val_accel_mae}, {"e2e_start_val_speed_mae_kph", start.mae},
                     {"train_frames_per_s", log.frames_per_s}};
+    if (v.ego_mae >= 0.0) card.metrics["val_ego_speed_mae_kph"] = v.ego_mae;
+    if (start.ego_mae >= 0.0) card.metrics["e2e_start_val_ego_speed_mae_kph"] = start.ego_mae;
     if (log.val_mae < best) {
       best = log.val_mae;
       run.report.best_val_mae = log.val_mae, run.report.best_epoch = log.epoch;

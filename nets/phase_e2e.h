@@ -15,8 +15,9 @@
 //             activations for e2e_batch x e2e_window frames only);
 //   window    frames [start, start + e2e_window) from that state (detached), with gradient
 //             through the LSTM over the window and through the trunk on every frame;
-//   loss      MSE + lambda_p Lp + lambda_reg L2 (loss.h) over the window, divided by
-//             e2e_accum; the gradients add up over the micro-batches.
+//   loss      MSE + lambda_p Lp + lambda_reg L2 (+ lambda_ego Lego with an ego-speed head)
+//             (loss.h) over the window, divided by e2e_accum; the gradients add up over the
+//             micro-batches.
 // Learning rate e2e_lr on the run's schedule over e2e_steps steps; validated e2e_rounds times
 // by streaming the validation sequences through the whole net (train_run.h). Before the first
 // step the net is validated once (TrainReport::e2e_start_val_mae); cfg.out is replaced only
@@ -44,9 +45,10 @@ void e2e_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights);
 /// frames back to back; 0 frames: the state it started from) ...
 LstmState burn_in_state(SpeedNet& sn, const torch::Tensor& burn, const std::vector<int64_t>& counts,
                         const LstmState& from = {});
-/// ... and forward x [B,W,3,H,W] from that state, loss against y [B,W], backward of loss / accum
-/// (gradients accumulate; the caller zeroes them and steps the optimizer).
+/// ... and forward x [B,W,3,H,W] from that state, loss against y [B,W] (and, for a net with an
+/// ego-speed head, its output against `ego` [B,W]), backward of loss / accum (gradients
+/// accumulate; the caller zeroes them and steps the optimizer).
 LossTerms e2e_backward(Net& net, const torch::Tensor& x, const torch::Tensor& y, const LstmState& state,
-                       const LossWeights& weights, int accum);
+                       const LossWeights& weights, int accum, const torch::Tensor& ego = {});
 
 }  // namespace sp::nets

@@ -49,9 +49,10 @@ LstmState states_after(SpeedNet& sn, const std::vector<torch::Tensor>& prefixes,
 
 namespace {
 
-torch::Tensor sequence_labels(const TrainSequence& seq, double scale) {
+/// The normalized labels of a sequence: `field` is &FrameRef::label or &FrameRef::ego.
+torch::Tensor sequence_labels(const TrainSequence& seq, double scale, float FrameRef::*field = &FrameRef::label) {
   std::vector<float> v;
-  for (const auto& f : seq.frames) v.push_back(f.label / static_cast<float>(scale));
+  for (const auto& f : seq.frames) v.push_back(f.*field / static_cast<float>(scale));
   return torch::from_blob(v.data(), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
 }
 
@@ -72,7 +73,8 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
   // for the phase: the features are cached); validation at the centre, on rank 0.
   const std::vector<std::size_t> shard = shard_sequences(run.set.train.size(), cfg.seed, 1000, dp.rank(), dp.world());
   const auto t_feat = std::chrono::steady_clock::now();
-  std::vector<torch::Tensor> feats, labels;
+  std::vector<torch::Tensor> feats, labels, egos;  // egos: with an ego-speed head only
+  const bool ego_head = sn->spec().ego_head;
   std::vector<std::size_t> lengths;
   const int copies = cfg.sub_crop ? cfg.crop_copies : 1;
   {
@@ -84,6 +86,7 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
         const bool flip = data::flip_drawn(cfg.seed, static_cast<std::uint64_t>(1000 + k), s, flip_p);
         feats.push_back(sequence_features(sn, card, run.cache, run.set.train[s], crop_x, flip));
         labels.push_back(sequence_labels(run.set.train[s], card.label_scale));
+        if (ego_head) egos.push_back(sequence_labels(run.set.train[s], card.label_scale, &FrameRef::ego));
         lengths.push_back(run.set.train[s].frames.size());
       }
       bar.update(done + 1, "");
@@ -136,12 +139,13 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
         steps = step;
         break;
       }
-      std::vector<torch::Tensor> xs, ys, ms, prefixes;
+      std::vector<torch::Tensor> xs, ys, es, ms, prefixes;
       for (int b = 0; b < cfg.batch; ++b) {
         const Window w = sampler.draw(rng);
         if (cfg.state_from_start) prefixes.push_back(feats[w.seq].narrow(0, 0, static_cast<int64_t>(w.first)));
         xs.push_back(feats[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         ys.push_back(labels[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
+        if (ego_head) es.push_back(egos[w.seq].narrow(0, static_cast<int64_t>(w.first), T));
         auto m = torch::zeros({T});
         m.narrow(0, T - static_cast<int64_t>(w.counted), static_cast<int64_t>(w.counted)).fill_(1.0F);
         ms.push_back(m);
@@ -150,8 +154,9 @@ void head_phase(Run& run, Net& net, ModelCard& card, const LossWeights& weights)
       const double lr = lr_at(cfg.head_lr, cfg.schedule, global_step++, per_round * cfg.head_rounds);
       set_lr(opt, lr);
       opt.zero_grad();
-      auto pred = sn->head(x, cfg.state_from_start ? states_after(sn, prefixes) : LstmState{}).first;
-      LossTerms loss = speed_loss(pred, y, *sn, weights, mask);
+      SpeedOut out = sn->head_out(x, cfg.state_from_start ? states_after(sn, prefixes) : LstmState{});
+      const EgoTarget ego = ego_head ? EgoTarget{out.ego, torch::stack(es)} : EgoTarget{};
+      LossTerms loss = speed_loss(out.speed, y, *sn, weights, mask, ego);
       loss.total.backward();
       double total = loss.total.item<double>(), mse = loss.mse.item<double>(), lp = loss.lp.item<double>();
       if (sync_step(run, head_params, total, mse, lp, stop)) {

@@ -3,7 +3,8 @@
 // (same result as frame by frame: see the streaming test) to amortize the per-call overhead.
 //
 // Contract: returns one SI value (label units x label_scale) per frame, in order; `frame(k)`
-// must return the BGR camera frame k.
+// must return the BGR camera frame k. With `ego` given and a SpeedNet with an ego-speed head, it
+// receives that head's estimate of the speed now per frame (m/s; left empty without the head).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -17,6 +18,6 @@
 namespace sp::nets {
 
 std::vector<double> predict_frames(Net& net, const ModelCard& card, const std::function<cv::Mat(std::size_t)>& frame,
-                                   std::size_t n, int chunk = 32);
+                                   std::size_t n, int chunk = 32, std::vector<double>* ego = nullptr);
 
 }  // namespace sp::nets

@@ -24,17 +24,24 @@ SpeedNetImpl::SpeedNetImpl(NetSpec spec, float output_bias) : spec_(std::move(sp
     fc_temporal_ = register_module("fc_temporal", torch::nn::Linear(spec_.fc[1], spec_.temporal));
   }
   out_ = register_module("out", torch::nn::Linear(spec_.temporal, 1));
+  if (spec_.ego_head) ego_ = register_module("ego", torch::nn::Linear(spec_.temporal, 1));
   relu_init(*trunk_);
   relu_init(*fc1_);
   relu_init(*fc2_);
   if (fc_temporal_) relu_init(*fc_temporal_);
   head_init(out_, /*weight_std=*/0.01, output_bias);
+  if (ego_) head_init(ego_, /*weight_std=*/0.01, output_bias);
 }
 
 std::pair<torch::Tensor, LstmState> SpeedNetImpl::forward(const torch::Tensor& x, const LstmState& state) {
+  SpeedOut o = forward_out(x, state);
+  return {o.speed, o.state};
+}
+
+SpeedOut SpeedNetImpl::forward_out(const torch::Tensor& x, const LstmState& state) {
   TORCH_CHECK(x.dim() == 5, "SpeedNet expects [B,T,C,H,W], got ", x.sizes());
   const int64_t b = x.size(0), t = x.size(1);
-  return head(features(x.flatten(0, 1)).view({b, t, -1}), state);
+  return head_out(features(x.flatten(0, 1)).view({b, t, -1}), state);
 }
 
 torch::Tensor SpeedNetImpl::features(const torch::Tensor& x) {
@@ -44,7 +51,12 @@ torch::Tensor SpeedNetImpl::features(const torch::Tensor& x) {
   return torch::relu(fc2_->forward(f));
 }
 
-std::pair<torch::Tensor, LstmState> SpeedNetImpl::head(const torch::Tensor& f_in, const LstmState& state) {
+std::pair<torch::Tensor, LstmState> SpeedNetImpl::head(const torch::Tensor& f, const LstmState& state) {
+  SpeedOut o = head_out(f, state);
+  return {o.speed, o.state};
+}
+
+SpeedOut SpeedNetImpl::head_out(const torch::Tensor& f_in, const LstmState& state) {
   TORCH_CHECK(f_in.dim() == 3, "SpeedNet::head expects [B,T,F], got ", f_in.sizes());
   const int64_t b = f_in.size(0), t = f_in.size(1);
   torch::Tensor f;
@@ -65,7 +77,7 @@ std::pair<torch::Tensor, LstmState> SpeedNetImpl::head(const torch::Tensor& f_in
   // lower the error since every label is >= 0.
   auto y = out_->forward(f).view({b, t});
   if (!is_training()) y = torch::relu(y);
-  return {y, next};
+  return {y, ego_ ? ego_->forward(f).view({b, t}) : torch::Tensor(), next};
 }
 
 std::vector<torch::Tensor> SpeedNetImpl::frame_parameters() {
@@ -78,6 +90,8 @@ std::vector<torch::Tensor> SpeedNetImpl::frame_parameters() {
 std::vector<torch::Tensor> SpeedNetImpl::head_parameters() {
   std::vector<torch::Tensor> p = is_recurrent(spec_.arch) ? lstm_->parameters() : fc_temporal_->parameters();
   for (auto& t : out_->parameters()) p.push_back(t);
+  if (ego_)
+    for (auto& t : ego_->parameters()) p.push_back(t);
   return p;
 }
 

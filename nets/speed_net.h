@@ -2,6 +2,7 @@
 //
 //   frames [B,T,3,240,300] -> ConvStack (7 convs) -> flatten -> FC -> ReLU -> FC -> ReLU
 //     -> LSTM (vanilla: FC -> ReLU, no state) -> FC -> ReLU -> speed [B,T]
+//                                             `-> FC -> ego speed now [B,T] (spec.ego_head only)
 //
 // ReLU follows every layer but the LSTM (paper, section 3); the output ReLU keeps the
 // predicted speed >= 0. It is applied in eval mode only: in train mode the output is linear so
@@ -14,6 +15,9 @@
 //    outputs as feeding it whole (streaming equals batch-sequence inference).
 //  - The vanilla variant ignores and returns an empty state; every frame is independent.
 //  - Training callers detach() the state between windows (truncated BPTT).
+//  - With spec.ego_head, head_out() / forward_out() also give the ego-speed head's output
+//    (normalized by the label scale, linear: an auxiliary training target, never a command);
+//    forward() and head() are the same with or without it.
 #pragma once
 
 #include <torch/torch.h>
@@ -31,6 +35,12 @@ struct LstmState {
   [[nodiscard]] LstmState detach() const;
 };
 
+/// Both outputs of the temporal part; `ego` is undefined without an ego-speed head.
+struct SpeedOut {
+  torch::Tensor speed, ego;  ///< [B,T] each
+  LstmState state;
+};
+
 class SpeedNetImpl : public torch::nn::Module {
  public:
   explicit SpeedNetImpl(NetSpec spec, float output_bias = 0.5F);
@@ -40,6 +50,9 @@ class SpeedNetImpl : public torch::nn::Module {
   torch::Tensor features(const torch::Tensor& x);
   /// The temporal part: features [B,T,F] -> {speed [B,T], state'}; forward = head(features).
   std::pair<torch::Tensor, LstmState> head(const torch::Tensor& f, const LstmState& state = {});
+  /// head() and forward() with the ego-speed head's output too.
+  SpeedOut head_out(const torch::Tensor& f, const LstmState& state = {});
+  SpeedOut forward_out(const torch::Tensor& x, const LstmState& state = {});
   /// Parameters of the per-frame part (trunk, fc1, fc2) and of the temporal part.
   std::vector<torch::Tensor> frame_parameters();
   std::vector<torch::Tensor> head_parameters();
@@ -50,7 +63,7 @@ class SpeedNetImpl : public torch::nn::Module {
  private:
   NetSpec spec_;
   ConvStack trunk_{nullptr};
-  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc_temporal_{nullptr}, out_{nullptr};
+  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc_temporal_{nullptr}, out_{nullptr}, ego_{nullptr};
   torch::nn::LSTM lstm_{nullptr};
 };
 TORCH_MODULE(SpeedNet);

@@ -140,11 +140,15 @@ bool sync_step(Run& run, const std::vector<torch::Tensor>& params, double& total
 
 Validation validate_stream(Net& net, const ModelCard& card, const TrainingSet& set, FrameCache& cache, int max_frames,
                            double dt_s) {
-  MaeAccumulator mae, acc;
+  MaeAccumulator mae, acc, ego_mae;
   std::size_t used = 0;
+  std::vector<double> ego;
   for (const auto& seq : set.val) {
     if (max_frames > 0 && used >= static_cast<std::size_t>(max_frames)) break;
-    auto pred = predict_frames(net, card, [&](std::size_t k) { return cache.get(seq.frames[k]); }, seq.frames.size());
+    auto pred = predict_frames(net, card, [&](std::size_t k) { return cache.get(seq.frames[k]); }, seq.frames.size(), 32,
+                               &ego);
+    for (std::size_t k = 0; k < ego.size(); ++k)
+      if (std::isfinite(seq.frames[k].ego)) ego_mae.add(ego[k] * kMpsToKph, seq.frames[k].ego * kMpsToKph);
     std::vector<double> label;
     for (const auto& f : seq.frames) label.push_back(f.label);
     const double unit = is_speed(card.net.arch) ? kMpsToKph : 1.0;
@@ -155,7 +159,7 @@ Validation validate_stream(Net& net, const ModelCard& card, const TrainingSet& s
     }
     used += seq.frames.size();
   }
-  return {mae.mean(), is_speed(card.net.arch) ? acc.mean() : 0.0};
+  return {mae.mean(), is_speed(card.net.arch) ? acc.mean() : 0.0, card.net.ego_head ? ego_mae.mean() : -1.0};
 }
 
 void copy_parameters(Net& from, Net& to, const std::vector<std::string>& prefixes, const std::string& what) {

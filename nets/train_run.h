@@ -87,6 +87,7 @@ double lr_at(double base, const std::string& schedule, long step, long total);
 
 struct Validation {
   double mae = 0.0, accel_mae = 0.0;
+  double ego_mae = -1.0;  ///< kph, of the ego-speed head against the speed now; < 0: no such head
 };
 
 Validation validate_stream(Net& net, const ModelCard& card, const TrainingSet& set, FrameCache& cache, int max_frames,

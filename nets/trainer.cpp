@@ -78,6 +78,8 @@ void TrainConfig::validate() const {
   if (schedule != "cosine" && schedule != "step") fail("--schedule must be cosine or step");
   if (threads < 1) fail("--threads must be >= 1");
   if (lambda_reg < 0.0) fail("--lambda-reg must be >= 0");
+  if (!(ego_weight >= 0.0 && ego_weight <= 1e3)) fail("--ego-weight must be in [0, 1000]");
+  if (ego_weight > 0.0 && arch != "lstm" && arch != "lstm_lp") fail("--ego-weight is for lstm and lstm_lp");
   if (arch == "lstm" && lambda_p > 0.0) fail("--lambda-p must be 0 for arch lstm (use lstm_lp)");
   if (!(val_fraction > 0.0 && val_fraction < 1.0)) fail("--val-fraction must be in (0, 1)");
   if (patience < 1) fail("--patience must be >= 1");
@@ -104,6 +106,12 @@ double TrainConfig::effective_lambda_p() const {
 }
 
 namespace {
+
+// Going on from a model with an ego-speed head in a net without one would drop a trained part.
+void refuse_dropped_ego_head(const LoadedModel& from, Net& to, const std::string& path, const std::string& what) {
+  if (from.card.net.ego_head && !to.spec().ego_head)
+    throw std::invalid_argument(what + ": " + path + " has an ego-speed head; pass --ego-weight W > 0 to train it on");
+}
 
 TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataParallel& dp) {
   const Arch arch = arch_from_string(cfg.arch);
@@ -141,10 +149,10 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   card.data_ids = set.ids();
   card.commit = git_commit();
   card.seed = cfg.seed;
-  const LossWeights weights{cfg.effective_lambda_p(), cfg.lambda_reg};
+  const LossWeights weights{cfg.effective_lambda_p(), cfg.lambda_reg, cfg.ego_weight};
   card.training = {{"epochs", cfg.epochs}, {"lr", cfg.lr},
                    {"schedule", cfg.schedule}, {"optimizer", "adam"}, {"lambda_p", weights.lambda_p},
-                   {"lambda_reg", weights.lambda_reg}, {"lp_form", "mean_t((dY - dYhat)^2)"},
+                   {"lambda_reg", weights.lambda_reg}, {"lp_form", "mean_t((dY - dYhat)^2)"}, {"ego_weight", cfg.ego_weight},
                    {"val_fraction", cfg.val_fraction}, {"patience", cfg.patience}, {"threads", cfg.threads},
                    {"max_steps_per_epoch", cfg.max_steps_per_epoch},
                    {"augment", {{"zoom_stop", cfg.zoom_stop}, {"zero_cap", cfg.zero_cap},
@@ -178,7 +186,9 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                           {"e2e_window", cfg.e2e_window}, {"e2e_burn_in", cfg.e2e_burn_in},
                           {"e2e_batch", cfg.e2e_batch}, {"e2e_accum", cfg.e2e_accum}, {"e2e_from", cfg.e2e_from}});
   const float bias = speed ? static_cast<float>(mean / card.label_scale) : 0.0F;
-  Net net(default_spec(arch), bias);
+  NetSpec spec = default_spec(arch);
+  spec.ego_head = cfg.ego_weight > 0.0;
+  Net net(spec, bias);
   card.net = net.spec();  // validation reads the arch from the card
   card.parameter_count = net.parameter_count();
   FrameCache cache(set, static_cast<std::size_t>(cfg.cache_mb) << 20);
@@ -217,7 +227,8 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
     if (init.card.net.arch != arch)
       throw std::invalid_argument("train --e2e-from: " + cfg.e2e_from + " is a " + to_string(init.card.net.arch) +
                                   " model, expected " + cfg.arch);
-    copy_parameters(init.net, net, {}, "train --e2e-from");
+    refuse_dropped_ego_head(init, net, cfg.e2e_from, "train --e2e-from");
+    copy_parameters(init.net, net, {}, "train --e2e-from");  // a head the source lacks starts fresh
     card.input = init.card.input;
     card.label_scale = init.card.label_scale;
     card.training["e2e_from_metrics"] = init.card.metrics;
@@ -254,6 +265,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                                 " model, expected vanilla or " + cfg.arch);
   // A vanilla model gives the per-frame part; a model of this arch every weight (the head phase
   // then goes on from its head, e.g. retrained with --state-from-start).
+  if (init.card.net.arch == arch) refuse_dropped_ego_head(init, net, frames_model, "train --init-from");
   copy_parameters(init.net, net, init.card.net.arch == arch ? std::vector<std::string>{} : frame_part, "train --init-from");
   card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;

@@ -130,6 +130,9 @@ struct TrainConfig {
   int threads = 2;
   double lambda_p = -1.0;         ///< < 0: the arch default (lstm_lp 5, else 0)
   double lambda_reg = 1e-6;
+  /// > 0 (lstm, lstm_lp): the net has an ego-speed head (net_spec.h), its MSE against the speed
+  /// now weighted so in the head and end-to-end phases; 0: no such head.
+  double ego_weight = 0.0;
   double val_fraction = 0.15;
   std::vector<std::string> val_data;  ///< validation-only datasets (empty: val_fraction of data_dirs)
   int patience = 3;               ///< epochs without validation improvement before stopping

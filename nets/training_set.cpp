@@ -1,6 +1,7 @@
 #include "nets/training_set.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <set>
@@ -23,7 +24,8 @@ TrainSequence refs(std::uint32_t d, std::uint32_t s, const std::vector<data::Fra
   out.kind = kind;
   out.frames.reserve(keep.size());
   for (std::size_t k : keep)
-    out.frames.push_back({d, s, static_cast<std::uint32_t>(k), 1.0F, label_of(labels[k], speed)});
+    out.frames.push_back({d, s, static_cast<std::uint32_t>(k), 1.0F, label_of(labels[k], speed),
+                          static_cast<float>(labels[k].speed_mps)});
   return out;
 }
 
@@ -176,6 +178,8 @@ TrainingSet build_training_set(const std::vector<std::string>& dirs, const Train
           FrameRef r = last;
           r.zoom = static_cast<float>(1.0 + (z.max_zoom - 1.0) * k / z.frames);
           r.label = 0.0F;
+          // The zoom shows the car still closing in, at a speed no log holds: not an ego target.
+          r.ego = std::numeric_limits<float>::quiet_NaN();
           copy.frames.push_back(r);
         }
         set.train.push_back(std::move(copy));

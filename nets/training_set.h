@@ -44,6 +44,7 @@ struct FrameRef {
   std::uint32_t dataset = 0, seq = 0, frame = 0;
   float zoom = 1.0F;   ///< centre zoom applied when loading (zoom-stop frames)
   float label = 0.0F;  ///< the learned label, SI (m/s or 1/m)
+  float ego = 0.0F;    ///< the measured speed now, m/s (SpeedNet's ego-speed head); NaN where unknown
 };
 
 struct TrainSequence {

@@ -27,8 +27,10 @@ struct EvalCliOptions {
 
 nlohmann::json stats_json(const nets::ErrorStats& s, bool speed) {
   if (!speed) return {{"frames", s.frames}, {"curvature_mae_1pm", s.mae}};
-  return {{"frames", s.frames}, {"speed_mae_kph", s.mae}, {"accel_mae_mps2", s.accel_mae_mps2},
-          {"accel_f2f_mae_mps2", s.accel_f2f_mae_mps2}};
+  nlohmann::json j = {{"frames", s.frames}, {"speed_mae_kph", s.mae}, {"accel_mae_mps2", s.accel_mae_mps2},
+                      {"accel_f2f_mae_mps2", s.accel_f2f_mae_mps2}};
+  if (s.ego_mae_kph >= 0.0) j["ego_speed_mae_kph"] = s.ego_mae_kph;
+  return j;
 }
 
 void run_eval(EvalCliOptions o) {
@@ -72,6 +74,8 @@ void run_eval(EvalCliOptions o) {
     if (e.speed)
       std::printf("%-40s %-8s speed MAE %.2f kph  accel MAE %.3f m/s^2 (frame-to-frame %.3f)  %zu frames\n",
                   e.model.c_str(), e.arch.c_str(), a.mae, a.accel_mae_mps2, a.accel_f2f_mae_mps2, a.frames);
+    if (e.speed && a.ego_mae_kph >= 0.0)
+      std::printf("%-40s ego-speed head: MAE %.2f kph against the speed now\n", e.model.c_str(), a.ego_mae_kph);
     else
       std::printf("%-40s %-8s curvature MAE %.4f 1/m  %zu frames\n", e.model.c_str(), e.arch.c_str(), a.mae, a.frames);
   }

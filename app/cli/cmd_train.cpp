@@ -74,6 +74,9 @@ void register_train(CLI::App& app) {
   cmd->add_option("--lambda-p", cfg->lambda_p, "Temporal-difference weight (< 0: 5 for lstm_lp, else 0)")
       ->capture_default_str();
   cmd->add_option("--lambda-reg", cfg->lambda_reg, "Weight decay on weights")->capture_default_str();
+  cmd->add_option("--ego-weight", cfg->ego_weight,
+                  "lstm/lstm_lp: add an ego-speed head trained on the speed now, its MSE weighted so (0: none)")
+      ->capture_default_str();
   auto* val_fraction =
       cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
           ->capture_default_str();

@@ -56,7 +56,9 @@ class SpeedNet(nn.Module):
     """frames [B,T,3,H,W] (+ LSTM state) -> speed [B,T] in label units, state'.
 
     vanilla: FC in place of the LSTM, no state (h, c are returned as given). The output ReLU
-    applies in eval() mode only, as in C++."""
+    applies in eval() mode only, as in C++. A card with net.ego_head holds the ego-speed head
+    (a linear output of the LSTM state, trained on the speed now): its weights load, strictly as
+    the rest, and forward() stays the target speed alone, the one output the car uses."""
 
     def __init__(self, card):
         super().__init__()
@@ -71,6 +73,8 @@ class SpeedNet(nn.Module):
         else:
             self.fc_temporal = nn.Linear(fc[1], t)
         self.out = nn.Linear(t, 1)
+        if net.get("ego_head", False):
+            self.ego = nn.Linear(t, 1)
         self.hidden = t
 
     def features(self, x):

@@ -133,5 +133,37 @@ TEST_F(Evaluator, TwoModelsOfOneArchAreToldApartInTable1) {
   EXPECT_EQ(model_label(rounds, 0), "vanilla " + dir_.path().filename().string() + "/m");
 }
 
+// The ego-speed head is scored against the speed now: a head that always answers 2 m/s (weight 0,
+// bias 2 / label scale) scores mean |2 - v| over the frames; a net without one has no figure.
+TEST_F(Evaluator, AnEgoSpeedHeadIsScoredAgainstTheSpeedNow) {
+  NetSpec spec = testing::tiny_spec(Arch::kLstm);
+  spec.input_w = 300;
+  spec.input_h = 240;
+  spec.ego_head = true;
+  Net net(spec);
+  ModelCard card;
+  card.output = "label_speed_mps";
+  card.label_scale = 4.0;
+  {
+    torch::NoGradGuard no_grad;
+    auto p = net.module()->named_parameters();
+    p.find("ego.weight")->zero_();
+    p.find("ego.bias")->fill_(0.5F);  // x 4 = 2 m/s
+  }
+  const std::string with_head = dir_.file("ego");
+  save_model(with_head, net, card);
+  std::ostringstream progress;
+  const auto evals = evaluate({model_, with_head}, {dir_.file("a"), dir_.file("b")}, {}, progress);
+  EXPECT_LT(evals.at(0).overall.at("all").ego_mae_kph, 0.0) << "no ego head, no figure";
+  double sum = 0.0;
+  int n = 0;
+  for (int seqs : {2, 3}) {  // set-a, set-b
+    for (int sq = 0; sq < seqs; ++sq)
+      for (int k = 0; k < 20; ++k, ++n) sum += std::abs(2.0 - (1.0 + 0.15 * k + 0.3 * sq)) * 3.6;
+  }
+  EXPECT_NEAR(evals.at(1).overall.at("all").ego_mae_kph, sum / n, 1e-3);
+  EXPECT_EQ(evals.at(1).overall.at("all").frames, 100u);
+}
+
 }  // namespace
 }  // namespace sp::nets

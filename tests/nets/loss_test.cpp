@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace sp::nets {
 
 TEST(Loss, TemporalDifferencePenaltyOnHandComputedSequences) {
@@ -59,6 +62,27 @@ TEST(Loss, TotalIsMsePlusWeightedTerms) {
   EXPECT_NEAR(t.total.item<float>(), 0.75F + 0.3F * 5.0F / 3.0F + 0.01F * 5.0F, 1e-5F);
   LossTerms plain = speed_loss(pred, label, *lin, {});
   EXPECT_NEAR(plain.total.item<float>(), 0.75F, 1e-6F);
+}
+
+TEST(Loss, TheEgoTermIsTheMseOfTheKnownCountedFramesWeightedIn) {
+  torch::nn::Linear lin(2, 1);
+  auto label = torch::tensor({1.0F, 1.0F, 1.0F, 1.0F}).view({1, 4});
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // Ego errors 1, 2, (unknown), 3.
+  EgoTarget ego{torch::tensor({2.0F, 2.0F, 5.0F, 0.0F}).view({1, 4}), torch::tensor({1.0F, 0.0F, nan, 3.0F}).view({1, 4})};
+  EXPECT_NEAR(ego_speed_error(ego).item<float>(), (1.0F + 4.0F + 9.0F) / 3.0F, 1e-6F) << "NaN labels do not count";
+  auto mask = torch::tensor({0.0F, 1.0F, 1.0F, 1.0F}).view({1, 4});
+  EXPECT_NEAR(ego_speed_error(ego, mask).item<float>(), (4.0F + 9.0F) / 2.0F, 1e-6F) << "nor burn-in frames";
+  LossTerms t = speed_loss(label, label, *lin, {0.0, 0.0, /*lambda_ego=*/0.5}, {}, ego);
+  EXPECT_NEAR(t.total.item<float>(), 0.5F * 14.0F / 3.0F, 1e-5F);
+  EXPECT_TRUE(std::isfinite(t.total.item<float>()));
+  // The gradient reaches the ego output only where the label is known.
+  auto pred = ego.pred.clone().requires_grad_(true);
+  ego_speed_error({pred, ego.label}).backward();
+  EXPECT_EQ(pred.grad()[0][2].item<float>(), 0.0F);
+  EXPECT_NE(pred.grad()[0][3].item<float>(), 0.0F);
+  LossTerms none = speed_loss(label, label, *lin, {0.0, 0.0, 0.5});
+  EXPECT_EQ(none.total.item<float>(), 0.0F) << "no ego head, no ego term";
 }
 
 }  // namespace sp::nets

@@ -127,5 +127,22 @@ TEST_F(ModelCardBounds, WeightsDigestRoundTripsAndIsValidated) {
   EXPECT_NE(refusal(put(j.dump())).find("weights_digest: 'md5:1234' is not fnv1a64"), std::string::npos);
 }
 
+TEST_F(ModelCardBounds, TheEgoHeadFlagRoundTripsAndCardsWithoutItHaveNone) {
+  ModelCard c = read_card("assets/models/speednet.json");
+  EXPECT_FALSE(c.net.ego_head) << "the shipped cards predate the field";
+  c.net.ego_head = true;
+  c.parameter_count = c.net.parameter_count();
+  write_card(dir_.file("e.json"), c);
+  const ModelCard back = read_card(dir_.file("e.json"));
+  EXPECT_TRUE(back.net.ego_head);
+  EXPECT_EQ(back.parameter_count, c.parameter_count);
+  nlohmann::json j = to_json(c);
+  j["net"]["ego_head"] = 1;
+  EXPECT_NE(refusal(put(j.dump())).find("ego_head: expected true or false"), std::string::npos);
+  j = to_json(c);
+  j["arch"] = "vanilla";
+  EXPECT_NE(refusal(put(j.dump())).find("ego_head"), std::string::npos) << "no ego head without an LSTM";
+}
+
 }  // namespace
 }  // namespace sp::nets

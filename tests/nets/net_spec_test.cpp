@@ -33,4 +33,22 @@ TEST(NetSpec, ValidateNamesTheBadField) {
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
 
+TEST(NetSpec, TheEgoSpeedHeadIsCountedAndOnlyForTheLstmNets) {
+  NetSpec s = default_spec(Arch::kLstmLp);
+  const std::int64_t without = s.parameter_count();
+  s.ego_head = true;
+  EXPECT_NO_THROW(s.validate());
+  EXPECT_EQ(s.parameter_count(), without + s.temporal + 1) << "one linear output of the LSTM state";
+  for (Arch a : {Arch::kVanilla, Arch::kLateral}) {
+    NetSpec t = default_spec(a);
+    t.ego_head = true;
+    try {
+      t.validate();
+      ADD_FAILURE() << to_string(a) << ": an ego head must be refused";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("ego_head"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace sp::nets

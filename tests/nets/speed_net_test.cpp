@@ -59,4 +59,34 @@ TEST(SpeedNet, ResetStateChangesTheAnswerOnlyForTheLstm) {
   }
 }
 
+TEST(SpeedNet, TheEgoHeadAddsAnOutputAndLeavesTheSpeedPathAsItIs) {
+  NetSpec spec = testing::tiny_spec(Arch::kLstm);
+  spec.ego_head = true;
+  torch::manual_seed(3);
+  SpeedNet net(spec, 5.0F);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 5, 3, 24, 30});
+  const SpeedOut o = net->forward_out(x);
+  auto [speed, state] = net->forward(x);
+  ASSERT_TRUE(o.ego.defined());
+  EXPECT_EQ(o.ego.sizes(), (std::vector<int64_t>{2, 5}));
+  EXPECT_TRUE(torch::equal(o.speed, speed));
+  EXPECT_TRUE(torch::equal(o.state.h, state.h));
+  // The ego head reads the same LSTM state: streaming gives the batch answer frame by frame.
+  LstmState s;
+  for (int64_t t = 0; t < x.size(1); ++t) {
+    const SpeedOut step = net->forward_out(x.narrow(1, t, 1), s);
+    s = step.state;
+    EXPECT_LT((step.ego.squeeze(1) - o.ego.select(1, t)).abs().max().item<float>(), 1e-5F) << "frame " << t;
+  }
+  // Its parameters train with the head's, and the built net has as many as the spec counts.
+  std::int64_t n = 0;
+  for (const auto& p : net->parameters()) n += p.numel();
+  EXPECT_EQ(n, spec.parameter_count());
+  EXPECT_EQ(net->head_parameters().size(), 4u + 2u + 2u) << "LSTM (4), out (2), ego (2)";
+  SpeedNet plain(testing::tiny_spec(Arch::kLstm), 5.0F);
+  EXPECT_FALSE(plain->forward_out(x).ego.defined());
+}
+
 }  // namespace sp::nets

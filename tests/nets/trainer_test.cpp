@@ -248,6 +248,58 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   EXPECT_NEAR(end.card.metrics.at("val_speed_mae_kph").get<double>(), r.best_val_mae, 1e-9);
 }
 
+// --ego-weight on a net without the head: the head starts fresh, trains on the speed now with
+// the rest end to end, and the card holds it and its held-out error.
+TEST_F(TrainerTest, EndToEndWithAnEgoWeightTrainsANewEgoSpeedHead) {
+  std::ostringstream sink;
+  TrainConfig v = config("vanilla", "v");
+  v.max_steps_per_epoch = 4;
+  train(v, sink);
+  TrainConfig h = config("lstm_lp", "h");
+  h.init_from = root_.file("v");
+  h.head_steps = 10;
+  h.head_rounds = 1;
+  train(h, sink);
+  TrainConfig c = config("lstm_lp", "ego");
+  c.e2e_from = root_.file("h");
+  c.e2e_steps = 24;
+  c.e2e_rounds = 2;
+  c.e2e_lr = 1e-3;
+  c.e2e_window = 4;
+  c.e2e_burn_in = 6;
+  c.e2e_batch = 3;
+  c.e2e_accum = 2;
+  c.ego_weight = 1.0;
+  const TrainReport r = train(c, sink);
+  ASSERT_EQ(r.epochs.size(), 2u);
+  EXPECT_NE(sink.str().find("ego-speed head MAE"), std::string::npos);
+  const LoadedModel m = load_model(root_.file("ego"));
+  EXPECT_TRUE(m.card.net.ego_head);
+  EXPECT_EQ(m.card.training.at("ego_weight"), 1.0);
+  EXPECT_EQ(m.card.parameter_count, m.card.net.parameter_count());
+  const double start = m.card.metrics.at("e2e_start_val_ego_speed_mae_kph").get<double>();
+  const double end = m.card.metrics.at("val_ego_speed_mae_kph").get<double>();
+  EXPECT_LT(end, 0.5 * start) << "the fresh head learns the speed: " << start << " -> " << end << " kph";
+
+  // Going on from it without the weight would drop the head: refused, naming the model.
+  TrainConfig drop = c;
+  drop.e2e_from = root_.file("ego");
+  drop.out = root_.file("dropped");
+  drop.ego_weight = 0.0;
+  try {
+    train(drop, sink);
+    ADD_FAILURE() << "dropping the ego head must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(root_.file("ego") + " has an ego-speed head"), std::string::npos) << e.what();
+  }
+  TrainConfig vanilla = config("vanilla", "x");
+  vanilla.ego_weight = 1.0;
+  EXPECT_THROW(vanilla.validate(), std::invalid_argument);
+  TrainConfig negative = config("lstm", "x");
+  negative.ego_weight = -1.0;
+  EXPECT_THROW(negative.validate(), std::invalid_argument);
+}
+
 // Every frame looks the same and the label is 0 for a sequence's first 24 frames, 4 m/s after:
 // only the time since the sequence began explains it. A head trained from zero states placed
 // anywhere (burn-in) cannot tell frame 30 from frame 10; one trained from the state each window

@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -103,6 +105,62 @@ TEST_F(TrainingSetPlan, ValidationDatasetsAreAllValidationRoundRobinAndNeverTheT
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--val-data " + data_), std::string::npos) << e.what();
   }
+}
+
+// The ego-speed head learns the measured speed now, not the label (the speed 0.5 s later); the
+// zoom-stop repeats show the car closing in at no logged speed, so they carry none (NaN).
+TEST_F(TrainingSetPlan, EveryFrameCarriesTheSpeedNowAndZoomStopRepeatsCarryNone) {
+  const std::string stops = root_.file("stops");
+  {
+    data::DatasetMeta meta;
+    meta.id = "synthetic-stops";
+    meta.track = "none";
+    data::DatasetWriter w(stops, meta);
+    for (int s = 0; s < 4; ++s) {
+      data::SequenceInfo info;
+      info.kind = "drive";
+      info.lap = s + 1;
+      w.begin_sequence(info);
+      for (int k = 0; k < 40; ++k) {
+        const double v = std::max(0.0, 6.0 - 0.2 * k);  // brakes to a stop at frame 30
+        data::FrameLabel l;
+        l.frame = k;
+        l.t_s = 0.05 * k;
+        l.speed_mps = v;
+        l.label_speed_mps = std::max(0.0, v - 2.0);  // the speed 10 frames later
+        l.stop_cause = "barrier";
+        l.barrier_state = "closed";
+        l.stop_dist_m = 0.1 * (40 - k);
+        w.add_frame(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(100.0)), l);
+      }
+      w.end_sequence(true, "barrier");
+    }
+  }
+  TrainingSetOptions so;
+  so.val_dirs = {data_};
+  so.augment.zero_cap.enabled = false;
+  so.filtering = false;  // every restart after a barrier stop stays
+  const TrainingSet set = build_training_set({stops}, so);
+  std::size_t drives = 0, zooms = 0, unknown = 0;
+  for (const auto& seq : set.train) {
+    for (const auto& f : seq.frames) {
+      if (f.zoom > 1.0F) {
+        EXPECT_TRUE(std::isnan(f.ego)) << "a zoom-stop repeat";
+        EXPECT_EQ(f.label, 0.0F);
+        ++unknown;
+        continue;
+      }
+      const double v = std::max(0.0, 6.0 - 0.2 * f.frame);
+      EXPECT_NEAR(f.ego, v, 1e-6) << "frame " << f.frame;
+      EXPECT_NEAR(f.label, std::max(0.0, v - 2.0), 1e-6) << "frame " << f.frame;
+    }
+    (seq.kind == "zoom_stop" ? zooms : drives) += 1;
+  }
+  EXPECT_EQ(drives, 4u);
+  EXPECT_EQ(zooms, 4u) << "every barrier stop gets its zoom-stop copy";
+  EXPECT_EQ(unknown, 4u * static_cast<std::size_t>(so.augment.zoom_stop.frames));
+  for (const auto& seq : set.val)
+    for (const auto& f : seq.frames) EXPECT_EQ(f.ego, f.label) << "the synthetic ramp's label is its speed";
 }
 
 }  // namespace
