@@ -59,6 +59,30 @@ class TrainerTest : public ::testing::Test {
     return c;
   }
 
+  /// An end-to-end run writing `out` from the head model "h", itself on the vanilla model "v"
+  /// (both trained here first, deliberately short: 2 x 4 frame steps, 10 head steps, so that
+  /// there is loss left).
+  TrainConfig e2e_config(const std::string& out, std::ostream& sink) const {
+    TrainConfig v = config("vanilla", "v");
+    v.max_steps_per_epoch = 4;
+    train(v, sink);
+    TrainConfig h = config("lstm_lp", "h");
+    h.init_from = root_.file("v");
+    h.head_steps = 10;
+    h.head_rounds = 1;
+    train(h, sink);
+    TrainConfig c = config("lstm_lp", out);
+    c.e2e_from = root_.file("h");
+    c.e2e_steps = 24;
+    c.e2e_rounds = 2;
+    c.e2e_lr = 1e-3;
+    c.e2e_window = 4;
+    c.e2e_burn_in = 6;
+    c.e2e_batch = 3;
+    c.e2e_accum = 2;
+    return c;
+  }
+
   sp::test::TempDir root_{"sp_trainer"};
   std::string data_;
 };
@@ -205,26 +229,7 @@ TEST_F(TrainerTest, AResumedRunEndsWithTheWeightsOfTheUninterruptedOne) {
 
 TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
   std::ostringstream sink;
-  // A deliberately short start (2 x 4 frame steps, 10 head steps) so that there is loss left.
-  TrainConfig v = config("vanilla", "v");
-  v.max_steps_per_epoch = 4;
-  train(v, sink);
-  TrainConfig h = config("lstm_lp", "h");
-  h.init_from = root_.file("v");
-  h.head_steps = 10;
-  h.head_rounds = 1;
-  train(h, sink);
-
-  TrainConfig c = config("lstm_lp", "e");
-  c.e2e_from = root_.file("h");
-  c.e2e_steps = 24;
-  c.e2e_rounds = 2;
-  c.e2e_lr = 1e-3;
-  c.e2e_window = 4;
-  c.e2e_burn_in = 6;
-  c.e2e_batch = 3;
-  c.e2e_accum = 2;
-  const TrainReport r = train(c, sink);
+  const TrainReport r = train(e2e_config("e", sink), sink);
   ASSERT_EQ(r.epochs.size(), 2u);
   for (const auto& e : r.epochs) EXPECT_EQ(e.phase, "e2e");
   // The bounds are the claim of the phase (the loss of the tiny set falls, the held-out error
@@ -252,23 +257,7 @@ TEST_F(TrainerTest, EndToEndPhaseLowersTheLossOfATinySequenceSet) {
 // the rest end to end, and the card holds it and its held-out error.
 TEST_F(TrainerTest, EndToEndWithAnEgoWeightTrainsANewEgoSpeedHead) {
   std::ostringstream sink;
-  TrainConfig v = config("vanilla", "v");
-  v.max_steps_per_epoch = 4;
-  train(v, sink);
-  TrainConfig h = config("lstm_lp", "h");
-  h.init_from = root_.file("v");
-  h.head_steps = 10;
-  h.head_rounds = 1;
-  train(h, sink);
-  TrainConfig c = config("lstm_lp", "ego");
-  c.e2e_from = root_.file("h");
-  c.e2e_steps = 24;
-  c.e2e_rounds = 2;
-  c.e2e_lr = 1e-3;
-  c.e2e_window = 4;
-  c.e2e_burn_in = 6;
-  c.e2e_batch = 3;
-  c.e2e_accum = 2;
+  TrainConfig c = e2e_config("ego", sink);
   c.ego_weight = 1.0;
   const TrainReport r = train(c, sink);
   ASSERT_EQ(r.epochs.size(), 2u);
