@@ -52,13 +52,16 @@ std::vector<std::string> situations_of(const data::FrameLabel& l, bool start, co
 }
 
 void write_row(std::ofstream& f, const std::string& model, const std::string& dataset, const std::string& seq,
-               const data::FrameLabel& l, double label, double pred, const std::vector<std::string>& sits) {
+               const data::FrameLabel& l, double label, double pred, const std::vector<std::string>& sits,
+               const double* ego_kph) {
   char b[256];
   std::snprintf(b, sizeof b, ",%d,%.3f,%.3f,%.4f,%.5f,%.5f,", l.frame, l.t_s, l.s_m, l.speed_mps * kMpsToKph, label, pred);
   f << model << ',' << dataset << ',' << seq << b << l.stop_cause << ',';
   if (std::isfinite(l.stop_dist_m)) f << l.stop_dist_m;
   f << ',' << l.barrier_state << ',' << l.scenario_id << ',';
   for (std::size_t i = 1; i < sits.size(); ++i) f << (i > 1 ? ";" : "") << sits[i];  // sits[0] is "all"
+  f << ',';
+  if (ego_kph != nullptr) f << *ego_kph;
   f << '\n';
   if (!f) throw std::runtime_error("eval: cannot write the frames CSV");
 }
@@ -81,7 +84,7 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
   if (!opt.frames_csv.empty()) {
     rows.open(opt.frames_csv);
     rows << "model,dataset,sequence,frame,t_s,s_m,speed_kph,label,pred,stop_cause,stop_dist_m,barrier_state,scenario_id,"
-            "situations\n";
+            "situations,ego_kph\n";
     if (!rows) throw std::runtime_error(opt.frames_csv + ": cannot write");
   }
   std::vector<ModelEval> out;
@@ -102,7 +105,11 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
         auto pred = predict_frames(m.net, m.card, [&](std::size_t k) { return ds.frame(s, k); }, labels.size(), 32, &ego);
         std::vector<double> label;
         for (const auto& l : labels) label.push_back(speed ? l.label_speed_mps : l.curvature_1pm);
-        if (opt.on_sequence) opt.on_sequence(mi, ds.id(), ds.info(s).name, label, pred);
+        if (opt.on_sequence) {
+          std::vector<double> now;
+          for (const auto& l : labels) now.push_back(l.speed_mps);
+          opt.on_sequence({mi, ds.id(), ds.info(s).name, label, pred, now, ego});
+        }
         std::vector<double> ap, al, fp, fl;
         if (speed) ap = central_accel(pred, dt_s), al = central_accel(label, dt_s), fp = frame_accel(pred, dt_s),
                    fl = frame_accel(label, dt_s);
@@ -116,7 +123,11 @@ std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const st
               if (speed) a->accel.add(ap[k], al[k]), a->f2f.add(fp[k], fl[k]);
               if (!ego.empty()) a->ego.add(ego[k] * kMpsToKph, labels[k].speed_mps * kMpsToKph);
             }
-          if (rows.is_open()) write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k], label[k] * unit, pred[k] * unit, sits);
+          if (rows.is_open()) {
+            const double ego_kph = ego.empty() ? 0.0 : ego[k] * kMpsToKph;
+            write_row(rows, ev.model, ds.id(), ds.info(s).name, labels[k], label[k] * unit, pred[k] * unit, sits,
+                      ego.empty() ? nullptr : &ego_kph);
+          }
         }
       }
     }

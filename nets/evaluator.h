@@ -19,6 +19,7 @@
 // Contract: throws DatasetError / ModelError naming the file for unreadable inputs.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -49,6 +50,17 @@ struct EvalTrack {
   std::function<double(double)> curvature_1pm;         ///< of s; empty: use the label's curvature
 };
 
+/// One model's pass over one sequence, for EvalOptions::on_sequence (views valid during the call).
+struct SequenceTrace {
+  std::size_t model = 0;  ///< index into the models
+  const std::string& dataset;
+  const std::string& sequence;
+  const std::vector<double>& label;  ///< what the net learns (m/s or 1/m)
+  const std::vector<double>& pred;
+  const std::vector<double>& speed;  ///< measured speed now, m/s
+  const std::vector<double>& ego;    ///< the ego-speed head's estimate, m/s; empty without one
+};
+
 struct EvalOptions {
   /// One per dataset (in data_dirs' order), or one for all of them; none: the label's curvature
   /// and no chicanes. Any other count is refused (std::invalid_argument).
@@ -58,12 +70,12 @@ struct EvalOptions {
   int threads = 2;
   /// When set, one CSV row per scored frame and model is written here (model, dataset, sequence,
   /// frame, t_s, s_m, speed_kph, label and prediction in kph for speed nets or 1/m for LateralNet,
-  /// stop_cause, stop_dist_m, barrier_state, scenario_id, situations joined by ';'): where the
-  /// error is, for analysis outside the tool.
+  /// stop_cause, stop_dist_m, barrier_state, scenario_id, situations joined by ';', and ego_kph:
+  /// the ego-speed head's estimate, empty without one): where the error is, for analysis outside
+  /// the tool.
   std::string frames_csv;
-  /// Optional per-sequence hook with (model index, dataset id, sequence name, label, prediction) in SI.
-  std::function<void(std::size_t, const std::string&, const std::string&, const std::vector<double>&,
-                     const std::vector<double>&)> on_sequence;
+  /// Optional per-sequence hook (SequenceTrace, SI units).
+  std::function<void(const SequenceTrace&)> on_sequence;
 };
 
 std::vector<ModelEval> evaluate(const std::vector<std::string>& models, const std::vector<std::string>& data_dirs,

@@ -51,13 +51,13 @@ void run_eval(EvalCliOptions o) {
   // Keep the first sequence that contains a stop, for the speed-trace plot.
   std::string trace_seq;
   std::vector<std::vector<double>> trace_pred(o.models.size());
-  std::vector<double> trace_label;
-  opt.on_sequence = [&](std::size_t mi, const std::string& id, const std::string& name, const std::vector<double>& label,
-                        const std::vector<double>& pred) {
-    const std::string key = id + "/" + name;
-    const bool has_stop = !label.empty() && *std::min_element(label.begin(), label.end()) < 0.1;
-    if (trace_seq.empty() && has_stop) trace_seq = key, trace_label = label;
-    if (key == trace_seq) trace_pred[mi] = pred;
+  std::vector<std::vector<double>> trace_ego(o.models.size());  // empty: the model has no ego-speed head
+  std::vector<double> trace_label, trace_speed;
+  opt.on_sequence = [&](const nets::SequenceTrace& q) {
+    const std::string key = q.dataset + "/" + q.sequence;
+    const bool has_stop = !q.label.empty() && *std::min_element(q.label.begin(), q.label.end()) < 0.1;
+    if (trace_seq.empty() && has_stop) trace_seq = key, trace_label = q.label, trace_speed = q.speed;
+    if (key == trace_seq) trace_pred[q.model] = q.pred, trace_ego[q.model] = q.ego;
   };
   const auto evals = nets::evaluate(o.models, o.data, opt, std::cerr);
 
@@ -71,13 +71,14 @@ void run_eval(EvalCliOptions o) {
       for (const auto& [sit, s] : sits) m["datasets"][id][sit] = stats_json(s, e.speed);
     j["models"].push_back(m);
     const auto& a = e.overall.at("all");
-    if (e.speed)
+    if (e.speed) {
       std::printf("%-40s %-8s speed MAE %.2f kph  accel MAE %.3f m/s^2 (frame-to-frame %.3f)  %zu frames\n",
                   e.model.c_str(), e.arch.c_str(), a.mae, a.accel_mae_mps2, a.accel_f2f_mae_mps2, a.frames);
-    if (e.speed && a.ego_mae_kph >= 0.0)
-      std::printf("%-40s ego-speed head: MAE %.2f kph against the speed now\n", e.model.c_str(), a.ego_mae_kph);
-    else
+      if (a.ego_mae_kph >= 0.0)
+        std::printf("%-40s ego-speed head: MAE %.2f kph against the speed now\n", e.model.c_str(), a.ego_mae_kph);
+    } else {
       std::printf("%-40s %-8s curvature MAE %.4f 1/m  %zu frames\n", e.model.c_str(), e.arch.c_str(), a.mae, a.frames);
+    }
   }
   if (!o.json.empty()) {
     std::ofstream f(o.json);
@@ -95,12 +96,23 @@ void run_eval(EvalCliOptions o) {
       auto& p1 = fig.panel(1, 0).title("acceleration (1 s central difference)").xlabel("t [s]").ylabel("a [m/s^2]");
       p0.line(t, lab, "label", plot::kBlack);
       p1.line(t, nets::central_accel(trace_label, 0.05), "label", plot::kBlack);
+      bool any_ego = false;
       for (std::size_t mi = 0; mi < evals.size(); ++mi) {
         if (!evals[mi].speed || trace_pred[mi].size() != trace_label.size()) continue;
         std::vector<double> v;
         for (double x : trace_pred[mi]) v.push_back(3.6 * x);
         p0.line(t, v, nets::model_label(evals, mi));
         p1.line(t, nets::central_accel(trace_pred[mi], 0.05), nets::model_label(evals, mi));
+        if (trace_ego[mi].size() != trace_label.size()) continue;
+        std::vector<double> e;
+        for (double x : trace_ego[mi]) e.push_back(3.6 * x);
+        p0.line(t, e, "ego-speed head, " + nets::model_label(evals, mi));
+        any_ego = true;
+      }
+      if (any_ego) {  // what the ego-speed heads estimate: the speed now
+        std::vector<double> now;
+        for (double x : trace_speed) now.push_back(3.6 * x);
+        p0.line(t, now, "speed now", plot::kGray, plot::LineStyle::kDashed);
       }
       fig.save(o.out + "/speed_trace.png");
     }

@@ -90,8 +90,9 @@ TEST_F(Evaluator, TheFramesCsvHoldsEveryScoredFrameAndReproducesTheMae) {
     std::vector<std::string> c;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-    if (line.back() == ',') c.emplace_back();  // an empty last field (no situation)
-    ASSERT_EQ(c.size(), 14u) << line;
+    if (line.back() == ',') c.emplace_back();  // an empty last field (no ego-speed head)
+    ASSERT_EQ(c.size(), 15u) << line;
+    EXPECT_TRUE(c[14].empty()) << "no ego-speed head, no estimate: " << line;
     ++rows[c[1]];
     abs_sum += std::abs(std::stod(c[8]) - std::stod(c[7]));
     ++n;
@@ -153,7 +154,28 @@ TEST_F(Evaluator, AnEgoSpeedHeadIsScoredAgainstTheSpeedNow) {
   const std::string with_head = dir_.file("ego");
   save_model(with_head, net, card);
   std::ostringstream progress;
-  const auto evals = evaluate({model_, with_head}, {dir_.file("a"), dir_.file("b")}, {}, progress);
+  EvalOptions opt;
+  opt.frames_csv = dir_.file("ego.csv");
+  std::size_t traced = 0;
+  opt.on_sequence = [&](const SequenceTrace& q) {
+    ASSERT_EQ(q.speed.size(), q.label.size());
+    EXPECT_EQ(q.ego.size(), q.model == 1 ? q.label.size() : 0u);
+    for (double e : q.ego) EXPECT_NEAR(e, 2.0, 1e-5);
+    ++traced;
+  };
+  const auto evals = evaluate({model_, with_head}, {dir_.file("a"), dir_.file("b")}, opt, progress);
+  EXPECT_EQ(traced, 2u * 5u) << "each model, each sequence";
+  std::ifstream f(opt.frames_csv);
+  std::string line;
+  std::getline(f, line);
+  EXPECT_NE(line.find(",ego_kph"), std::string::npos) << line;
+  std::size_t with_estimate = 0;
+  while (std::getline(f, line))
+    if (line.rfind(evals.at(1).model + ",", 0) == 0) {
+      EXPECT_NEAR(std::stod(line.substr(line.rfind(',') + 1)), 7.2, 1e-3) << line;
+      ++with_estimate;
+    }
+  EXPECT_EQ(with_estimate, 100u);
   EXPECT_LT(evals.at(0).overall.at("all").ego_mae_kph, 0.0) << "no ego head, no figure";
   double sum = 0.0;
   int n = 0;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -163,6 +164,39 @@ TEST(Cli, EnduranceShardsRunAsProcessesAndMergeIntoTheWholeRun) {
   const Output bad = run(base + " --shard 3/2");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("1 <= I <= N"), std::string::npos) << bad.out;
+}
+
+// `eval` as a user runs it on a freshly recorded lap: each model's line names its own metric
+// (a SpeedNet's speed MAE, LateralNet's curvature MAE, never the other's), and the JSON holds them.
+TEST(Cli, EvalPrintsEachModelsOwnMetric) {
+  const std::string dir = ::testing::TempDir() + "/cli_test_eval";
+  (void)run("rm -rf " + dir + " && mkdir -p " + dir);
+  const std::string sp = "SPEEDPILOT_ROOT=. " + std::string(SPEEDPILOT_BIN);
+  const Output rec = run(sp + " record --track assets/tracks/test_track.yaml --laps 1 --seed 7 --no-lateral-aug --out " + dir + "/ds");
+  ASSERT_EQ(rec.status, 0) << rec.out;
+  const Output ev = run(sp + " eval --model assets/models/speednet assets/models/lateralnet --data " + dir +
+                        "/ds --threads 1 --json " + dir + "/eval.json");
+  ASSERT_EQ(ev.status, 0) << ev.out;
+  std::istringstream lines(ev.out);
+  int speed_lines = 0, curvature_lines = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("speed MAE") != std::string::npos) {
+      ++speed_lines;
+      EXPECT_NE(line.find("lstm_lp"), std::string::npos) << line;
+    }
+    if (line.find("curvature MAE") != std::string::npos) {
+      ++curvature_lines;
+      EXPECT_NE(line.find("lateral"), std::string::npos) << line;
+    }
+  }
+  EXPECT_EQ(speed_lines, 1) << ev.out;
+  EXPECT_EQ(curvature_lines, 1) << ev.out;
+  EXPECT_EQ(ev.out.find("ego-speed head"), std::string::npos) << "the shipped SpeedNet has none";
+  std::ifstream json(dir + "/eval.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"speed_mae_kph\""), std::string::npos);
+  EXPECT_NE(text.find("\"curvature_mae_1pm\""), std::string::npos);
+  EXPECT_EQ(text.find("\"ego_speed_mae_kph\""), std::string::npos);
 }
 
 }  // namespace
