@@ -56,7 +56,7 @@ struct NetSpec {
   int temporal = 32;       ///< LSTM hidden size (vanilla: width of the FC in its place); 0: none
   /// SpeedNet with LSTM only: a second linear output of the LSTM state, trained on the ego speed
   /// now (an auxiliary task, as the speed branch of Codevilla et al. 2019, CILRS). The target
-  /// speed stays the net's one output; this head makes the state carry the motion the video shows.
+  /// speed stays the net's one output; the head asks the state to carry how fast the car moves.
   bool ego_head = false;
   void validate() const;
   /// Trainable parameters of the network this spec builds (call on a validated spec).
