@@ -38,14 +38,19 @@ std::uint8_t* FrameCache::place(std::size_t n) {
   return at;
 }
 
-Sample FrameCache::sample(const FrameRef& ref, const InputSpec& input, double label_scale, int crop_x, bool flip,
-                          bool speed) {
-  const cv::Mat img = get(ref);
-  Sample s;
-  s.x = to_input(flip ? data::flip_frame(img) : img, input, crop_x);
-  s.label = learned_label(ref, speed, flip) / static_cast<float>(label_scale);
-  s.ego = ref.ego / static_cast<float>(label_scale);
-  return s;
+torch::Tensor FrameCache::inputs(const TrainSequence& seq, std::size_t from, std::size_t n, const ModelCard& card,
+                                 int crop_x, bool flip) {
+  const bool motion = card.net.motion_input;
+  const std::size_t first = motion && from > 0 ? from - 1 : from;  // the frame before the run, if any
+  if (n == 0 || from + n > seq.frames.size()) throw std::out_of_range("FrameCache::inputs: frames past the sequence");
+  auto x = torch::empty({static_cast<int64_t>(from + n - first), 3, card.input.crop_h, card.input.crop_w});
+  for (std::size_t k = first; k < from + n; ++k) {
+    const cv::Mat img = get(seq.frames[k]);
+    x[static_cast<int64_t>(k - first)].copy_(to_input(flip ? data::flip_frame(img) : img, card.input, crop_x));
+  }
+  if (!motion) return x;
+  const torch::Tensor before = first < from ? x[0] : torch::Tensor();
+  return with_motion(x.narrow(0, static_cast<int64_t>(from - first), static_cast<int64_t>(n)), before);
 }
 
 }  // namespace sp::nets

@@ -7,11 +7,15 @@
 //                 the budget in all), not allocated one by one: per-frame allocations, interleaved
 //                 with the decoder's temporaries, held 1.7-2.1x the budget in resident memory
 //                 (a --cache-mb 14000 run reached 24 GB and was killed).
-//   sample(...)   get(ref) -> mirrored when `flip` (data::flip_frame) -> sub-crop at crop_x ->
-//                 normalized tensor [3, crop_h, crop_w] (preprocess.h), and the learned label
-//                 divided by label_scale, negated by the flip for LateralNet (curvature) and
-//                 unchanged for SpeedNet (speed). Flipping before the crop means a flipped frame
-//                 at offset x shows the mirror image of the crop at offset (max - x).
+//   inputs(...)   the network inputs of a run of consecutive frames of one sequence, each
+//                 get(ref) -> mirrored when `flip` (data::flip_frame) -> sub-crop at crop_x ->
+//                 normalized tensor [3, crop_h, crop_w] (preprocess.h), decoded once; for a
+//                 motion-input net (card.net) each is followed by its difference from the frame
+//                 before it in the sequence, preprocessed alike (preprocess.h with_motion(); the
+//                 sequence's first frame: zero difference). Flipping before the crop means a
+//                 flipped frame at offset x shows the mirror image of the crop at offset (max - x).
+//                 The label a frame learns is learned_label(ref, speed, flip) / label_scale
+//                 (training_set.h): negated by the flip for LateralNet, unchanged for SpeedNet.
 //
 // Contract: get() throws data::DatasetError for an undecodable frame; not thread-safe.
 #pragma once
@@ -29,17 +33,13 @@
 
 namespace sp::nets {
 
-struct Sample {
-  torch::Tensor x;  ///< [3, crop_h, crop_w]
-  float label = 0.0F;  ///< normalized (label / label_scale)
-  float ego = 0.0F;    ///< the ego speed now, normalized the same way (ego / label_scale)
-};
-
 class FrameCache {
  public:
   FrameCache(const TrainingSet& set, std::size_t budget_bytes) : set_(set), budget_(budget_bytes) {}
   cv::Mat get(const FrameRef& ref);
-  Sample sample(const FrameRef& ref, const InputSpec& input, double label_scale, int crop_x, bool flip, bool speed);
+  /// Frames [from, from + n) of `seq` -> [n, card.net.input_channels(), crop_h, crop_w].
+  torch::Tensor inputs(const TrainSequence& seq, std::size_t from, std::size_t n, const ModelCard& card, int crop_x,
+                       bool flip);
   [[nodiscard]] std::size_t bytes() const { return bytes_; }  ///< of the frames kept
   [[nodiscard]] std::size_t reserved_bytes() const { return reserved_; }  ///< of the slabs, <= the budget
 

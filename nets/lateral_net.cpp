@@ -9,7 +9,7 @@ namespace sp::nets {
 LateralNetImpl::LateralNetImpl(NetSpec spec) : spec_(std::move(spec)) {
   spec_.validate();
   if (spec_.arch != Arch::kLateral) throw std::invalid_argument("LateralNet: arch must be lateral");
-  trunk_ = register_module("trunk", ConvStack(/*in_channels=*/3, spec_.convs, spec_.input_h, spec_.input_w));
+  trunk_ = register_module("trunk", ConvStack(spec_.input_channels(), spec_.convs, spec_.input_h, spec_.input_w));
   torch::nn::Sequential head;
   int width = trunk_->flat_size();
   for (int hidden : spec_.fc) {

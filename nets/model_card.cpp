@@ -33,7 +33,8 @@ json to_json_base(const ModelCard& card) {
           {"version", ModelCard::kVersion},
           {"arch", to_string(card.net.arch)},
           {"net", {{"input_h", card.net.input_h}, {"input_w", card.net.input_w}, {"convs", convs},
-                   {"fc", card.net.fc}, {"temporal", card.net.temporal}, {"ego_head", card.net.ego_head}}},
+                   {"fc", card.net.fc}, {"temporal", card.net.temporal}, {"ego_head", card.net.ego_head},
+                   {"motion_input", card.net.motion_input}}},
           {"input", {{"frame_w", card.input.frame_w}, {"frame_h", card.input.frame_h},
                      {"crop_w", card.input.crop_w}, {"crop_h", card.input.crop_h}, {"color", "RGB"},
                      {"scale", "1/255"}, {"mean", card.input.mean}, {"std", card.input.std}}},
@@ -79,6 +80,7 @@ ModelCard card_from_doc(const data::JsonDoc& d) {
     c.net.fc.push_back(static_cast<int>(d.integer("/net/fc/" + std::to_string(i), 1, NetLimits::kMaxWidth)));
   c.net.temporal = static_cast<int>(d.integer("/net/temporal", 0, NetLimits::kMaxWidth));
   c.net.ego_head = d.has("/net/ego_head") && d.boolean("/net/ego_head");  // absent: cards before the head
+  c.net.motion_input = d.has("/net/motion_input") && d.boolean("/net/motion_input");  // absent: cards before it
   try {
     c.net.validate();  // the cross-field rules: map sizes, layer counts per arch, total parameters
   } catch (const std::invalid_argument& e) {

@@ -62,6 +62,7 @@ void NetSpec::validate() const {
     fail("SpeedNet needs exactly 2 hidden FC layers and temporal >= 1 (3 FC + 1 LSTM in all)");
   if (arch == Arch::kLateral && temporal != 0) fail("LateralNet has no temporal layer (temporal must be 0)");
   if (ego_head && !is_recurrent(arch)) fail("ego_head: only SpeedNet with LSTM (lstm, lstm_lp) has an ego-speed head");
+  if (motion_input && !is_speed(arch)) fail("motion_input: only SpeedNet (vanilla, lstm, lstm_lp) has a motion input");
   const std::int64_t n = parameter_count();
   if (n > NetLimits::kMaxParameters)
     fail(std::to_string(n) + " parameters, more than the " + std::to_string(NetLimits::kMaxParameters) + " allowed");
@@ -71,7 +72,7 @@ std::int64_t NetSpec::parameter_count() const {
   // Each term is bounded (channels <= 2048, kernel <= 64, widths <= 65536, flat <= 1e8), so the
   // sum fits in 64 bits; it is clamped to the limit + 1 as soon as it passes the limit.
   const std::int64_t cap = NetLimits::kMaxParameters + 1;
-  std::int64_t n = 0, c = 3, h = input_h, w = input_w;
+  std::int64_t n = 0, c = input_channels(), h = input_h, w = input_w;
   auto add = [&](std::int64_t x) { n = std::min(cap, n + std::min(cap, x)); };
   for (const ConvSpec& s : convs) {
     add(static_cast<std::int64_t>(s.out_channels) * c * s.kernel * s.kernel + s.out_channels);

@@ -58,6 +58,11 @@ struct NetSpec {
   /// now (an auxiliary task, as the speed branch of Codevilla et al. 2019, CILRS). The target
   /// speed stays the net's one output; the head asks the state to carry how fast the car moves.
   bool ego_head = false;
+  /// SpeedNet only: the trunk sees each frame and its difference from the frame before it (six
+  /// channels, preprocess.h with_motion()), so a single frame's features can tell how the scene
+  /// moves, which the per-frame trunk cannot (docs/results.md, the ego-speed head).
+  bool motion_input = false;
+  [[nodiscard]] int input_channels() const { return motion_input ? 6 : 3; }
   void validate() const;
   /// Trainable parameters of the network this spec builds (call on a validated spec).
   [[nodiscard]] std::int64_t parameter_count() const;

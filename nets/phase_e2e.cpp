@@ -17,7 +17,7 @@ namespace sp::nets {
 namespace {
 
 struct MicroBatch {
-  torch::Tensor x, y;  ///< window frames [B,W,3,H,W], normalized labels [B,W]
+  torch::Tensor x, y;  ///< window inputs [B,W,C,H,W], normalized labels [B,W]
   torch::Tensor ego;   ///< normalized ego speeds [B,W] (NaN: unknown)
   LstmState state;     ///< after each window's burn-in, [1,B,hidden]
   std::size_t burn_frames = 0;
@@ -33,37 +33,34 @@ MicroBatch draw_micro_batch(Run& run, std::mt19937_64& rng, SpeedNet& sn, const 
   const double flip_p = cfg.flip ? cfg.flip_probability : 0.0;
   const auto B = static_cast<int64_t>(cfg.e2e_batch), W = static_cast<int64_t>(sampler.window());
   MicroBatch mb;
-  mb.x = torch::empty({B, W, 3, card.input.crop_h, card.input.crop_w});
+  const int64_t C = card.net.input_channels();
+  mb.x = torch::empty({B, W, C, card.input.crop_h, card.input.crop_w});
   mb.y = torch::empty({B, W});
   mb.ego = torch::empty({B, W});
   std::vector<BurnInWindow> windows;
-  std::vector<int> crops;
-  std::vector<bool> flips;
+  std::vector<torch::Tensor> burns;  // each window's burn-in inputs, [burn,C,H,W]
+  const auto scale = static_cast<float>(card.label_scale);
   for (int64_t b = 0; b < B; ++b) {
     const BurnInWindow w = sampler.draw(rng);
     const int crop_x = cfg.sub_crop ? std::uniform_int_distribution<int>(0, max_offset)(rng) : max_offset / 2;
     const bool flip = data::flip_drawn(cfg.seed, 3000, first_window + static_cast<std::uint64_t>(b), flip_p);
     const TrainSequence& seq = run.set.train[shard[w.seq]];
+    // Burn-in and window are consecutive frames: one pass preprocesses both.
+    const torch::Tensor x = run.cache.inputs(seq, w.start - w.burn, w.burn + static_cast<std::size_t>(W), card, crop_x, flip);
+    mb.x[b].copy_(x.narrow(0, static_cast<int64_t>(w.burn), W));
+    if (w.burn > 0) burns.push_back(x.narrow(0, 0, static_cast<int64_t>(w.burn)));
     for (int64_t k = 0; k < W; ++k) {
-      const Sample s = run.cache.sample(seq.frames[w.start + static_cast<std::size_t>(k)], card.input, card.label_scale,
-                                        crop_x, flip, true);
-      mb.x[b][k].copy_(s.x);
-      mb.y[b][k] = s.label;
-      mb.ego[b][k] = s.ego;
+      const FrameRef& f = seq.frames[w.start + static_cast<std::size_t>(k)];
+      mb.y[b][k] = learned_label(f, true, flip) / scale;
+      mb.ego[b][k] = f.ego / scale;
     }
-    windows.push_back({shard[w.seq], w.start, w.burn}), crops.push_back(crop_x), flips.push_back(flip);
+    windows.push_back({shard[w.seq], w.start, w.burn});
     mb.burn_frames += w.burn;
   }
   // Burn-in: no gradient, one trunk call over every burn-in frame, the LSTM per window.
   std::vector<int64_t> counts;
   for (const auto& w : windows) counts.push_back(static_cast<int64_t>(w.burn));
-  auto xb = torch::empty({static_cast<int64_t>(mb.burn_frames), 3, card.input.crop_h, card.input.crop_w});
-  int64_t at = 0;
-  for (std::size_t b = 0; b < windows.size(); ++b) {
-    const TrainSequence& seq = run.set.train[windows[b].seq];
-    for (std::size_t k = windows[b].start - windows[b].burn; k < windows[b].start; ++k)
-      xb[at++].copy_(run.cache.sample(seq.frames[k], card.input, card.label_scale, crops[b], flips[b], true).x);
-  }
+  const torch::Tensor xb = burns.empty() ? torch::Tensor() : torch::cat(burns);
   LstmState from;
   if (!prefix_feats.empty()) {
     std::vector<torch::Tensor> prefixes;

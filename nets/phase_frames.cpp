@@ -60,20 +60,20 @@ void frame_phase(Run& run, Net& net, ModelCard card, const std::string& out, con
         steps = step;
         break;
       }
-      auto x = torch::empty({cfg.frame_batch, 1, 3, card.input.crop_h, card.input.crop_w});
+      auto x = torch::empty({cfg.frame_batch, 1, card.net.input_channels(), card.input.crop_h, card.input.crop_w});
       std::vector<float> labels(static_cast<std::size_t>(cfg.frame_batch));
       for (int64_t b = 0; b < cfg.frame_batch; ++b) {
         const std::size_t r = std::uniform_int_distribution<std::size_t>(0, shard_frames - 1)(rng);
         const auto at = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
         const std::size_t seq = shard[at];
-        const FrameRef& f = set.train[seq].frames[r - (at == 0 ? 0 : cumulative[at - 1])];
+        const std::size_t k = r - (at == 0 ? 0 : cumulative[at - 1]);
+        const FrameRef& f = set.train[seq].frames[k];
         const int crop_x = cfg.sub_crop ? data::crop_offset(cfg.seed, epoch, seq, max_offset) : max_offset / 2;
         // The sample's place in the global batch: (step, rank, b).
         const auto sample = static_cast<std::uint64_t>((step * dp.world() + dp.rank()) * cfg.frame_batch + b);
         const bool flip = data::flip_drawn(cfg.seed, static_cast<std::uint64_t>(epoch), sample, flip_p);
-        const Sample s = run.cache.sample(f, card.input, card.label_scale, crop_x, flip, run.speed);
-        x[b][0].copy_(s.x);
-        labels[static_cast<std::size_t>(b)] = s.label;
+        x[b][0].copy_(run.cache.inputs(set.train[seq], k, 1, card, crop_x, flip)[0]);
+        labels[static_cast<std::size_t>(b)] = learned_label(f, run.speed, flip) / static_cast<float>(card.label_scale);
       }
       auto y = torch::from_blob(labels.data(), {cfg.frame_batch, 1}, torch::kFloat32).clone();
       const double lr = lr_at(cfg.lr, cfg.schedule, global_step++, total_steps);

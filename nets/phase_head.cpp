@@ -23,10 +23,7 @@ torch::Tensor sequence_features(SpeedNet& net, const ModelCard& card, FrameCache
   constexpr std::size_t kChunk = 64;
   for (std::size_t start = 0; start < seq.frames.size(); start += kChunk) {
     const std::size_t len = std::min(kChunk, seq.frames.size() - start);
-    auto x = torch::empty({static_cast<int64_t>(len), 3, card.input.crop_h, card.input.crop_w});
-    for (std::size_t k = 0; k < len; ++k)
-      x[static_cast<int64_t>(k)].copy_(cache.sample(seq.frames[start + k], card.input, card.label_scale, crop_x, flip, true).x);
-    chunks.push_back(net->features(x));
+    chunks.push_back(net->features(cache.inputs(seq, start, len, card, crop_x, flip)));
   }
   return torch::cat(chunks);
 }

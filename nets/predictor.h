@@ -9,8 +9,13 @@
 // Contract:
 //  - predict() returns the card's output in SI units (label_speed_mps: m/s, curvature_1pm: 1/m)
 //    and advances the recurrent state; reset() clears it (vanilla/lateral: no state, no-op).
-//  - explain() is stateless (conv trunk only) and returns a frame-sized (frame_w x frame_h)
-//    mask; pixels outside the centred sub-crop are 0.
+//    A motion-input SpeedNet (NetSpec::motion_input) also keeps the last frame, whose
+//    difference the next frame's input carries; reset() forgets it (the next frame: zero
+//    difference, as a training sequence's first frame).
+//  - explain() runs the conv trunk only and changes nothing; it returns a frame-sized
+//    (frame_w x frame_h) mask, pixels outside the centred sub-crop 0. For a motion input it
+//    differences against the frame before the last predict()'s, so explain(frame) right after
+//    predict(frame) shows what that prediction saw.
 //  - Frames must be 8-bit BGR of the card's frame size: anything else throws
 //    std::invalid_argument (a wiring error, caught at the first frame). A non-finite output is
 //    returned as is, for the caller's fault handling.

@@ -17,12 +17,19 @@ std::vector<double> predict_frames(Net& net, const ModelCard& card, const std::f
   const bool want_ego = ego != nullptr && net.spec().ego_head;
   if (ego != nullptr) ego->clear();
   LstmState state;
+  torch::Tensor before;  // the last frame's input, for a motion-input net
   for (std::size_t start = 0; start < n; start += static_cast<std::size_t>(chunk)) {
     const std::size_t len = std::min<std::size_t>(static_cast<std::size_t>(chunk), n - start);
     std::vector<torch::Tensor> xs;
     xs.reserve(len);
     for (std::size_t k = 0; k < len; ++k) xs.push_back(to_input(frame(start + k), card.input, crop_x));
-    const torch::Tensor x = torch::stack(xs).unsqueeze(0);
+    torch::Tensor frames = torch::stack(xs);
+    if (card.net.motion_input) {
+      const torch::Tensor last = frames[static_cast<int64_t>(len) - 1];
+      frames = with_motion(frames, before);
+      before = last;
+    }
+    const torch::Tensor x = frames.unsqueeze(0);
     torch::Tensor y;
     if (want_ego) {
       SpeedOut o = net.speed()->forward_out(x, state);

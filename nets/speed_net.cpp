@@ -14,7 +14,7 @@ LstmState LstmState::detach() const {
 SpeedNetImpl::SpeedNetImpl(NetSpec spec, float output_bias) : spec_(std::move(spec)) {
   spec_.validate();
   if (!is_speed(spec_.arch)) throw std::invalid_argument("SpeedNet: arch must be vanilla, lstm or lstm_lp");
-  trunk_ = register_module("trunk", ConvStack(/*in_channels=*/3, spec_.convs, spec_.input_h, spec_.input_w));
+  trunk_ = register_module("trunk", ConvStack(spec_.input_channels(), spec_.convs, spec_.input_h, spec_.input_w));
   fc1_ = register_module("fc1", torch::nn::Linear(trunk_->flat_size(), spec_.fc[0]));
   fc2_ = register_module("fc2", torch::nn::Linear(spec_.fc[0], spec_.fc[1]));
   if (is_recurrent(spec_.arch)) {

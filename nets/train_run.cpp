@@ -171,9 +171,17 @@ void copy_parameters(Net& from, Net& to, const std::vector<std::string>& prefixe
     for (const auto& pre : prefixes) wanted = wanted || name.rfind(pre, 0) == 0;
     if (!wanted) continue;
     torch::Tensor* d = dst.find(name);
-    if (d == nullptr || d->sizes() != p.value().sizes())
+    const bool widened = name == "trunk.conv0.weight" && !from.spec().motion_input && to.spec().motion_input;
+    const torch::Tensor src = p.value();
+    if (d != nullptr && widened && d->dim() == 4 && src.dim() == 4 && d->size(1) == 2 * src.size(1) &&
+        d->narrow(1, 0, src.size(1)).sizes() == src.sizes()) {
+      d->zero_();
+      d->narrow(1, 0, src.size(1)).copy_(src);  // the difference channels start at zero
+      continue;
+    }
+    if (d == nullptr || d->sizes() != src.sizes())
       throw std::invalid_argument(what + ": parameter " + name + " does not match the new net");
-    d->copy_(p.value());
+    d->copy_(src);
   }
 }
 

@@ -11,7 +11,9 @@
 //                                        + 1 s central-difference accel MAE, or curvature MAE
 //
 // Contract: copy_parameters() throws std::invalid_argument naming the first parameter that is
-// missing or shaped differently in `to`; parameters outside `prefixes` are left alone.
+// missing or shaped differently in `to`; parameters outside `prefixes` are left alone. From a
+// net without a motion input into one with it, the first conv's weights fill the frame's
+// channels and the difference channels' weights are zero, so `to` computes what `from` did.
 #pragma once
 
 #include <torch/torch.h>

@@ -80,6 +80,7 @@ void TrainConfig::validate() const {
   if (lambda_reg < 0.0) fail("--lambda-reg must be >= 0");
   if (!(ego_weight >= 0.0 && ego_weight <= 1e3)) fail("--ego-weight must be in [0, 1000]");
   if (ego_weight > 0.0 && arch != "lstm" && arch != "lstm_lp") fail("--ego-weight is for lstm and lstm_lp");
+  if (motion_input && arch == "lateral") fail("--motion-input is for SpeedNet (vanilla, lstm, lstm_lp)");
   if (arch == "lstm" && lambda_p > 0.0) fail("--lambda-p must be 0 for arch lstm (use lstm_lp)");
   if (!(val_fraction > 0.0 && val_fraction < 1.0)) fail("--val-fraction must be in (0, 1)");
   if (patience < 1) fail("--patience must be >= 1");
@@ -107,10 +108,13 @@ double TrainConfig::effective_lambda_p() const {
 
 namespace {
 
-// Going on from a model with an ego-speed head in a net without one would drop a trained part.
-void refuse_dropped_ego_head(const LoadedModel& from, Net& to, const std::string& path, const std::string& what) {
+// Going on from a model with an ego-speed head or a motion input in a net without it would drop
+// a trained part.
+void refuse_dropped_part(const LoadedModel& from, Net& to, const std::string& path, const std::string& what) {
   if (from.card.net.ego_head && !to.spec().ego_head)
     throw std::invalid_argument(what + ": " + path + " has an ego-speed head; pass --ego-weight W > 0 to train it on");
+  if (from.card.net.motion_input && !to.spec().motion_input)
+    throw std::invalid_argument(what + ": " + path + " has a motion input; pass --motion-input to train it on");
 }
 
 TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataParallel& dp) {
@@ -153,6 +157,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   card.training = {{"epochs", cfg.epochs}, {"lr", cfg.lr},
                    {"schedule", cfg.schedule}, {"optimizer", "adam"}, {"lambda_p", weights.lambda_p},
                    {"lambda_reg", weights.lambda_reg}, {"lp_form", "mean_t((dY - dYhat)^2)"}, {"ego_weight", cfg.ego_weight},
+                   {"motion_input", cfg.motion_input},
                    {"val_fraction", cfg.val_fraction}, {"patience", cfg.patience}, {"threads", cfg.threads},
                    {"max_steps_per_epoch", cfg.max_steps_per_epoch},
                    {"augment", {{"zoom_stop", cfg.zoom_stop}, {"zero_cap", cfg.zero_cap},
@@ -188,6 +193,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   const float bias = speed ? static_cast<float>(mean / card.label_scale) : 0.0F;
   NetSpec spec = default_spec(arch);
   spec.ego_head = cfg.ego_weight > 0.0;
+  spec.motion_input = cfg.motion_input;
   Net net(spec, bias);
   card.net = net.spec();  // validation reads the arch from the card
   card.parameter_count = net.parameter_count();
@@ -212,6 +218,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
       if (init.card.net.arch != arch)
         throw std::invalid_argument("train --init-from: " + cfg.init_from + " is a " + to_string(init.card.net.arch) +
                                     " model; " + cfg.arch + " starts from a " + cfg.arch + " model");
+      refuse_dropped_part(init, net, cfg.init_from, "train --init-from");
       copy_parameters(init.net, net, {}, "train --init-from");
       card.input = init.card.input;
       card.label_scale = init.card.label_scale;
@@ -227,7 +234,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
     if (init.card.net.arch != arch)
       throw std::invalid_argument("train --e2e-from: " + cfg.e2e_from + " is a " + to_string(init.card.net.arch) +
                                   " model, expected " + cfg.arch);
-    refuse_dropped_ego_head(init, net, cfg.e2e_from, "train --e2e-from");
+    refuse_dropped_part(init, net, cfg.e2e_from, "train --e2e-from");
     copy_parameters(init.net, net, {}, "train --e2e-from");  // a head the source lacks starts fresh
     card.input = init.card.input;
     card.label_scale = init.card.label_scale;
@@ -242,7 +249,9 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   // Per-frame part for the recurrent nets: a vanilla net trained here, or a given one.
   std::string frames_model = cfg.init_from;
   if (frames_model.empty()) {
-    Net vanilla(default_spec(Arch::kVanilla), bias);
+    NetSpec vspec = default_spec(Arch::kVanilla);
+    vspec.motion_input = cfg.motion_input;
+    Net vanilla(vspec, bias);
     ModelCard vcard = card;
     vcard.net = vanilla.spec();
     vcard.parameter_count = vanilla.parameter_count();
@@ -265,7 +274,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                                 " model, expected vanilla or " + cfg.arch);
   // A vanilla model gives the per-frame part; a model of this arch every weight (the head phase
   // then goes on from its head, e.g. retrained with --state-from-start).
-  if (init.card.net.arch == arch) refuse_dropped_ego_head(init, net, frames_model, "train --init-from");
+  if (init.card.net.arch == arch) refuse_dropped_part(init, net, frames_model, "train --init-from");
   copy_parameters(init.net, net, init.card.net.arch == arch ? std::vector<std::string>{} : frame_part, "train --init-from");
   card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;

@@ -133,6 +133,10 @@ struct TrainConfig {
   /// > 0 (lstm, lstm_lp): the net has an ego-speed head (net_spec.h), its MSE against the speed
   /// now weighted so in the head and end-to-end phases; 0: no such head.
   double ego_weight = 0.0;
+  /// SpeedNet: the trunk sees each frame and its difference from the frame before it (six
+  /// channels, net_spec.h). Going on (--e2e-from / --init-from) from a net without it widens the
+  /// first conv with zero weights for the difference channels, so the run starts as that net.
+  bool motion_input = false;
   double val_fraction = 0.15;
   std::vector<std::string> val_data;  ///< validation-only datasets (empty: val_fraction of data_dirs)
   int patience = 3;               ///< epochs without validation improvement before stopping

@@ -77,6 +77,9 @@ void register_train(CLI::App& app) {
   cmd->add_option("--ego-weight", cfg->ego_weight,
                   "lstm/lstm_lp: add an ego-speed head trained on the speed now, its MSE weighted so (0: none)")
       ->capture_default_str();
+  cmd->add_flag("--motion-input", cfg->motion_input,
+                "SpeedNet: feed the trunk each frame and its difference from the frame before (6 channels); "
+                "from a model without it, the difference weights start at zero");
   auto* val_fraction =
       cmd->add_option("--val-fraction", cfg->val_fraction, "Share of drive sequences held for validation")
           ->capture_default_str();

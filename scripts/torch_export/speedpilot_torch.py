@@ -6,6 +6,7 @@ the input preprocessing (nets/preprocess.cpp). Needs only torch (Debian: python3
     model, card = sp.load_model("assets/models/speednet")   # eval() mode
     x = sp.preprocess(frame_bgr_uint8, card)                 # [3, crop_h, crop_w]
     y, h, c = model(x[None, None])                           # y [1, 1] in label units
+    # a motion-input card (net.motion_input): x = sp.with_motion(frames [n,3,H,W], before)[k]
     speed_mps = y * card["label_scale"]
 
 MODEL.pt is what LibTorch's torch::save(module) writes: a TorchScript archive whose attributes
@@ -31,12 +32,25 @@ def _fnv1a64(data: bytes) -> str:
     return "fnv1a64:%016x" % h
 
 
+def input_channels(net):
+    """6 for a motion-input SpeedNet (each frame and its difference from the frame before), else 3."""
+    return 6 if net.get("motion_input", False) else 3
+
+
+def with_motion(frames, before=None):
+    """Consecutive frames' inputs [n,3,h,w] (+ the frame before them) -> [n,6,h,w], exactly
+    nets/preprocess.cpp with_motion(): cat(x_t, x_t - x_{t-1}); no frame before: zero difference."""
+    first = frames[:1] if before is None else before[None]
+    prev = torch.cat([first, frames[:-1]])
+    return torch.cat([frames, frames - prev], 1)
+
+
 class ConvStack(nn.Module):
     """Conv2d + ReLU chain, no padding; children conv0, conv1, ... as in the C++ ConvStack."""
 
-    def __init__(self, convs, input_h, input_w):
+    def __init__(self, convs, input_h, input_w, in_channels=3):
         super().__init__()
-        c, h, w = 3, input_h, input_w
+        c, h, w = in_channels, input_h, input_w
         self.n = len(convs)
         for i, s in enumerate(convs):
             k, st = s["kernel"], s["stride"]
@@ -64,7 +78,7 @@ class SpeedNet(nn.Module):
         super().__init__()
         net = card["net"]
         self.recurrent = card["arch"] in ("lstm", "lstm_lp")
-        self.trunk = ConvStack(net["convs"], net["input_h"], net["input_w"])
+        self.trunk = ConvStack(net["convs"], net["input_h"], net["input_w"], input_channels(net))
         fc, t = net["fc"], net["temporal"]
         self.fc1 = nn.Linear(self.trunk.flat_size, fc[0])
         self.fc2 = nn.Linear(fc[0], fc[1])
@@ -106,7 +120,7 @@ class LateralNet(nn.Module):
         super().__init__()
         net = card["net"]
         self.recurrent = False
-        self.trunk = ConvStack(net["convs"], net["input_h"], net["input_w"])
+        self.trunk = ConvStack(net["convs"], net["input_h"], net["input_w"], input_channels(net))
         layers, width = [], self.trunk.flat_size
         for hidden in net["fc"]:
             layers += [nn.Linear(width, hidden), nn.ReLU()]
@@ -179,7 +193,8 @@ def preprocess(frame_bgr, card, crop_x=None):
 
 
 class OnnxWrapper(nn.Module):
-    """The exported graph: normalized frames [B,T,3,H,W] (+ h0, c0 [1,B,hidden] for the LSTM
+    """The exported graph: normalized frames [B,T,C,H,W] (C = input_channels: a motion input's
+    caller composes with_motion) (+ h0, c0 [1,B,hidden] for the LSTM
     nets) -> output [B,T] in SI units (label_scale applied) (+ h1, c1)."""
 
     def __init__(self, module, card):
@@ -199,7 +214,7 @@ def export_onnx(model, out_path, opset=13):
     module, card = load_model(model)
     wrapper = OnnxWrapper(module, card).eval()
     inp = card["input"]
-    frames = torch.zeros(1, 2, 3, inp["crop_h"], inp["crop_w"])
+    frames = torch.zeros(1, 2, input_channels(card["net"]), inp["crop_h"], inp["crop_w"])
     if module.recurrent:
         h0 = torch.zeros(1, 1, module.hidden)
         args, names_in, names_out = (frames, h0, h0.clone()), ["frames", "h0", "c0"], ["output", "h1", "c1"]

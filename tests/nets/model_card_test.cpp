@@ -144,5 +144,22 @@ TEST_F(ModelCardBounds, TheEgoHeadFlagRoundTripsAndCardsWithoutItHaveNone) {
   EXPECT_NE(refusal(put(j.dump())).find("ego_head"), std::string::npos) << "no ego head without an LSTM";
 }
 
+TEST_F(ModelCardBounds, TheMotionInputFlagRoundTripsAndCardsWithoutItHaveNone) {
+  ModelCard c = read_card("assets/models/speednet.json");
+  EXPECT_FALSE(c.net.motion_input) << "the shipped cards predate the field";
+  c.net.motion_input = true;
+  c.parameter_count = c.net.parameter_count();
+  write_card(dir_.file("m.json"), c);
+  const ModelCard back = read_card(dir_.file("m.json"));
+  EXPECT_TRUE(back.net.motion_input);
+  EXPECT_EQ(back.parameter_count, c.parameter_count);
+  nlohmann::json j = to_json(c);
+  j["net"]["motion_input"] = "yes";
+  EXPECT_NE(refusal(put(j.dump())).find("motion_input: expected true or false"), std::string::npos);
+  j = to_json(read_card("assets/models/lateralnet.json"));
+  j["net"]["motion_input"] = true;
+  EXPECT_NE(refusal(put(j.dump())).find("motion_input"), std::string::npos) << "LateralNet has no motion input";
+}
+
 }  // namespace
 }  // namespace sp::nets

@@ -51,4 +51,25 @@ TEST(NetSpec, TheEgoSpeedHeadIsCountedAndOnlyForTheLstmNets) {
   }
 }
 
+TEST(NetSpec, AMotionInputDoublesTheFirstConvsInputChannelsAndIsOnlyForSpeedNet) {
+  for (Arch a : {Arch::kVanilla, Arch::kLstm, Arch::kLstmLp}) {
+    NetSpec s = default_spec(a);
+    const std::int64_t without = s.parameter_count();
+    s.motion_input = true;
+    EXPECT_NO_THROW(s.validate());
+    EXPECT_EQ(s.input_channels(), 6);
+    const ConvSpec& c0 = s.convs.front();
+    EXPECT_EQ(s.parameter_count(), without + 3 * c0.out_channels * c0.kernel * c0.kernel)
+        << "three more input channels of the first conv, nothing else";
+  }
+  NetSpec lateral = default_spec(Arch::kLateral);
+  lateral.motion_input = true;
+  try {
+    lateral.validate();
+    ADD_FAILURE() << "a motion input on LateralNet must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("motion_input"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace sp::nets

@@ -24,4 +24,29 @@ TEST(Preprocess, RefusesWrongFramesAndCrops) {
   EXPECT_THROW(to_input(cv::Mat(240, 320, CV_8UC3), spec, 21), std::invalid_argument);
 }
 
+TEST(Preprocess, TheMotionInputIsEachFrameThenItsDifferenceFromTheFrameBefore) {
+  // Three 1x2 "frames" whose channels hold 1, 2, 3 (+10 per frame), and a frame before them.
+  auto frames = torch::zeros({3, 3, 1, 2});
+  for (int t = 0; t < 3; ++t)
+    for (int c = 0; c < 3; ++c) frames[t][c].fill_(10.0F * static_cast<float>(t) + static_cast<float>(c + 1));
+  const torch::Tensor before = torch::full({3, 1, 2}, -4.0F);
+  const torch::Tensor m = with_motion(frames, before);
+  ASSERT_EQ(m.sizes(), (std::vector<int64_t>{3, 6, 1, 2}));
+  EXPECT_TRUE(torch::equal(m.narrow(1, 0, 3), frames)) << "the frame itself first";
+  EXPECT_TRUE(torch::equal(m[0].narrow(0, 3, 3), frames[0] - before));
+  EXPECT_TRUE(torch::equal(m[1].narrow(0, 3, 3), torch::full({3, 1, 2}, 10.0F)));
+  EXPECT_TRUE(torch::equal(m[2].narrow(0, 3, 3), torch::full({3, 1, 2}, 10.0F)));
+  // No frame before (a sequence's first frame): a zero difference.
+  EXPECT_TRUE(torch::equal(with_motion(frames, torch::Tensor())[0].narrow(0, 3, 3), torch::zeros({3, 1, 2})));
+  // Streaming one frame at a time with the last one kept gives the batch answer.
+  torch::Tensor last;
+  for (int64_t t = 0; t < 3; ++t) {
+    const torch::Tensor one = with_motion(frames.narrow(0, t, 1), t == 0 ? before : last);
+    EXPECT_TRUE(torch::equal(one[0], m[t])) << "frame " << t;
+    last = frames[t];
+  }
+  EXPECT_THROW(with_motion(torch::zeros({2, 6, 1, 2}), torch::Tensor()), std::invalid_argument);
+  EXPECT_THROW(with_motion(frames, torch::zeros({3, 2, 2})), std::invalid_argument);
+}
+
 }  // namespace sp::nets

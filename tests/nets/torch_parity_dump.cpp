@@ -2,7 +2,8 @@
 // (scripts/torch_export/check_parity.py). Loads MODEL with the C++ loader, renders FRAMES
 // camera frames along the test track (CameraRenderer, neutral appearance), feeds them one at a
 // time through the network with the LSTM state carried frame to frame (the Predictor's path:
-// to_input() of the centred crop, Net::forward), and writes a torch archive with
+// to_input() of the centred crop, with_motion() against the frame before for a motion-input
+// net, Net::forward), and writes a torch archive with
 //   frames   uint8 [N, frame_h, frame_w, 3]  BGR, as rendered
 //   input0   float [3, crop_h, crop_w]       the preprocessed first frame
 //   output   float [N]   eval-mode output in SI units (label_scale applied, output ReLU)
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     const bool recurrent = is_recurrent(m.card.net.arch);
     const int hidden = m.card.net.temporal;
     auto h = torch::zeros({n, recurrent ? hidden : 0}), c = torch::zeros({n, recurrent ? hidden : 0});
-    torch::Tensor input0;
+    torch::Tensor input0, before;
     LstmState state, state_train;
     for (int k = 0; k < n; ++k) {
       // 1.2 m apart from s = 20 m: the view changes frame to frame (cones pass by).
@@ -50,8 +51,10 @@ int main(int argc, char** argv) {
       cv::Mat bgr = camera.render(pose, sp::sim::SceneState{}, static_cast<std::uint64_t>(k));
       if (bgr.cols != in.frame_w || bgr.rows != in.frame_h) throw std::runtime_error("rendered frame size != card frame size");
       frames[k].copy_(torch::from_blob(bgr.data, {in.frame_h, in.frame_w, 3}, torch::kUInt8));
-      const torch::Tensor x = to_input(bgr, in, centre_crop_x(in));
-      if (k == 0) input0 = x.clone();
+      const torch::Tensor frame = to_input(bgr, in, centre_crop_x(in));
+      if (k == 0) input0 = frame.clone();
+      const torch::Tensor x = m.card.net.motion_input ? with_motion(frame.unsqueeze(0), before)[0] : frame;
+      before = frame;
       m.net.module()->eval();
       auto [y, next] = m.net.forward(x.unsqueeze(0).unsqueeze(0), state);
       state = next;

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -22,7 +23,11 @@
 #include "nets/evaluator.h"
 #include "nets/frame_cache.h"
 #include "nets/model_io.h"
+#include "nets/predictor.h"
 #include "nets/preprocess.h"
+#include "nets/sequence_predict.h"
+#include "nets/tiny_spec.h"
+#include "nets/train_run.h"
 #include "nets/training_set.h"
 #include "nets/window_sampler.h"
 #include "nets/synthetic_dataset.h"
@@ -289,6 +294,175 @@ TEST_F(TrainerTest, EndToEndWithAnEgoWeightTrainsANewEgoSpeedHead) {
   EXPECT_THROW(negative.validate(), std::invalid_argument);
 }
 
+TEST_F(TrainerTest, AMotionInputCarriesEachFramesDifferenceFromTheFrameBeforeItInItsSequence) {
+  TrainingSetOptions so;
+  so.val_fraction = 0.2;
+  TrainingSet set = build_training_set({data_}, so);
+  FrameCache cache(set, 1u << 24);
+  ModelCard plain;
+  plain.net = default_spec(Arch::kLstmLp);
+  ModelCard motion = plain;
+  motion.net.motion_input = true;
+  const TrainSequence& seq = set.train.front();
+  for (bool flip : {false, true}) {
+    const torch::Tensor x3 = cache.inputs(seq, 0, 6, plain, 4, flip);
+    const torch::Tensor x6 = cache.inputs(seq, 0, 6, motion, 4, flip);
+    ASSERT_EQ(x3.sizes(), (std::vector<int64_t>{6, 3, 240, 300}));
+    ASSERT_EQ(x6.sizes(), (std::vector<int64_t>{6, 6, 240, 300}));
+    EXPECT_TRUE(torch::equal(x6.narrow(1, 0, 3), x3)) << "the frames themselves first";
+    EXPECT_TRUE(torch::equal(x6[0].narrow(0, 3, 3), torch::zeros({3, 240, 300}))) << "a sequence's first frame";
+    for (int64_t k = 1; k < 6; ++k) EXPECT_TRUE(torch::equal(x6[k].narrow(0, 3, 3), x3[k] - x3[k - 1])) << "frame " << k;
+    EXPECT_GT(x6.narrow(1, 3, 3).abs().max().item<float>(), 0.0F) << "the ramp's frames differ";
+    // A run that starts inside the sequence differences against the frame before it.
+    EXPECT_TRUE(torch::equal(cache.inputs(seq, 3, 3, motion, 4, flip), x6.narrow(0, 3, 3)));
+  }
+  EXPECT_THROW((void)cache.inputs(seq, seq.frames.size() - 1, 2, motion, 4, false), std::out_of_range);
+}
+
+// --motion-input from a net without it widens the first conv with zero weights for the
+// difference channels: the widened net computes what the source did, to the last bit of the
+// conv sums' rounding.
+TEST(TrainerWarmStart, AWidenedMotionInputStartsAsTheNetItCameFrom) {
+  torch::manual_seed(4);
+  Net plain(testing::tiny_spec(Arch::kLstm), 5.0F);
+  NetSpec spec = testing::tiny_spec(Arch::kLstm);
+  spec.motion_input = true;
+  Net motion(spec, 0.0F);
+  copy_parameters(plain, motion, {}, "test");
+  const torch::Tensor w = motion.module()->named_parameters()["trunk.conv0.weight"];
+  ASSERT_EQ(w.size(1), 6);
+  EXPECT_TRUE(torch::equal(w.narrow(1, 3, 3), torch::zeros_like(w.narrow(1, 3, 3))));
+  plain.module()->eval(), motion.module()->eval();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::randn({7, 3, 24, 30});
+  auto [y3, s3] = plain.forward(x.unsqueeze(0));
+  auto [y6, s6] = motion.forward(with_motion(x, torch::Tensor()).unsqueeze(0));
+  EXPECT_LT((y3 - y6).abs().max().item<float>(), 1e-5F);
+  // The other way would drop the difference weights: refused, naming the parameter.
+  try {
+    copy_parameters(motion, plain, {}, "test");
+    ADD_FAILURE() << "a six-channel conv does not fit a three-channel one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("trunk.conv0.weight"), std::string::npos) << e.what();
+  }
+}
+
+// End to end with --motion-input from the plain head model: it starts where that model stands
+// (its held-out error), trains the difference weights, and the runtime predictor streams what
+// eval's sequence prediction gives on the same frames.
+TEST_F(TrainerTest, EndToEndWithAMotionInputStartsAsItsSourceAndStreamsAsEvalPredicts) {
+  std::ostringstream sink;
+  TrainConfig c = e2e_config("mo", sink);
+  c.motion_input = true;
+  const TrainReport r = train(c, sink);
+  const LoadedModel h = load_model(root_.file("h"));
+  LoadedModel m = load_model(root_.file("mo"));
+  EXPECT_TRUE(m.card.net.motion_input);
+  EXPECT_EQ(m.card.training.at("motion_input"), true);
+  EXPECT_EQ(m.card.parameter_count, m.card.net.parameter_count());
+  EXPECT_NEAR(r.e2e_start_val_mae, h.card.metrics.at("val_speed_mae_kph").get<double>(), 1e-3)
+      << "the widened net starts as the head model";
+  const torch::Tensor w = m.net.module()->named_parameters()["trunk.conv0.weight"];
+  EXPECT_GT(w.narrow(1, 3, 3).abs().max().item<float>(), 0.0F) << "the difference weights trained";
+
+  TrainingSetOptions so;
+  so.val_fraction = 0.2;
+  const TrainingSet set = build_training_set({data_}, so);
+  const TrainSequence& seq = set.val.front();
+  LoadedModel eval_copy = load_model(root_.file("mo"));
+  const std::vector<double> batch = predict_frames(eval_copy.net, eval_copy.card,
+                                                   [&](std::size_t k) { return load_frame(set, seq.frames[k]); },
+                                                   seq.frames.size(), /*chunk=*/5, nullptr);
+  Predictor p = Predictor::load(root_.file("mo"));
+  p.reset();
+  for (std::size_t k = 0; k < seq.frames.size(); ++k) {
+    const cv::Mat frame = load_frame(set, seq.frames[k]);
+    EXPECT_NEAR(p.predict(frame), batch[k], 1e-4) << "frame " << k;
+    const cv::Mat mask = p.explain(frame);
+    EXPECT_EQ(mask.size(), frame.size());
+  }
+
+  // Going on from it without --motion-input would drop the difference weights: refused.
+  TrainConfig drop = c;
+  drop.e2e_from = root_.file("mo");
+  drop.out = root_.file("dropped");
+  drop.motion_input = false;
+  try {
+    train(drop, sink);
+    ADD_FAILURE() << "dropping the motion input must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(root_.file("mo") + " has a motion input"), std::string::npos) << e.what();
+  }
+  TrainConfig lateral = config("lateral", "x");
+  lateral.motion_input = true;
+  EXPECT_THROW(lateral.validate(), std::invalid_argument);
+}
+
+// A label only motion explains: every frame is a crop of one noise texture, which slides 4 px a
+// frame in the "moving" sequences (label 4 m/s) and stands in the others (0 m/s), so no single
+// frame tells them apart. A per-frame net (vanilla) learns the mean; with the motion input it
+// tells them apart, on sequences of another texture it never saw.
+TEST_F(TrainerTest, AMotionInputLearnsWhatOnlyTheMotionBetweenFramesExplains) {
+  const auto write = [&](const std::string& dir, std::uint64_t seed) {
+    data::DatasetMeta meta;
+    meta.id = "motion-" + std::to_string(seed);
+    meta.track = "none";
+    data::DatasetWriter w(dir, meta);
+    cv::Mat texture(240, 320 + 4 * 40, CV_8UC3);
+    cv::theRNG().state = seed;
+    cv::randu(texture, cv::Scalar::all(0), cv::Scalar::all(255));
+    cv::GaussianBlur(texture, texture, {5, 5}, 1.5);
+    for (int s = 0; s < 8; ++s) {
+      const bool moving = s % 2 == 1;
+      data::SequenceInfo info;
+      info.lap = s + 1;
+      w.begin_sequence(info);
+      for (int k = 0; k < 32; ++k) {
+        const int x0 = moving ? 4 * k : 4 * ((5 * s) % 32);  // standing: each sequence its own crop, held
+        data::FrameLabel l;
+        l.frame = k;
+        l.t_s = 0.05 * k;
+        l.speed_mps = l.label_speed_mps = l.target_speed_mps = moving ? 4.0 : 0.0;
+        l.lap = s + 1;
+        w.add_frame(texture(cv::Rect(x0, 0, 320, 240)).clone(), l);
+      }
+      w.end_sequence(false, "");
+    }
+  };
+  write(root_.file("mtrain"), 11);
+  write(root_.file("mtest"), 12);
+  std::ostringstream sink;
+  const auto mae_after_training = [&](const std::string& out, bool motion) {
+    TrainConfig c = config("vanilla", out);
+    c.data_dirs = {root_.file("mtrain")};
+    c.zoom_stop = c.zero_cap = c.filtering = false;
+    c.motion_input = motion;
+    c.epochs = 6;
+    c.patience = 6;
+    train(c, sink);
+    LoadedModel m = load_model(root_.file(out));
+    TrainingSetOptions so;
+    so.filtering = false;
+    const TrainingSet test = build_training_set({root_.file("mtest")}, so);
+    std::vector<TrainSequence> all = test.train;
+    all.insert(all.end(), test.val.begin(), test.val.end());
+    EXPECT_EQ(all.size(), 8u);
+    double err = 0.0;
+    int n = 0;
+    for (const TrainSequence& seq : all) {
+      const std::vector<double> y = predict_frames(m.net, m.card, [&](std::size_t k) { return load_frame(test, seq.frames[k]); },
+                                                   seq.frames.size(), 16, nullptr);
+      for (std::size_t k = 1; k < y.size(); ++k, ++n) err += std::abs(y[k] - seq.frames[k].label);  // frame 0 has no motion
+    }
+    return err / n;
+  };
+  const double plain = mae_after_training("mplain", false);
+  const double motion = mae_after_training("mmotion", true);
+  std::printf("held-out MAE: per-frame %.2f m/s, motion input %.2f m/s\n", plain, motion);
+  EXPECT_GT(plain, 1.0) << "a single frame cannot tell 4 m/s from standing still";
+  EXPECT_LT(motion, 0.5 * plain) << "the motion input can: " << plain << " -> " << motion << " m/s";
+}
+
 // Every frame looks the same and the label is 0 for a sequence's first 24 frames, 4 m/s after:
 // only the time since the sequence began explains it. A head trained from zero states placed
 // anywhere (burn-in) cannot tell frame 30 from frame 10; one trained from the state each window
@@ -394,23 +568,25 @@ TEST_F(TrainerTest, FlippedSampleIsTheMirrorImageWithTheCurvatureNegated) {
   so.val_fraction = 0.2;
   TrainingSet set = build_training_set({data_}, so);
   FrameCache cache(set, 1u << 20);
-  InputSpec in;
+  ModelCard card;
+  card.net = default_spec(Arch::kLateral);
+  InputSpec& in = card.input;
   in.frame_w = 320;
   in.frame_h = 240;
   FrameRef ref = set.train.front().frames.at(5);
   ref.label = 0.04F;  // a left turn
+  const TrainSequence one{{ref}, "drive"};
   const int max_offset = in.frame_w - in.crop_w;
   for (int crop_x : {0, 7, max_offset}) {
-    const Sample plain = cache.sample(ref, in, 0.1, max_offset - crop_x, false, false);
-    const Sample flipped = cache.sample(ref, in, 0.1, crop_x, true, false);
+    const torch::Tensor plain = cache.inputs(one, 0, 1, card, max_offset - crop_x, false)[0];
+    const torch::Tensor flipped = cache.inputs(one, 0, 1, card, crop_x, true)[0];
     // Mirror then crop at x == crop at (max - x) then mirror: the columns reversed.
-    EXPECT_TRUE(torch::allclose(flipped.x, plain.x.flip({2}))) << "crop " << crop_x;
-    EXPECT_FLOAT_EQ(plain.label, 0.4F);
-    EXPECT_FLOAT_EQ(flipped.label, -0.4F);
+    EXPECT_TRUE(torch::allclose(flipped, plain.flip({2}))) << "crop " << crop_x;
   }
-  // SpeedNet: the same frame mirrored keeps its speed label.
-  EXPECT_FLOAT_EQ(cache.sample(ref, in, 0.1, 3, true, true).label, 0.4F);
+  EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/false, /*flipped=*/false), 0.04F);
   EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/false, /*flipped=*/true), -0.04F);
+  // SpeedNet: the same frame mirrored keeps its speed label.
+  EXPECT_FLOAT_EQ(learned_label(ref, /*speed=*/true, /*flipped=*/true), 0.04F);
 }
 
 TEST_F(TrainerTest, TheFrameCacheKeepsFramesInSlabsWithinItsBudgetAndReturnsWhatTheDatasetHolds) {
