@@ -50,7 +50,7 @@ torch::Tensor FrameCache::inputs(const TrainSequence& seq, std::size_t from, std
   }
   if (!motion) return x;
   const torch::Tensor before = first < from ? x[0] : torch::Tensor();
-  return with_motion(x.narrow(0, static_cast<int64_t>(from - first), static_cast<int64_t>(n)), before);
+  return with_motion(x.narrow(0, static_cast<int64_t>(from - first), static_cast<int64_t>(n)), before, card.input);
 }
 
 }  // namespace sp::nets

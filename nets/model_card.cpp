@@ -20,8 +20,9 @@ void InputSpec::validate() const {
   if (crop_w < 1 || crop_h < 1 || crop_w > frame_w || crop_h > frame_h)
     throw std::invalid_argument("input: crop must be positive and fit in the frame");
   for (int c = 0; c < 3; ++c)
-    if (!std::isfinite(mean[c]) || !std::isfinite(std[c]) || std[c] <= 0.0F)
-      throw std::invalid_argument("input: mean must be finite and std > 0");
+    if (!std::isfinite(mean[c]) || !std::isfinite(std[c]) || std[c] <= 0.0F || !std::isfinite(motion_std[c]) ||
+        motion_std[c] <= 0.0F)
+      throw std::invalid_argument("input: mean must be finite, std and motion_std > 0");
 }
 
 namespace {
@@ -37,7 +38,8 @@ json to_json_base(const ModelCard& card) {
                    {"motion_input", card.net.motion_input}}},
           {"input", {{"frame_w", card.input.frame_w}, {"frame_h", card.input.frame_h},
                      {"crop_w", card.input.crop_w}, {"crop_h", card.input.crop_h}, {"color", "RGB"},
-                     {"scale", "1/255"}, {"mean", card.input.mean}, {"std", card.input.std}}},
+                     {"scale", "1/255"}, {"mean", card.input.mean}, {"std", card.input.std},
+                     {"motion_std", card.input.motion_std}}},
           {"output", card.output},
           {"label_scale", card.label_scale},
           {"data_ids", card.data_ids},
@@ -92,13 +94,14 @@ ModelCard card_from_doc(const data::JsonDoc& d) {
   c.input.frame_h = static_cast<int>(d.integer("/input/frame_h", 1, kMaxFrame));
   c.input.crop_w = static_cast<int>(d.integer("/input/crop_w", 1, kMaxFrame));
   c.input.crop_h = static_cast<int>(d.integer("/input/crop_h", 1, kMaxFrame));
-  for (const char* key : {"mean", "std"}) {
-    const std::string at = std::string("/input/") + key;
+  for (const std::string key : {"mean", "std", "motion_std"}) {
+    const std::string at = "/input/" + key;
+    if (key == "motion_std" && !d.has(at)) continue;  // absent: cards before the motion input
     if (d.array(at, 3) != 3) d.fail(at, "expected 3 values (R, G, B)");
     for (int k = 0; k < 3; ++k) {
-      const double lo = key[0] == 'm' ? -1e3 : 0.0;  // std > 0: InputSpec::validate(), on the float
+      const double lo = key == "mean" ? -1e3 : 0.0;  // std > 0: InputSpec::validate(), on the float
       const auto v = static_cast<float>(d.number(at + "/" + std::to_string(k), lo, 1e3));
-      (key[0] == 'm' ? c.input.mean : c.input.std)[static_cast<std::size_t>(k)] = v;
+      (key == "mean" ? c.input.mean : key == "std" ? c.input.std : c.input.motion_std)[static_cast<std::size_t>(k)] = v;
     }
   }
   try {

@@ -42,6 +42,10 @@ struct InputSpec {
   int crop_h = 240;
   std::array<float, 3> mean{0.5F, 0.5F, 0.5F};  ///< RGB, of pixel values in [0,1]
   std::array<float, 3> std{0.25F, 0.25F, 0.25F};
+  /// Motion input (NetSpec::motion_input): the difference channels are divided by this, the std
+  /// of consecutive normalized frames' difference fitted on training pairs, so they enter the
+  /// trunk at the scale of the frame channels. 1: cards without it.
+  std::array<float, 3> motion_std{1.0F, 1.0F, 1.0F};
   void validate() const;  ///< throws std::invalid_argument
 };
 

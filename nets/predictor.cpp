@@ -14,7 +14,7 @@ struct Predictor::Impl {
   /// The net's input for `bgr` [1,C,H,W], its difference taken from `before` (motion input).
   [[nodiscard]] torch::Tensor input(const cv::Mat& bgr, int crop_x, const torch::Tensor& before) const {
     torch::Tensor x = to_input(bgr, model.card.input, crop_x).unsqueeze(0);
-    return model.card.net.motion_input ? with_motion(x, before) : x;
+    return model.card.net.motion_input ? with_motion(x, before, model.card.input) : x;
   }
 };
 

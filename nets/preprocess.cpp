@@ -24,13 +24,15 @@ torch::Tensor to_input(const cv::Mat& bgr, const InputSpec& spec, int crop_x) {
   return (hwc.permute({2, 0, 1}).to(torch::kFloat32).div_(255.0F) - mean).div_(std).contiguous();
 }
 
-torch::Tensor with_motion(const torch::Tensor& frames, const torch::Tensor& before) {
+torch::Tensor with_motion(const torch::Tensor& frames, const torch::Tensor& before, const InputSpec& spec) {
   if (frames.dim() != 4 || frames.size(0) < 1 || frames.size(1) != 3)
     throw std::invalid_argument("with_motion: expected frames [n,3,h,w]");
   const torch::Tensor first = before.defined() ? before : frames[0];
   if (first.sizes() != frames[0].sizes()) throw std::invalid_argument("with_motion: the frame before has another shape");
   const torch::Tensor prev = torch::cat({first.unsqueeze(0), frames.narrow(0, 0, frames.size(0) - 1)});
-  return torch::cat({frames, frames - prev}, 1).contiguous();
+  const auto s = spec.motion_std;
+  const torch::Tensor scale = torch::tensor({s[0], s[1], s[2]}).view({1, 3, 1, 1});
+  return torch::cat({frames, (frames - prev).div_(scale)}, 1).contiguous();
 }
 
 }  // namespace sp::nets

@@ -6,7 +6,8 @@
 //
 // A motion-input SpeedNet (NetSpec::motion_input) sees each frame followed by its difference
 // from the frame before it, both preprocessed alike (same crop, same mirroring):
-//   with_motion(frames [n,3,h,w], before [3,h,w]) -> [n,6,h,w],  x'_t = cat(x_t, x_t - x_{t-1}),
+//   with_motion(frames [n,3,h,w], before [3,h,w], spec) -> [n,6,h,w],
+//   x'_t = cat(x_t, (x_t - x_{t-1}) / motion_std)  (InputSpec::motion_std, per channel),
 // x_{-1} = before, or x_0 when `before` is undefined (a sequence's first frame: zero difference).
 // Every path that feeds such a net (training windows, streaming eval, the runtime predictor)
 // goes through this one function.
@@ -25,7 +26,7 @@ namespace sp::nets {
 torch::Tensor to_input(const cv::Mat& bgr, const InputSpec& spec, int crop_x);
 /// Consecutive frames' inputs [n,3,h,w] and the input of the frame before them (undefined: none)
 /// -> the motion input [n,6,h,w]. Throws std::invalid_argument on shapes that do not fit.
-torch::Tensor with_motion(const torch::Tensor& frames, const torch::Tensor& before);
+torch::Tensor with_motion(const torch::Tensor& frames, const torch::Tensor& before, const InputSpec& spec);
 /// The centred crop offset: (frame_w - crop_w) / 2.
 [[nodiscard]] inline int centre_crop_x(const InputSpec& s) { return (s.frame_w - s.crop_w) / 2; }
 

@@ -26,7 +26,7 @@ std::vector<double> predict_frames(Net& net, const ModelCard& card, const std::f
     torch::Tensor frames = torch::stack(xs);
     if (card.net.motion_input) {
       const torch::Tensor last = frames[static_cast<int64_t>(len) - 1];
-      frames = with_motion(frames, before);
+      frames = with_motion(frames, before, card.input);
       before = last;
     }
     const torch::Tensor x = frames.unsqueeze(0);

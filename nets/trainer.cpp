@@ -57,6 +57,41 @@ void fit_normalization(const TrainingSet& set, InputSpec& spec) {
   }
 }
 
+// The motion input's difference scale (InputSpec::motion_std): the std per channel of
+// consecutive training frames' difference, both normalized with `spec`, over 64 pairs spread
+// over the training set as above.
+void fit_motion_std(const TrainingSet& set, InputSpec& spec) {
+  const std::size_t total = set.train_frames(), want = std::min<std::size_t>(64, total);
+  double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0}, n = 0;
+  std::size_t i = 0, next = 0, picked = 0;
+  for (const auto& s : set.train)
+    for (std::size_t k = 0; k < s.frames.size(); ++k, ++i) {
+      if (picked >= want || i < next || k == 0) continue;
+      cv::Mat a, b;
+      load_frame(set, s.frames[k - 1]).convertTo(a, CV_64FC3, 1.0 / 255.0);
+      load_frame(set, s.frames[k]).convertTo(b, CV_64FC3, 1.0 / 255.0);
+      const cv::Mat d = b - a;
+      const cv::Scalar mu = cv::mean(d), m2 = cv::mean(d.mul(d));
+      for (int c = 0; c < 3; ++c) {
+        const double sd = spec.std[static_cast<std::size_t>(2 - c)];  // BGR -> RGB
+        sum[2 - c] += mu[c] / sd, sq[2 - c] += m2[c] / (sd * sd);
+      }
+      n += 1, next = (++picked * total) / want;
+    }
+  for (int c = 0; c < 3 && n > 0; ++c) {
+    const double mu = sum[c] / n;
+    spec.motion_std[static_cast<std::size_t>(c)] = static_cast<float>(std::sqrt(std::max(sq[c] / n - mu * mu, 1e-6)));
+  }
+}
+
+// The input a run goes on with from `init`: its normalization and, for a motion input new in
+// this run, the difference scale fitted on this run's data.
+InputSpec inherited_input(const LoadedModel& init, const Net& net, const TrainingSet& set) {
+  InputSpec in = init.card.input;
+  if (net.spec().motion_input && !init.card.net.motion_input) fit_motion_std(set, in);
+  return in;
+}
+
 }  // namespace
 
 void TrainConfig::validate() const {
@@ -145,6 +180,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   card.input.frame_w = set.datasets.front().meta().camera.width;
   card.input.frame_h = set.datasets.front().meta().camera.height;
   fit_normalization(set, card.input);
+  if (cfg.motion_input) fit_motion_std(set, card.input);
   double max_abs = 0.0, mean = 0.0;
   for (const auto& s : set.train)
     for (const auto& f : s.frames) max_abs = std::max(max_abs, std::abs(double(f.label))), mean += f.label;
@@ -220,7 +256,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                                     " model; " + cfg.arch + " starts from a " + cfg.arch + " model");
       refuse_dropped_part(init, net, cfg.init_from, "train --init-from");
       copy_parameters(init.net, net, {}, "train --init-from");
-      card.input = init.card.input;
+      card.input = inherited_input(init, net, set);
       card.label_scale = init.card.label_scale;
       card.training["init_from_metrics"] = init.card.metrics;
     }
@@ -236,7 +272,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
                                   " model, expected " + cfg.arch);
     refuse_dropped_part(init, net, cfg.e2e_from, "train --e2e-from");
     copy_parameters(init.net, net, {}, "train --e2e-from");  // a head the source lacks starts fresh
-    card.input = init.card.input;
+    card.input = inherited_input(init, net, set);
     card.label_scale = init.card.label_scale;
     card.training["e2e_from_metrics"] = init.card.metrics;
     e2e_phase(run, net, card, weights);
@@ -276,7 +312,7 @@ TrainReport train_phases(const TrainConfig& cfg, std::ostream& progress, DataPar
   // then goes on from its head, e.g. retrained with --state-from-start).
   if (init.card.net.arch == arch) refuse_dropped_part(init, net, frames_model, "train --init-from");
   copy_parameters(init.net, net, init.card.net.arch == arch ? std::vector<std::string>{} : frame_part, "train --init-from");
-  card.input = init.card.input;  // the per-frame part was trained with this normalization and scale
+  card.input = inherited_input(init, net, set);  // the per-frame part was trained with this normalization and scale
   card.label_scale = init.card.label_scale;
   card.training["frames_model_metrics"] = init.card.metrics;
   if (!head_done) head_phase(run, net, card, weights);

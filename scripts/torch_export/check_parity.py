@@ -51,7 +51,7 @@ def check(model, dump, frames, tol, workdir):
     xs = torch.stack([sp.preprocess(f, card) for f in ref["frames"]])
     expect("preprocessing", maxdiff(xs[0], ref["input0"]), 1e-5)
     if sp.input_channels(card["net"]) == 6:
-        xs = sp.with_motion(xs)  # each frame and its difference from the one before
+        xs = sp.with_motion(xs, None, card)  # each frame and its difference from the one before
     with torch.no_grad():
         for mode in ("eval", "train"):
             module.train(mode == "train")

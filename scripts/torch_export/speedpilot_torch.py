@@ -6,7 +6,7 @@ the input preprocessing (nets/preprocess.cpp). Needs only torch (Debian: python3
     model, card = sp.load_model("assets/models/speednet")   # eval() mode
     x = sp.preprocess(frame_bgr_uint8, card)                 # [3, crop_h, crop_w]
     y, h, c = model(x[None, None])                           # y [1, 1] in label units
-    # a motion-input card (net.motion_input): x = sp.with_motion(frames [n,3,H,W], before)[k]
+    # a motion-input card (net.motion_input): x = sp.with_motion(frames [n,3,H,W], before, card)[k]
     speed_mps = y * card["label_scale"]
 
 MODEL.pt is what LibTorch's torch::save(module) writes: a TorchScript archive whose attributes
@@ -37,12 +37,14 @@ def input_channels(net):
     return 6 if net.get("motion_input", False) else 3
 
 
-def with_motion(frames, before=None):
-    """Consecutive frames' inputs [n,3,h,w] (+ the frame before them) -> [n,6,h,w], exactly
-    nets/preprocess.cpp with_motion(): cat(x_t, x_t - x_{t-1}); no frame before: zero difference."""
+def with_motion(frames, before, card):
+    """Consecutive frames' inputs [n,3,h,w] (+ the frame before them, or None) -> [n,6,h,w],
+    exactly nets/preprocess.cpp with_motion(): cat(x_t, (x_t - x_{t-1}) / motion_std); no frame
+    before: zero difference."""
     first = frames[:1] if before is None else before[None]
     prev = torch.cat([first, frames[:-1]])
-    return torch.cat([frames, frames - prev], 1)
+    scale = torch.tensor(card["input"].get("motion_std", [1.0, 1.0, 1.0]), dtype=torch.float32).view(1, 3, 1, 1)
+    return torch.cat([frames, (frames - prev) / scale], 1)
 
 
 class ConvStack(nn.Module):

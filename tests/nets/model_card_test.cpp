@@ -147,15 +147,23 @@ TEST_F(ModelCardBounds, TheEgoHeadFlagRoundTripsAndCardsWithoutItHaveNone) {
 TEST_F(ModelCardBounds, TheMotionInputFlagRoundTripsAndCardsWithoutItHaveNone) {
   ModelCard c = read_card("assets/models/speednet.json");
   EXPECT_FALSE(c.net.motion_input) << "the shipped cards predate the field";
+  EXPECT_EQ(c.input.motion_std, (std::array<float, 3>{1.0F, 1.0F, 1.0F}));
   c.net.motion_input = true;
+  c.input.motion_std = {0.25F, 0.5F, 0.125F};
   c.parameter_count = c.net.parameter_count();
   write_card(dir_.file("m.json"), c);
   const ModelCard back = read_card(dir_.file("m.json"));
   EXPECT_TRUE(back.net.motion_input);
+  EXPECT_EQ(back.input.motion_std, c.input.motion_std);
   EXPECT_EQ(back.parameter_count, c.parameter_count);
   nlohmann::json j = to_json(c);
   j["net"]["motion_input"] = "yes";
   EXPECT_NE(refusal(put(j.dump())).find("motion_input: expected true or false"), std::string::npos);
+  j = to_json(c);
+  j["input"]["motion_std"] = {0.25, 0.0, 0.125};
+  EXPECT_NE(refusal(put(j.dump())).find("motion_std > 0"), std::string::npos);
+  j["input"]["motion_std"] = {0.25, 0.5};
+  EXPECT_NE(refusal(put(j.dump())).find("motion_std: expected 3 values"), std::string::npos);
   j = to_json(read_card("assets/models/lateralnet.json"));
   j["net"]["motion_input"] = true;
   EXPECT_NE(refusal(put(j.dump())).find("motion_input"), std::string::npos) << "LateralNet has no motion input";

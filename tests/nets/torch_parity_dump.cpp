@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       frames[k].copy_(torch::from_blob(bgr.data, {in.frame_h, in.frame_w, 3}, torch::kUInt8));
       const torch::Tensor frame = to_input(bgr, in, centre_crop_x(in));
       if (k == 0) input0 = frame.clone();
-      const torch::Tensor x = m.card.net.motion_input ? with_motion(frame.unsqueeze(0), before)[0] : frame;
+      const torch::Tensor x = m.card.net.motion_input ? with_motion(frame.unsqueeze(0), before, in)[0] : frame;
       before = frame;
       m.net.module()->eval();
       auto [y, next] = m.net.forward(x.unsqueeze(0).unsqueeze(0), state);

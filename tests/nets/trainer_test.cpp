@@ -336,7 +336,7 @@ TEST(TrainerWarmStart, AWidenedMotionInputStartsAsTheNetItCameFrom) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::randn({7, 3, 24, 30});
   auto [y3, s3] = plain.forward(x.unsqueeze(0));
-  auto [y6, s6] = motion.forward(with_motion(x, torch::Tensor()).unsqueeze(0));
+  auto [y6, s6] = motion.forward(with_motion(x, torch::Tensor(), InputSpec{}).unsqueeze(0));
   EXPECT_LT((y3 - y6).abs().max().item<float>(), 1e-5F);
   // The other way would drop the difference weights: refused, naming the parameter.
   try {
@@ -362,6 +362,11 @@ TEST_F(TrainerTest, EndToEndWithAMotionInputStartsAsItsSourceAndStreamsAsEvalPre
   EXPECT_EQ(m.card.parameter_count, m.card.net.parameter_count());
   EXPECT_NEAR(r.e2e_start_val_mae, h.card.metrics.at("val_speed_mae_kph").get<double>(), 1e-3)
       << "the widened net starts as the head model";
+  // The frames' normalization is the head model's; the difference scale is fitted on the data
+  // (the ramp's frames differ by a few grey levels, far below a frame's std).
+  EXPECT_EQ(m.card.input.mean, h.card.input.mean);
+  EXPECT_EQ(m.card.input.std, h.card.input.std);
+  for (float s : m.card.input.motion_std) EXPECT_TRUE(s > 1e-3F && s < 0.5F) << s;
   const torch::Tensor w = m.net.module()->named_parameters()["trunk.conv0.weight"];
   EXPECT_GT(w.narrow(1, 3, 3).abs().max().item<float>(), 0.0F) << "the difference weights trained";
 
