@@ -101,12 +101,14 @@ void run_eval(EvalCliOptions o) {
         if (!evals[mi].speed || trace_pred[mi].size() != trace_label.size()) continue;
         std::vector<double> v;
         for (double x : trace_pred[mi]) v.push_back(3.6 * x);
-        p0.line(t, v, nets::model_label(evals, mi));
-        p1.line(t, nets::central_accel(trace_pred[mi], 0.05), nets::model_label(evals, mi));
+        // One colour per model in both panels; its ego-speed head dashed in the same colour.
+        const plot::Color color = plot::palette(1 + mi);
+        p0.line(t, v, nets::model_label(evals, mi), color);
+        p1.line(t, nets::central_accel(trace_pred[mi], 0.05), nets::model_label(evals, mi), color);
         if (trace_ego[mi].size() != trace_label.size()) continue;
         std::vector<double> e;
         for (double x : trace_ego[mi]) e.push_back(3.6 * x);
-        p0.line(t, e, "ego-speed head, " + nets::model_label(evals, mi));
+        p0.line(t, e, "ego-speed head, " + nets::model_label(evals, mi), color, plot::LineStyle::kDashed);
         any_ego = true;
       }
       if (any_ego) {  // what the ego-speed heads estimate: the speed now
