@@ -2,8 +2,10 @@
 // label: files written, the frame phase is seeded-deterministic, the recurrent net takes over the
 // vanilla net's per-frame part exactly and its head phase lowers the validation error, the
 // end-to-end phase lowers the loss and moves the trunk, validation on --val-data is what eval
-// scores; the shared helpers (flipped samples, burn-in windows) on hand-built cases. The data
-// plan itself (styles, validation datasets) is training_set_test.cpp.
+// scores; the ego-speed head and the motion input train and are kept when going on (a widened
+// first conv starts as its source, a label only motion explains is learned); the shared helpers
+// (flipped samples, burn-in windows, the frames a motion input differences) on hand-built cases.
+// The data plan itself (styles, validation datasets) is training_set_test.cpp.
 #include "nets/trainer.h"
 
 #include <gtest/gtest.h>
@@ -86,6 +88,20 @@ class TrainerTest : public ::testing::Test {
     c.e2e_batch = 3;
     c.e2e_accum = 2;
     return c;
+  }
+
+  /// Going on end to end from `model` with `cfg` (which lacks a part `model` has) is refused,
+  /// naming the model and the part.
+  void expect_dropping_refused(TrainConfig cfg, const std::string& model, const std::string& part) const {
+    cfg.e2e_from = root_.file(model);
+    cfg.out = root_.file("dropped");
+    std::ostringstream sink;
+    try {
+      train(cfg, sink);
+      ADD_FAILURE() << "dropping " << part << " must be refused";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(root_.file(model) + " has " + part), std::string::npos) << e.what();
+    }
   }
 
   sp::test::TempDir root_{"sp_trainer"};
@@ -277,15 +293,8 @@ TEST_F(TrainerTest, EndToEndWithAnEgoWeightTrainsANewEgoSpeedHead) {
 
   // Going on from it without the weight would drop the head: refused, naming the model.
   TrainConfig drop = c;
-  drop.e2e_from = root_.file("ego");
-  drop.out = root_.file("dropped");
   drop.ego_weight = 0.0;
-  try {
-    train(drop, sink);
-    ADD_FAILURE() << "dropping the ego head must be refused";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(root_.file("ego") + " has an ego-speed head"), std::string::npos) << e.what();
-  }
+  expect_dropping_refused(drop, "ego", "an ego-speed head");
   TrainConfig vanilla = config("vanilla", "x");
   vanilla.ego_weight = 1.0;
   EXPECT_THROW(vanilla.validate(), std::invalid_argument);
@@ -389,15 +398,8 @@ TEST_F(TrainerTest, EndToEndWithAMotionInputStartsAsItsSourceAndStreamsAsEvalPre
 
   // Going on from it without --motion-input would drop the difference weights: refused.
   TrainConfig drop = c;
-  drop.e2e_from = root_.file("mo");
-  drop.out = root_.file("dropped");
   drop.motion_input = false;
-  try {
-    train(drop, sink);
-    ADD_FAILURE() << "dropping the motion input must be refused";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(root_.file("mo") + " has a motion input"), std::string::npos) << e.what();
-  }
+  expect_dropping_refused(drop, "mo", "a motion input");
   TrainConfig lateral = config("lateral", "x");
   lateral.motion_input = true;
   EXPECT_THROW(lateral.validate(), std::invalid_argument);
