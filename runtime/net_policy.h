@@ -13,6 +13,11 @@
 // car stop keeps predicting 0 after the cause is gone (a 100-lap run stood 200 s at an open
 // barrier). So once the car has been at rest (StopSegmenter) for rest_reset_s, SpeedNet
 // answers every frame from a zero state — "would an episode start here?" — until it moves.
+// Not a SpeedNet with a motion input (`train --motion-input`): it sees what moves while it
+// stands (a barrier opening, a lead car pulling away) only in the difference of consecutive
+// frames and what its state carries of them, and a reset every frame shows it a still world
+// (measured: 17 of 100 replica laps stood 30 s at an opened barrier until the takeover;
+// docs/results.md, "A motion input learned from the start").
 #pragma once
 
 #include <memory>
@@ -40,6 +45,7 @@ class NetSpeedPolicy final : public SpeedPolicy {
   std::unique_ptr<nets::Predictor> net_;
   bool explain_;
   cv::Mat mask_;
+  bool reset_at_rest_;          ///< false for a motion input (above)
   data::StopSegmenter rest_;
   double rest_since_s_ = -1.0;  ///< stamp of the frame the car came to rest at (< 0: moving)
   static constexpr double kRestResetS = 1.0;
