@@ -81,20 +81,26 @@ Reference reference(const std::string& model, const std::vector<cv::Mat>& frames
   return r;
 }
 
+/// Expects the policy's answers `got` to be `want`, frame by frame. The carried state must change
+/// most frames' answer (streamed against from a reset), or the comparison shows nothing.
+void expect_answers(const std::vector<double>& got, const std::vector<double>& want, const Reference& ref) {
+  int differ = 0;
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    differ += std::abs(ref.streamed[k] - ref.from_reset[k]) > 1e-4;
+    EXPECT_NEAR(got[k], want[k], 1e-5) << "frame " << k;
+  }
+  EXPECT_GT(differ, kFrames / 2);
+}
+
 TEST(NetSpeedPolicyAtRest, WithoutTheMotionInputAnswersFromAZeroStateAfterOneSecond) {
   sp::test::TempDir dir{"sp_net_policy"};
   const std::string model = save_tiny_speed_net(dir.file("plain"), false);
   const auto frames = noise_frames();
-  const auto got = at_rest(model, frames);
   const auto ref = reference(model, frames);
-  int differ = 0;
-  for (int i = 0; i < kFrames; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    differ += std::abs(ref.streamed[k] - ref.from_reset[k]) > 1e-4;
-    // The frame at rest_reset_s (t = 1.0 s, frame 20) is the first answered from a zero state.
-    EXPECT_NEAR(got[k], i < 20 ? ref.streamed[k] : ref.from_reset[k], 1e-5) << "frame " << i;
-  }
-  EXPECT_GT(differ, kFrames / 2) << "the carried state must change the answer, or this test shows nothing";
+  // The frame at rest_reset_s (t = 1.0 s, frame 20) is the first answered from a zero state.
+  std::vector<double> want(ref.streamed.begin(), ref.streamed.begin() + 20);
+  want.insert(want.end(), ref.from_reset.begin() + 20, ref.from_reset.end());
+  expect_answers(at_rest(model, frames), want, ref);
 }
 
 TEST(NetSpeedPolicyAtRest, WithTheMotionInputCarriesStateAndLastFrameThroughTheStop) {
@@ -102,15 +108,8 @@ TEST(NetSpeedPolicyAtRest, WithTheMotionInputCarriesStateAndLastFrameThroughTheS
   const std::string model = save_tiny_speed_net(dir.file("motion"), true);
   ASSERT_TRUE(nets::Predictor::load(model).card().net.motion_input);
   const auto frames = noise_frames();
-  const auto got = at_rest(model, frames);
   const auto ref = reference(model, frames);
-  int differ = 0;
-  for (int i = 0; i < kFrames; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    differ += std::abs(ref.streamed[k] - ref.from_reset[k]) > 1e-4;
-    EXPECT_NEAR(got[k], ref.streamed[k], 1e-5) << "frame " << i;
-  }
-  EXPECT_GT(differ, kFrames / 2) << "the carried state and difference must change the answer";
+  expect_answers(at_rest(model, frames), ref.streamed, ref);
 }
 
 }  // namespace
