@@ -16,8 +16,8 @@
 // Not a SpeedNet with a motion input (`train --motion-input`): it sees what moves while it
 // stands (a barrier opening, a lead car pulling away) only in the difference of consecutive
 // frames and what its state carries of them, and a reset every frame shows it a still world
-// (measured: 17 of 100 replica laps stood 30 s at an opened barrier until the takeover;
-// docs/results.md, "A motion input learned from the start").
+// (measured: with the reset 17 of 100 replica laps stood 30 s at an opened barrier until the
+// takeover, without it 5; docs/results.md, "A motion input learned from the start").
 #pragma once
 
 #include <memory>
