@@ -11,9 +11,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
 NetSpeedPolicy::NetSpeedPolicy(const std::string& model, bool explain)
-    : net_(std::make_unique<nets::Predictor>(nets::Predictor::load(model, 1))),
-      explain_(explain),
-      reset_at_rest_(!net_->card().net.motion_input) {}
+    : net_(std::make_unique<nets::Predictor>(nets::Predictor::load(model, 1))), explain_(explain) {}
 
 NetSpeedPolicy::~NetSpeedPolicy() = default;
 
@@ -23,8 +21,8 @@ double NetSpeedPolicy::target_speed_mps(const cv::Mat& frame, const PolicyContex
     rest_since_s_ = -1.0;
   } else if (rest_since_s_ < 0.0) {
     rest_since_s_ = ctx.t_s;
-  } else if (reset_at_rest_ && ctx.t_s - rest_since_s_ >= kRestResetS) {
-    net_->reset();  // at rest: answer as at the start of an episode (net_policy.h)
+  } else if (!net_->card().net.motion_input && ctx.t_s - rest_since_s_ >= kRestResetS) {
+    net_->reset();  // at rest, no motion input: answer as at an episode start (net_policy.h)
   }
   try {
     const double v = net_->predict(frame);

@@ -45,7 +45,6 @@ class NetSpeedPolicy final : public SpeedPolicy {
   std::unique_ptr<nets::Predictor> net_;
   bool explain_;
   cv::Mat mask_;
-  bool reset_at_rest_;          ///< false for a motion input (above)
   data::StopSegmenter rest_;
   double rest_since_s_ = -1.0;  ///< stamp of the frame the car came to rest at (< 0: moving)
   static constexpr double kRestResetS = 1.0;
